@@ -1,0 +1,75 @@
+# Build of the MPS AVX-512 benchmark suite: core physics, one target per variant, harness, tests.
+cmake_minimum_required(VERSION 3.25)
+project(mps_avx512_suite LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# Chosen deliberately: -O3, IEEE arithmetic (no -ffast-math), baseline x86-64 code everywhere
+# except the AVX-512 translation units, which carry their own flags. Recorded in results.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+add_compile_options(-Wall -Wextra)
+
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+find_package(GTest REQUIRED)
+find_library(LIKWID_LIBRARY likwid)
+find_path(LIKWID_INCLUDE_DIR likwid-marker.h)
+
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
+set(MPS_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}}")
+string(STRIP "${MPS_CXX_FLAGS}" MPS_CXX_FLAGS)
+configure_file(harness/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/build_info.hpp @ONLY)
+
+# Physics contract, scenes, particles, reference helpers.
+add_library(mps_core STATIC
+  kernels/scene.cpp kernels/params.cpp kernels/particles.cpp kernels/reference.cpp)
+target_include_directories(mps_core PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(mps_core PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen)
+
+# Variants: every folder with a variant.cpp is one; its own CMakeLists.txt sets its flags.
+file(GLOB variant_markers CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/variants/*/variant.cpp)
+set(variant_list "")
+set(variant_targets "")
+foreach(marker ${variant_markers})
+  get_filename_component(dir ${marker} DIRECTORY)
+  get_filename_component(variant ${dir} NAME)
+  add_subdirectory(variants/${variant})
+  string(APPEND variant_list "MPS_DECLARE_VARIANT(${variant})\n")
+  list(APPEND variant_targets mps_variant_${variant})
+endforeach()
+file(WRITE ${CMAKE_BINARY_DIR}/generated/variant_list.inc.tmp "${variant_list}")
+configure_file(${CMAKE_BINARY_DIR}/generated/variant_list.inc.tmp
+               ${CMAKE_BINARY_DIR}/generated/variant_list.inc COPYONLY)
+
+add_library(mps_variants STATIC variants/registry.cpp)
+target_include_directories(mps_variants PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(mps_variants PUBLIC mps_core ${variant_targets})
+
+# Harness: timers, the time-step loop, output, validation, the CLI.
+add_library(mps_harness STATIC
+  harness/kernel_timer.cpp harness/progress.cpp harness/simulation.cpp harness/vtu_writer.cpp
+  harness/kernel_check.cpp harness/validate.cpp harness/scene_info.cpp)
+target_include_directories(mps_harness PUBLIC ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(mps_harness PUBLIC MPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(mps_harness PUBLIC mps_variants OpenMP::OpenMP_CXX)
+if(LIKWID_LIBRARY AND LIKWID_INCLUDE_DIR)
+  message(STATUS "likwid Marker API: ${LIKWID_LIBRARY}")
+  target_compile_definitions(mps_harness PUBLIC MPS_HAVE_LIKWID=1)
+  target_include_directories(mps_harness PUBLIC ${LIKWID_INCLUDE_DIR})
+  target_link_libraries(mps_harness PUBLIC ${LIKWID_LIBRARY})
+else()
+  message(STATUS "likwid not found: Marker regions compile to nothing")
+endif()
+
+add_executable(mps harness/main.cpp)
+target_link_libraries(mps PRIVATE mps_harness CLI11::CLI11)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,60 @@
+# Thin wrapper over CMake: set-up (apt packages, Python venv), build, test, bench.
+SHELL := /bin/bash
+BUILD ?= build
+PYTHON ?= python3
+VENV := .venv
+JOBS ?= $(shell nproc)
+# Debian 12 packages the suite builds and runs with.
+APT_PACKAGES := cmake ninja-build g++ make pkg-config libgtest-dev libbenchmark-dev \
+  libeigen3-dev likwid nlohmann-json3-dev libcli11-dev python3-venv
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+STAMP := $(shell date -u +%Y%m%d-%H%M%S)-$(shell hostname -s)
+
+.PHONY: all setup deps venv configure build test bench validate clean
+
+all: build
+
+setup: deps venv
+
+# Installs only what is missing; a no-op (well under a second) once everything is there.
+deps:
+	@missing=""; for p in $(APT_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "make: installing Debian packages:$$missing"; \
+	  $(SUDO) apt-get update -q && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -q --no-install-recommends $$missing; \
+	fi
+
+venv: $(VENV)/.installed
+
+$(VENV)/.installed: requirements.txt | deps
+	@$(PYTHON) -c 'import sys; v = sys.version_info[:2]; sys.exit(0 if v == (3, 11) else "Python 3.11 is required (found %d.%d); set PYTHON=" % v)'
+	$(PYTHON) -m venv $(VENV)
+	$(VENV)/bin/pip install -q --disable-pip-version-check -r requirements.txt
+	touch $@
+
+$(BUILD)/build.ninja: CMakeLists.txt | deps
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
+
+configure: $(BUILD)/build.ninja
+
+build: deps configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: build venv
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	MPS_BUILD_DIR=$(abspath $(BUILD)) $(VENV)/bin/python -m pytest -q tests/python
+
+validate: build
+	$(BUILD)/mps validate
+
+# Until the benchmark harness lands: the full 2,000-step reference run of the paper's scene.
+bench: build venv
+	@mkdir -p results/$(STAMP)
+	$(BUILD)/mps run --scene dambreak_41352 --variant aos_serial --json results/$(STAMP)/aos_serial.json
+	@echo "results in results/$(STAMP)"
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,1 @@
+"""Analysis of benchmark results (figures and reports); filled in by the analysis issue."""

@@ -1,0 +1,242 @@
+// build/mps: the suite's command line (info, run, validate).
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "harness/progress.hpp"
+#include "harness/scene_info.hpp"
+#include "harness/simulation.hpp"
+#include "harness/validate.hpp"
+#include "kernels/particles.hpp"
+#include "kernels/scene.hpp"
+#include "variants/registry.hpp"
+
+namespace {
+
+using namespace mps;
+namespace fs = std::filesystem;
+
+enum Exit { kOk = 0, kFailedCheck = 1, kBadInput = 2, kUnstable = 3, kInterrupted = 130 };
+
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+
+fs::path env_dir(const char* var, const fs::path& fallback) {
+  const char* v = std::getenv(var);
+  return v ? fs::path(v) : fallback;
+}
+fs::path scenes_dir() { return env_dir("MPS_SCENES_DIR", fs::path(MPS_SOURCE_DIR) / "scenes"); }
+fs::path data_dir() { return env_dir("MPS_DATA_DIR", fs::path(MPS_SOURCE_DIR) / "scenes" / "data"); }
+
+struct BadInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+const VariantEntry& variant_or_fail(const std::string& name) {
+  const VariantEntry* v = find_variant(name);
+  if (!v) {
+    std::string known;
+    for (const auto& e : variants()) (known += ' ') += e.info.name;
+    throw BadInput("unknown variant '" + name + "'; known:" + known);
+  }
+  Availability a = v->availability();
+  if (!a.available) throw BadInput("variant '" + name + "' cannot run on this machine: " + a.reason);
+  return *v;
+}
+
+int cmd_info(const std::string& scene_name, bool json) {
+  Scene s = load_scene(scene_name, scenes_dir());
+  ParticleSet p = generate_particles(s);
+  SceneInfo info = scene_info(s, p);
+  if (json)
+    std::cout << to_json(s, info).dump(2) << "\n";
+  else
+    std::cout << to_text(s, info);
+  return kOk;
+}
+
+struct RunArgs {
+  std::string scene, variant = "aos_serial", output, json_file;
+  long steps = -1, every = -1;
+  double time = -1;
+};
+
+int cmd_run(const RunArgs& a) {
+  Scene s = load_scene(a.scene, scenes_dir());
+  const VariantEntry& v = variant_or_fail(a.variant);
+  if (a.steps >= 0 && a.time >= 0) throw BadInput("give --steps or --time, not both");
+  long steps = s.steps();
+  if (a.steps >= 0) steps = a.steps;
+  if (a.time >= 0) {
+    steps = std::lround(a.time / s.dt);
+    if (std::abs(steps * s.dt - a.time) > 1e-9 * std::max(1.0, a.time))
+      throw BadInput("--time " + std::to_string(a.time) + " is not a whole number of steps (dt = " +
+                     std::to_string(s.dt) + " s)");
+  }
+  if (steps < 1) throw BadInput("--steps/--time must give at least one step");
+  const long every = a.every >= 0 ? a.every : s.output_every();
+  if (a.every == 0) throw BadInput("--every must be at least 1");
+
+  ParticleSet particles = generate_particles(s);
+  const Params params = make_params(s);
+  auto solver = v.make(params, SolverOptions{});
+  solver->load(particles);
+
+  RunSettings cfg;
+  cfg.steps = steps;
+  cfg.output_every = a.output.empty() ? 0 : every;
+  cfg.output_dir = a.output;
+  cfg.output_stem = s.name;
+  cfg.progress = progress_wanted();
+  cfg.stop = &g_stop;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  markers_init();
+  RunResult r = run_simulation(*solver, params, cfg);
+  markers_close();
+
+  const double particle_steps = static_cast<double>(r.particles) * r.steps_done;
+  const double kernel_total = r.kernels.total();
+  std::printf("%s on %s: %ld of %ld steps (t = %.4f s), %zu particles\n", std::string(v.info.name).c_str(),
+              s.name.c_str(), r.steps_done, steps, r.steps_done * params.dt, r.particles);
+  std::printf("wall %.3f s (kernels %.3f s, guard %.3f s, output %.3f s)\n", r.wall_seconds,
+              kernel_total, r.guard_seconds, r.output_seconds);
+  std::printf("  %-18s %10s %7s %10s\n", "kernel", "seconds", "share", "calls");
+  for (const auto& k : kKernels) {
+    const double sec = r.kernels.seconds[index(k.id)];
+    std::printf("  %-18s %10.3f %6.1f%% %10ld\n", std::string(k.name).c_str(), sec,
+                kernel_total > 0 ? 100 * sec / kernel_total : 0.0, r.kernels.calls[index(k.id)]);
+  }
+  std::printf("%.3g particle-steps/s, %zu ghosts, checksum %016llx\n",
+              r.wall_seconds > 0 ? particle_steps / r.wall_seconds : 0.0, r.ghosts,
+              static_cast<unsigned long long>(r.checksum));
+  if (!r.pvd.empty()) std::printf("ParaView series: %s\n", r.pvd.string().c_str());
+
+  std::string status = "ok";
+  if (r.instability) {
+    status = "unstable";
+    std::fprintf(stderr,
+                 "UNSTABLE at step %ld (t = %.4f s): particle %s: %s\nlast state written to %s\n",
+                 r.unstable_step, r.unstable_step * params.dt,
+                 r.instability->particle == Instability::many
+                     ? "(many)"
+                     : std::to_string(r.instability->particle).c_str(),
+                 r.instability->reason.c_str(), r.unstable_file.string().c_str());
+  } else if (r.interrupted) {
+    status = "interrupted";
+    std::fprintf(stderr, "interrupted after step %ld\n", r.steps_done);
+  }
+
+  if (!a.json_file.empty()) {
+    nlohmann::json j = {
+        {"scene", s.name},
+        {"particles", r.particles},
+        {"variant", v.info.name},
+        {"precision", v.info.precision},
+        {"threads", 1},
+        {"steps_requested", steps},
+        {"steps", r.steps_done},
+        {"simulated_time", r.steps_done * params.dt},
+        {"wall_seconds", r.wall_seconds},
+        {"guard_seconds", r.guard_seconds},
+        {"output_seconds", r.output_seconds},
+        {"particle_steps_per_second", r.wall_seconds > 0 ? particle_steps / r.wall_seconds : 0.0},
+        {"ghosts", r.ghosts},
+        {"checksum", r.checksum},
+        {"status", status},
+        {"build", build_json()},
+    };
+    for (const auto& k : kKernels) {
+      j["kernel_seconds"][std::string(k.name)] = r.kernels.seconds[index(k.id)];
+      j["kernel_calls"][std::string(k.name)] = r.kernels.calls[index(k.id)];
+    }
+    if (r.instability)
+      j["instability"] = {{"step", r.unstable_step},
+                          {"particle", r.instability->particle},
+                          {"reason", r.instability->reason},
+                          {"state_file", r.unstable_file.string()}};
+    std::ofstream out(a.json_file);
+    if (!out) throw BadInput("cannot write --json file " + a.json_file);
+    out << j.dump(2) << "\n";
+  }
+  if (r.instability) return kUnstable;
+  if (r.interrupted) return kInterrupted;
+  return kOk;
+}
+
+int cmd_validate(bool quick, const std::string& variant) {
+  variant_or_fail(variant);
+  ValidateOptions o;
+  o.quick = quick;
+  o.scenes_dir = scenes_dir();
+  o.data_dir = data_dir();
+  o.variant = variant;
+  o.progress = progress_wanted();
+  int failed = 0;
+  o.report = [&failed](const CheckResult& r) {
+    std::printf("%s  %s\n      %s\n      bound: %s\n", r.pass ? "PASS" : "FAIL", r.name.c_str(),
+                r.figure.c_str(), r.bound.c_str());
+    if (!r.detail.empty()) std::printf("%s", r.detail.c_str());
+    std::fflush(stdout);
+    failed += r.pass ? 0 : 1;
+  };
+  std::vector<CheckResult> all = validate(o);
+  std::printf("%zu passed, %d failed\n", all.size() - failed, failed);
+  return failed ? kFailedCheck : kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"mps: explicit MPS (EMPS) benchmark suite"};
+  app.require_subcommand(1);
+
+  std::string info_scene;
+  bool info_json = false;
+  auto* info = app.add_subcommand("info", "particle counts, domain, buckets, constants of a scene");
+  info->add_option("--scene", info_scene, "scene name (in scenes/) or path")->required();
+  info->add_flag("--json", info_json, "print JSON");
+
+  RunArgs run_args;
+  auto* run = app.add_subcommand("run", "run a scene and print the timing summary");
+  run->add_option("--scene", run_args.scene, "scene name (in scenes/) or path")->required();
+  run->add_option("--variant", run_args.variant, "variant (default aos_serial)");
+  run->add_option("--steps", run_args.steps, "number of steps (default: the scene's end time)");
+  run->add_option("--time", run_args.time, "simulated seconds instead of --steps");
+  run->add_option("--output", run_args.output, "directory for ParaView .vtu/.pvd files");
+  run->add_option("--every", run_args.every, "output every K steps (default: the scene's interval)");
+  run->add_option("--json", run_args.json_file, "write the summary as JSON to FILE");
+
+  bool quick = false;
+  std::string validate_variant = "aos_serial";
+  auto* val = app.add_subcommand("validate", "physics validation; exit 1 on any failure");
+  val->add_flag("--quick", quick, "fewer experimental points and shorter runs, same bounds");
+  val->add_option("--variant", validate_variant, "variant to validate (default aos_serial)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? kOk : kBadInput;
+  }
+  try {
+    if (*info) return cmd_info(info_scene, info_json);
+    if (*run) return cmd_run(run_args);
+    if (*val) return cmd_validate(quick, validate_variant);
+  } catch (const SceneError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kBadInput;
+  } catch (const BadInput& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kFailedCheck;
+  }
+  return kOk;
+}

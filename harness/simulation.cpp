@@ -1,0 +1,82 @@
+// The time-step loop shared by every command that runs a simulation.
+#include "harness/simulation.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+#include "harness/progress.hpp"
+#include "harness/vtu_writer.hpp"
+
+namespace mps {
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+RunResult run_simulation(Solver& solver, const Params& params, const RunSettings& cfg) {
+  RunResult r;
+  r.particles = solver.canonical().size();
+  r.fluid = solver.canonical().count(kFluid);
+  std::optional<PvdSeries> series;
+  if (cfg.output_every > 0 && !cfg.output_dir.empty()) {
+    series.emplace(cfg.output_dir, cfg.output_stem);
+    series->write(solver.canonical(), 0, 0.0);
+    r.pvd = series->pvd_path();
+  }
+  ProgressBar bar(cfg.steps, cfg.progress);
+  std::size_t ghosts = solver.ghost_count();
+  const auto start = std::chrono::steady_clock::now();
+  for (long step = 1; step <= cfg.steps; ++step) {
+    for (Kernel k : kStepKernels) timed_run(solver, k, r.kernels);
+    const bool output_step = cfg.output_every > 0 && step % cfg.output_every == 0;
+    if (output_step) timed_run(solver, Kernel::pressure_output, r.kernels);
+    const double time = step * params.dt;
+
+    auto t0 = std::chrono::steady_clock::now();
+    r.instability = solver.check_stability();
+    // A particle that leaves the domain becomes a ghost at rest, so an explosion that throws
+    // the fluid out in one step would hide from the speed test: a splash loses a handful of
+    // particles per step, never a percent of the fluid.
+    const std::size_t ghosts_now = solver.ghost_count();
+    const std::size_t ejected = ghosts_now - ghosts;
+    ghosts = ghosts_now;
+    if (!r.instability && ejected > std::max<std::size_t>(10, r.fluid / 100))
+      r.instability = Instability{Instability::many,
+                                  std::to_string(ejected) +
+                                      " fluid particles left the domain in one step (a splash "
+                                      "loses a handful): the fluid exploded"};
+    r.guard_seconds += seconds_since(t0);
+    if (r.instability) {
+      r.unstable_step = step;
+      std::filesystem::path dir = cfg.output_dir.empty() ? "." : cfg.output_dir;
+      std::filesystem::create_directories(dir);
+      char name[96];
+      std::snprintf(name, sizeof name, "%s_unstable_step%06ld.vtu", cfg.output_stem.c_str(), step);
+      r.unstable_file = dir / name;
+      write_vtu(r.unstable_file, solver.canonical(), time);
+      break;
+    }
+    r.steps_done = step;
+    if (output_step && series) {
+      t0 = std::chrono::steady_clock::now();
+      series->write(solver.canonical(), step, time);
+      r.output_seconds += seconds_since(t0);
+    }
+    if (cfg.after_step) cfg.after_step(step, time, solver);
+    if (bar.due()) bar.update(step, time, r.particles - solver.ghost_count());
+    if (cfg.stop && cfg.stop->load()) {
+      r.interrupted = step < cfg.steps;
+      break;
+    }
+  }
+  r.wall_seconds = seconds_since(start);
+  bar.update(r.steps_done, r.steps_done * params.dt, r.particles - solver.ghost_count());
+  bar.finish();
+  r.ghosts = solver.ghost_count();
+  r.checksum = checksum(solver.canonical());
+  return r;
+}
+
+}  // namespace mps

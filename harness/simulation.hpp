@@ -1,0 +1,46 @@
+// The time-step loop: kernels in order through the timer hook, the stability guard, output.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "harness/kernel_timer.hpp"
+#include "kernels/params.hpp"
+#include "kernels/scene.hpp"
+#include "variants/solver.hpp"
+
+namespace mps {
+
+struct RunSettings {
+  long steps = 0;
+  long output_every = 0;               // 0: no output files
+  std::filesystem::path output_dir;    // where .vtu/.pvd go (empty: none)
+  std::string output_stem = "particles";
+  bool progress = false;
+  // Called after every completed step (validation diagnostics); not timed as a kernel.
+  std::function<void(long step, double time, Solver&)> after_step;
+  const std::atomic<bool>* stop = nullptr;  // set by a signal handler: stop after this step
+};
+
+struct RunResult {
+  long steps_done = 0;
+  double wall_seconds = 0;     // the whole loop, guard and output included
+  KernelTimes kernels;
+  double guard_seconds = 0, output_seconds = 0;
+  std::size_t particles = 0, fluid = 0, ghosts = 0;  // fluid: at the start
+  bool interrupted = false;
+  std::optional<Instability> instability;  // set when the guard stopped the run
+  long unstable_step = 0;
+  std::filesystem::path unstable_file;     // the last state, written on instability
+  std::filesystem::path pvd;               // the series, when output was written
+  std::uint64_t checksum = 0;              // of the final canonical state
+};
+
+// Runs settings.steps steps of the solver, which must already hold the initial state.
+RunResult run_simulation(Solver& solver, const Params& params, const RunSettings& settings);
+
+}  // namespace mps

@@ -1,0 +1,33 @@
+// ParaView output: one VTK XML UnstructuredGrid (.vtu, raw appended binary) per output step
+// and a .pvd collection listing them with their simulated times.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "kernels/particles.hpp"
+
+namespace mps {
+
+// Points with VTK_VERTEX cells; point data: id, type, velocity, pressure.
+void write_vtu(const std::filesystem::path& file, const ParticleSet& state, double time);
+
+class PvdSeries {
+ public:
+  // Files are named <stem>_<step>.vtu inside dir; the collection is <stem>.pvd.
+  PvdSeries(std::filesystem::path dir, std::string stem);
+  // Writes the state and rewrites the .pvd at once, so an interrupted run leaves a valid series.
+  std::filesystem::path write(const ParticleSet& state, long step, double time);
+  const std::filesystem::path& pvd_path() const { return pvd_; }
+  std::size_t size() const { return entries_.size(); }
+
+ private:
+  void write_collection() const;
+  std::filesystem::path dir_, pvd_;
+  std::string stem_;
+  std::vector<std::pair<double, std::string>> entries_;
+};
+
+}  // namespace mps

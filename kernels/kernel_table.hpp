@@ -1,0 +1,84 @@
+// The one table of MPS kernels: ids, names, textbook names and cost models.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string_view>
+
+namespace mps {
+
+// Which particles a kernel's outer loop does work for.
+enum class Targets { all_particles, non_ghost, fluid };
+
+// Which radius bounds the neighbour loop (none for per-particle kernels).
+enum class Radius { none, effective, collision };
+
+// Cost model of one kernel call. Counts come from the state (particles of each kind,
+// candidate pairs scanned in the 27 buckets, pairs inside the radius); the harness turns
+// them into rates. Flops count +,-,*,/ and sqrt as one each, as in the scalar reference.
+struct CostModel {
+  Targets targets;
+  Radius radius;
+  int neighbour_passes;        // sweeps over the 27-bucket candidates per target particle
+  double flops_per_candidate;  // distance test: 3 sub, 3 mul, 2 add
+  double flops_per_pair;       // work for a pair inside the radius
+  double flops_per_particle;   // per target particle outside the neighbour loop
+  double bytes_per_candidate;  // data read per candidate (no cache reuse assumed)
+  double bytes_per_particle;   // data read and written per target particle
+};
+
+// X(id, textbook name, targets, radius, passes, flops/candidate, flops/pair,
+//   flops/particle, bytes/candidate, bytes/particle)
+// The time step runs them in table order; pressure_output is the textbook's second MkPrs,
+// run only on steps that write output.
+#define MPS_KERNELS(X)                                                                        \
+  X(bucket, "MkBkt", non_ghost, none, 0, 0, 0, 9, 0, 52)                                     \
+  X(viscosity, "VscTrm", fluid, effective, 1, 8, 12, 6, 52, 72)                              \
+  X(update1, "UpPcl1", fluid, none, 0, 0, 0, 12, 0, 124)                                     \
+  X(collision, "ChkCol", fluid, collision, 1, 8, 20, 0, 52, 72)                              \
+  X(pressure, "MkPrs", non_ghost, effective, 1, 8, 3, 4, 28, 36)                             \
+  X(pressure_gradient, "PrsGrdTrm", fluid, effective, 2, 16, 12, 6, 72, 64)                  \
+  X(update2, "UpPcl2", fluid, none, 0, 0, 0, 15, 0, 124)                                     \
+  X(pressure_output, "MkPrs", non_ghost, effective, 1, 8, 3, 4, 28, 36)
+
+enum class Kernel : int {
+#define MPS_KERNEL_ENUM(id, ...) id,
+  MPS_KERNELS(MPS_KERNEL_ENUM)
+#undef MPS_KERNEL_ENUM
+};
+
+struct KernelInfo {
+  Kernel id;
+  std::string_view name;
+  std::string_view textbook_name;
+  CostModel cost;
+};
+
+inline constexpr std::array kKernels = {
+#define MPS_KERNEL_INFO(id, tb, tg, rad, passes, fc, fp, fpp, bc, bp)                \
+  KernelInfo{Kernel::id, #id, tb,                                                   \
+             CostModel{Targets::tg, Radius::rad, passes, fc, fp, fpp, bc, bp}},
+    MPS_KERNELS(MPS_KERNEL_INFO)
+#undef MPS_KERNEL_INFO
+};
+
+inline constexpr std::size_t kKernelCount = kKernels.size();
+
+constexpr const KernelInfo& info(Kernel k) { return kKernels[static_cast<std::size_t>(k)]; }
+constexpr std::string_view name(Kernel k) { return info(k).name; }
+constexpr std::size_t index(Kernel k) { return static_cast<std::size_t>(k); }
+
+inline std::optional<Kernel> kernel_from_name(std::string_view s) {
+  for (const auto& k : kKernels)
+    if (k.name == s) return k.id;
+  return std::nullopt;
+}
+
+// The kernels of one time step, in the order of emps-algorithm.md.
+inline constexpr std::array kStepKernels = {Kernel::bucket,   Kernel::viscosity,
+                                            Kernel::update1,  Kernel::collision,
+                                            Kernel::pressure, Kernel::pressure_gradient,
+                                            Kernel::update2};
+
+}  // namespace mps

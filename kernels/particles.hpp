@@ -1,0 +1,48 @@
+// The canonical particle state (AoS, in particle-id order) and its generation from a scene.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "kernels/pair_interactions.hpp"
+#include "kernels/params.hpp"
+#include "kernels/scene.hpp"
+
+namespace mps {
+
+// Textbook layout: Pos[3i+k], Vel[3i+k], Acc[3i+k], Prs[i], Typ[i].
+struct ParticleSet {
+  std::vector<double> pos, vel, acc, prs;
+  std::vector<int> type;
+
+  std::size_t size() const { return type.size(); }
+  void resize(std::size_t n);
+  std::size_t count(int t) const;
+};
+
+// Lattice generation on integer indices (emps-algorithm.md, "Particle generation").
+// Throws SceneError when the scene's expect block disagrees with what was generated.
+ParticleSet generate_particles(const Scene& scene);
+
+// True when the point lies outside the domain box (the particle must become a ghost).
+inline bool outside_domain(const Params& p, double x, double y, double z) {
+  return x > p.domain_max[0] || x < p.domain_min[0] || y > p.domain_max[1] ||
+         y < p.domain_min[1] || z > p.domain_max[2] || z < p.domain_min[2];
+}
+
+// Bucket coordinate on one axis: floor((x - min) / DB) + 1 (x - min >= 0 in the domain).
+inline int bucket_coord(double x, double min, double inv_edge) {
+  return static_cast<int>((x - min) * inv_edge) + 1;
+}
+
+inline int bucket_of(const Params& p, double x, double y, double z) {
+  return bucket_coord(z, p.domain_min[2], p.bucket_edge_inv) * p.nbxy +
+         bucket_coord(y, p.domain_min[1], p.bucket_edge_inv) * p.nbx +
+         bucket_coord(x, p.domain_min[0], p.bucket_edge_inv);
+}
+
+// Order-independent summary of a state in id order: FNV-1a over the raw bits of type,
+// position, velocity and pressure. Equal states give equal checksums.
+std::uint64_t checksum(const ParticleSet& s);
+
+}  // namespace mps

@@ -1,0 +1,279 @@
+// Strict scene parsing: every key known, every type checked, every value inside its rule.
+#include "kernels/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+namespace mps {
+
+using nlohmann::json;
+
+SceneError::SceneError(const std::string& f, const std::string& k, const std::string& r)
+    : std::runtime_error(f + ": key '" + k + "': " + r), file(f), key(k), rule(r) {}
+
+namespace {
+
+// Edit distance counting a swap of neighbouring letters as one edit ("lenght" -> "length").
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i)
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1,
+                          d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(12);
+  s << v;
+  return s.str();
+}
+
+// Walks one JSON object, remembering which keys were read so unknown ones are rejected.
+class ObjectReader {
+ public:
+  ObjectReader(const json& j, std::string path, const std::string& file)
+      : j_(j), path_(std::move(path)), file_(file) {
+    if (!j_.is_object()) fail(path_.empty() ? "(top level)" : path_, "must be a JSON object");
+  }
+
+  [[noreturn]] void fail(const std::string& key, const std::string& rule) const {
+    throw SceneError(file_, key, rule);
+  }
+  std::string key(const std::string& k) const { return path_.empty() ? k : path_ + "." + k; }
+
+  bool has(const std::string& k) {
+    known_.insert(k);
+    return j_.contains(k);
+  }
+  const json& get(const std::string& k) {
+    if (!has(k)) fail(key(k), "is required");
+    return j_.at(k);
+  }
+
+  double number(const std::string& k, const std::function<bool(double)>& ok,
+                const std::string& rule) {
+    const json& v = get(k);
+    if (!v.is_number()) fail(key(k), "must be a number (got " + std::string(v.type_name()) + ")");
+    double d = v.get<double>();
+    if (!std::isfinite(d) || !ok(d)) fail(key(k), rule + " (got " + fmt(d) + ")");
+    return d;
+  }
+  double number_or(const std::string& k, double fallback, const std::function<bool(double)>& ok,
+                   const std::string& rule) {
+    return has(k) ? number(k, ok, rule) : fallback;
+  }
+  long integer(const std::string& k, long lo, const std::string& rule) {
+    const json& v = get(k);
+    if (!v.is_number_integer())
+      fail(key(k), "must be an integer (got " + std::string(v.type_name()) + ")");
+    long n = v.get<long>();
+    if (n < lo) fail(key(k), rule + " (got " + std::to_string(n) + ")");
+    return n;
+  }
+  std::string string(const std::string& k) {
+    const json& v = get(k);
+    if (!v.is_string()) fail(key(k), "must be a string (got " + std::string(v.type_name()) + ")");
+    return v.get<std::string>();
+  }
+  bool boolean_or(const std::string& k, bool fallback) {
+    if (!has(k)) return fallback;
+    const json& v = j_.at(k);
+    if (!v.is_boolean()) fail(key(k), "must be true or false (got " + std::string(v.type_name()) + ")");
+    return v.get<bool>();
+  }
+  std::array<double, 3> vec3(const std::string& k) {
+    const json& v = get(k);
+    if (!v.is_array() || v.size() != 3)
+      fail(key(k), "must be an array of 3 numbers [x, y, z]");
+    std::array<double, 3> out{};
+    for (int a = 0; a < 3; ++a) {
+      if (!v[a].is_number() || !std::isfinite(v[a].get<double>()))
+        fail(key(k), "element " + std::to_string(a) + " must be a finite number");
+      out[a] = v[a].get<double>();
+    }
+    return out;
+  }
+  ObjectReader object(const std::string& k) { return ObjectReader(get(k), key(k), file_); }
+
+  // Every key present must have been asked for.
+  void finish() const {
+    for (auto it = j_.begin(); it != j_.end(); ++it) {
+      if (known_.count(it.key())) continue;
+      std::string best;
+      std::size_t best_d = 3;
+      for (const auto& k : known_) {
+        std::size_t d = edit_distance(it.key(), k);
+        if (d < best_d) best_d = d, best = k;
+      }
+      std::string rule = "unknown key";
+      if (!best.empty()) rule += " (did you mean '" + best + "'?)";
+      std::string allowed;
+      for (const auto& k : known_) allowed += (allowed.empty() ? "" : ", ") + k;
+      fail(key(it.key()), rule + "; allowed here: " + allowed);
+    }
+  }
+
+ private:
+  const json& j_;
+  std::string path_;
+  const std::string& file_;
+  std::set<std::string> known_;
+};
+
+const auto positive = [](double v) { return v > 0.0; };
+const auto non_negative = [](double v) { return v >= 0.0; };
+
+// n when value == n * unit to within round-off, else -1.
+long exact_multiple(double value, double unit) {
+  double q = value / unit;
+  double n = std::round(q);
+  return std::abs(q - n) <= 1e-6 * std::max(1.0, n) ? static_cast<long>(n) : -1;
+}
+
+}  // namespace
+
+long Scene::steps() const { return exact_multiple(end_time, dt); }
+long Scene::output_every() const { return exact_multiple(output_interval, dt); }
+std::array<int, 3> Scene::cells() const {
+  return {static_cast<int>(exact_multiple(tank[0], spacing)),
+          static_cast<int>(exact_multiple(tank[1], spacing)),
+          static_cast<int>(exact_multiple(tank[2], spacing))};
+}
+
+Scene parse_scene(const std::string& text, const std::string& file) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw SceneError(file, "(syntax)", std::string("not valid JSON: ") + e.what());
+  }
+  ObjectReader r(root, "", file);
+  Scene s;
+  s.name = r.string("name");
+  if (s.name.empty()) r.fail("name", "must not be empty");
+  s.description = r.has("description") ? r.string("description") : "";
+
+  s.spacing = r.number("spacing", positive, "must be > 0");
+
+  {
+    ObjectReader t = r.object("tank");
+    const char* names[3] = {"length", "width", "height"};
+    for (int a = 0; a < 3; ++a) {
+      s.tank[a] = t.number(names[a], positive, "must be > 0");
+      if (exact_multiple(s.tank[a], s.spacing) < 1)
+        t.fail(t.key(names[a]), "must be a whole number of spacings (" + fmt(s.spacing) +
+                                    " m), got " + fmt(s.tank[a] / s.spacing));
+    }
+    s.closed_top = t.boolean_or("closed_top", false);
+    t.finish();
+  }
+
+  s.wall_layers = static_cast<int>(r.integer("wall_layers", 1, "must be at least 1"));
+  if (r.has("headroom_layers"))
+    s.headroom_layers = static_cast<int>(r.integer("headroom_layers", 0, "must be >= 0"));
+
+  {
+    const json& cols = r.get("columns");
+    if (!cols.is_array() || cols.empty())
+      r.fail("columns", "must be a non-empty array of boxes {\"min\": [x,y,z], \"max\": [x,y,z]}");
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+      ObjectReader b(cols[c], "columns[" + std::to_string(c) + "]", file);
+      Box box{b.vec3("min"), b.vec3("max")};
+      b.finish();
+      const char* axis = "xyz";
+      for (int a = 0; a < 3; ++a) {
+        if (!(box.min[a] < box.max[a]))
+          b.fail(b.key("max"), std::string("must exceed min on ") + axis[a]);
+        if (box.min[a] < -1e-12 || box.max[a] > s.tank[a] + 1e-12)
+          b.fail(b.key(box.min[a] < -1e-12 ? "min" : "max"),
+                 std::string("column lies outside the tank on ") + axis[a] + " (tank is 0.." +
+                     fmt(s.tank[a]) + " m)");
+      }
+      s.columns.push_back(box);
+    }
+  }
+
+  {
+    ObjectReader t = r.object("time");
+    s.dt = t.number("dt", positive, "must be > 0");
+    s.end_time = t.number("end", positive, "must be > 0");
+    if (s.steps() < 1) t.fail(t.key("end"), "must be a whole number of time steps (dt = " + fmt(s.dt) + " s)");
+    s.output_interval = t.number("output_interval", positive, "must be > 0");
+    if (s.output_every() < 1)
+      t.fail(t.key("output_interval"),
+             "must be a whole number of time steps (dt = " + fmt(s.dt) + " s)");
+    t.finish();
+  }
+
+  if (r.has("physics")) {
+    ObjectReader p = r.object("physics");
+    Physics& ph = s.physics;
+    ph.sound_speed = p.number_or("sound_speed", ph.sound_speed, positive, "must be > 0");
+    ph.kinematic_viscosity =
+        p.number_or("kinematic_viscosity", ph.kinematic_viscosity, non_negative, "must be >= 0");
+    ph.density = p.number_or("density", ph.density, positive, "must be > 0");
+    if (p.has("gravity")) ph.gravity = p.vec3("gravity");
+    ph.radius_ratio = p.number_or("radius_ratio", ph.radius_ratio,
+                                  [](double v) { return v > 1.0 && v <= 8.0; },
+                                  "must be > 1 (and at most 8)");
+    double re = ph.radius_ratio;
+    ph.collision_ratio = p.number_or("collision_ratio", ph.collision_ratio,
+                                     [re](double v) { return v > 0.0 && v < re; },
+                                     "must be > 0 and below radius_ratio");
+    ph.restitution = p.number_or("restitution", ph.restitution,
+                                 [](double v) { return v >= 0.0 && v <= 1.0; },
+                                 "must be within [0, 1]");
+    ph.bucket_margin = p.number_or("bucket_margin", ph.bucket_margin, non_negative, "must be >= 0");
+    p.finish();
+  }
+
+  if (r.has("expect")) {
+    ObjectReader e = r.object("expect");
+    if (e.has("fluid")) s.expect_fluid = e.integer("fluid", 0, "must be >= 0");
+    if (e.has("wall")) s.expect_wall = e.integer("wall", 0, "must be >= 0");
+    e.finish();
+  }
+  r.finish();
+  return s;
+}
+
+Scene load_scene_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw SceneError(path.string(), "(file)", "cannot be opened");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  Scene s = parse_scene(ss.str(), path.string());
+  s.source = path;
+  return s;
+}
+
+Scene load_scene(const std::string& name_or_path, const std::filesystem::path& scenes_dir) {
+  std::filesystem::path p(name_or_path);
+  bool is_path = name_or_path.find('/') != std::string::npos || p.extension() == ".json";
+  if (is_path) return load_scene_file(p);
+  std::filesystem::path candidate = scenes_dir / (name_or_path + ".json");
+  if (!std::filesystem::exists(candidate)) {
+    std::string known;
+    if (std::filesystem::is_directory(scenes_dir))
+      for (const auto& e : std::filesystem::directory_iterator(scenes_dir))
+        if (e.path().extension() == ".json") known += " " + e.path().stem().string();
+    throw SceneError(candidate.string(), "(scene)",
+                     "no scene named '" + name_or_path + "'; known:" + known);
+  }
+  return load_scene_file(candidate);
+}
+
+}  // namespace mps

@@ -1,0 +1,12 @@
+# GoogleTest unit tests, registered with ctest one test case at a time.
+include(GoogleTest)
+add_executable(mps_tests
+  test_scene.cpp test_constants.cpp test_particles.cpp test_kernels.cpp test_simulation.cpp)
+target_link_libraries(mps_tests PRIVATE mps_harness GTest::gtest_main)
+target_compile_definitions(mps_tests PRIVATE MPS_BINARY="$<TARGET_FILE:mps>")
+add_dependencies(mps_tests mps)
+gtest_discover_tests(mps_tests DISCOVERY_TIMEOUT 60)
+
+# The physics validation with fewer experimental points (same bounds): about a minute.
+add_test(NAME validate_quick COMMAND mps validate --quick)
+set_tests_properties(validate_quick PROPERTIES ENVIRONMENT "MPS_NO_PROGRESS=1" TIMEOUT 600)

@@ -1,0 +1,151 @@
+// Kernels of every registered variant against brute force, and analytic cases.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "harness/kernel_check.hpp"
+#include "kernels/reference.hpp"
+#include "variants/aos_serial/kernels.hpp"
+#include "variants/registry.hpp"
+
+namespace mps {
+namespace {
+
+class KernelsAgainstBruteForce : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(KernelsAgainstBruteForce, EveryKernelOnEveryCloud) {
+  const VariantEntry* v = find_variant(GetParam());
+  ASSERT_NE(v, nullptr);
+  if (!v->availability().available) GTEST_SKIP() << v->availability().reason;
+  for (auto spec : {reference::CloudSpec{.jitter = 0.0}, reference::CloudSpec{.jitter = 0.35, .seed = 7},
+                    reference::CloudSpec{.random = true, .seed = 11},
+                    reference::CloudSpec{.nx = 5, .ny = 17, .nz = 6, .jitter = 0.2, .speed = 2.0, .seed = 21}}) {
+    reference::Cloud cloud = reference::make_cloud(spec);
+    for (const KernelDifference& k : compare_with_reference(*v, cloud)) {
+      EXPECT_LT(k.max_relative, 1e-12) << name(k.kernel) << " (" << k.field << ")";
+      EXPECT_TRUE(k.types_equal) << name(k.kernel);
+    }
+  }
+}
+
+std::vector<std::string> variant_names() {
+  std::vector<std::string> names;
+  for (const auto& v : variants()) names.emplace_back(v.info.name);
+  return names;
+}
+INSTANTIATE_TEST_SUITE_P(AllVariants, KernelsAgainstBruteForce, ::testing::ValuesIn(variant_names()),
+                         [](const auto& info) { return info.param; });
+
+TEST(KernelCheck, DetectsAWrongRadius) {
+  // The comparison must be able to fail: a variant given a 5 % smaller radius differs.
+  reference::Cloud cloud = reference::make_cloud({.jitter = 0.3, .seed = 2});
+  AosState s;
+  s.params = cloud.params;
+  s.params.re *= 0.95;
+  s.params.re2 = s.params.re * s.params.re;
+  s.load(cloud.state);
+  aos_serial::bucket(s);
+  aos_serial::pressure(s);
+  ParticleSet want = cloud.state;
+  reference::pressure(want, cloud.params);
+  double diff = 0;
+  for (std::size_t i = 0; i < want.size(); ++i) diff = std::max(diff, std::abs(want.prs[i] - s.p.prs[i]));
+  EXPECT_GT(diff, 1e3);
+}
+
+// Two fluid particles approaching head-on at +-v bounce apart at -+e v (restitution).
+TEST(Analytic, HeadOnCollisionRestitution) {
+  reference::Cloud cloud = reference::make_cloud({.nx = 1, .ny = 1, .nz = 1, .wall_layers = 0});
+  ParticleSet& p = cloud.state;
+  p.resize(2);
+  const double v = 0.7, gap = 0.5 * 0.02;
+  p.type = {kFluid, kFluid};
+  p.pos = {0.01, 0.01, 0.01, 0.01 + gap, 0.01, 0.01};
+  p.vel = {v, 0, 0, -v, 0, 0};
+  AosState s;
+  s.params = cloud.params;
+  s.load(p);
+  aos_serial::bucket(s);
+  aos_serial::collision(s);
+  const double e = cloud.params.restitution;
+  EXPECT_NEAR(s.p.vel[0], -e * v, 1e-14);
+  EXPECT_NEAR(s.p.vel[3], e * v, 1e-14);
+  // Separating pairs are left alone.
+  p.vel = {-v, 0, 0, v, 0, 0};
+  s.load(p);
+  aos_serial::bucket(s);
+  aos_serial::collision(s);
+  EXPECT_EQ(s.p.vel[0], -v);
+  EXPECT_EQ(s.p.vel[3], v);
+}
+
+// A uniform velocity field has no viscous acceleration: a = g exactly.
+TEST(Analytic, UniformFlowFeelsOnlyGravity) {
+  reference::Cloud cloud = reference::make_cloud({.jitter = 0.3, .seed = 4});
+  ParticleSet p = cloud.state;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.type[i] == kWall) p.type[i] = kFluid;  // walls would be at rest: no uniform flow
+    p.vel[3 * i] = p.type[i] == kFluid ? 0.3 : 0.0;
+    p.vel[3 * i + 1] = p.vel[3 * i + 2] = 0.0;
+  }
+  AosState s;
+  s.params = cloud.params;
+  s.load(p);
+  aos_serial::bucket(s);
+  aos_serial::viscosity(s);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.type[i] != kFluid) continue;
+    EXPECT_EQ(s.p.acc[3 * i], 0.0);
+    EXPECT_EQ(s.p.acc[3 * i + 2], -9.8);
+  }
+}
+
+// On a perfect lattice interior particles have n = n0, so P = 0; a uniform pressure
+// pushes nothing (P_j - Pmin = 0).
+TEST(Analytic, LatticeIsPressureFreeAndUniformPressureExertsNoForce) {
+  reference::Cloud cloud = reference::make_cloud({.nx = 9, .ny = 9, .nz = 9, .wall_layers = 0});
+  AosState s;
+  s.params = cloud.params;
+  ParticleSet p = cloud.state;
+  for (auto& t : p.type) t = kFluid;
+  s.load(p);
+  aos_serial::bucket(s);
+  aos_serial::pressure(s);
+  const int centre = 4 * 81 + 4 * 9 + 4;
+  EXPECT_LT(std::abs(s.p.prs[centre]), 1e-6);  // round-off of rho c^2 (n - n0)
+  for (auto& pr : s.p.prs) pr = 1234.5;
+  aos_serial::pressure_gradient(s);
+  for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(s.p.acc[3 * i + 2], 0.0);
+}
+
+// Updates: u += a dt then x += u dt (update1); u += a dt, x += a dt^2 (update2); walls fixed.
+TEST(Analytic, UpdatesAndGhosting) {
+  reference::Cloud cloud = reference::make_cloud({.nx = 2, .ny = 1, .nz = 1, .wall_layers = 0});
+  const double dt = cloud.params.dt;
+  ParticleSet p;
+  p.resize(3);
+  p.type = {kFluid, kWall, kFluid};
+  p.pos = {0.01, 0.01, 0.01, 0.02, 0.01, 0.01, 0.01, 0.01, cloud.params.domain_max[2] - 1e-4};
+  p.vel = {1.0, 2.0, 3.0, 0, 0, 0, 0, 0, 1.0};
+  p.acc = {10.0, 0, -10.0, 5, 5, 5, 0, 0, 0};
+  AosState s;
+  s.params = cloud.params;
+  s.load(p);
+  aos_serial::update1(s);
+  EXPECT_DOUBLE_EQ(s.p.vel[0], 1.0 + 10.0 * dt);
+  EXPECT_DOUBLE_EQ(s.p.pos[0], 0.01 + (1.0 + 10.0 * dt) * dt);
+  EXPECT_DOUBLE_EQ(s.p.pos[2], 0.01 + (3.0 - 10.0 * dt) * dt);
+  EXPECT_EQ(s.p.acc[0], 0.0);
+  EXPECT_EQ(s.p.pos[3], 0.02);  // the wall did not move
+  EXPECT_EQ(s.p.acc[3], 5.0);   // nor was it touched
+  EXPECT_EQ(s.p.type[2], kGhost);  // left through the top: a ghost at rest
+  EXPECT_EQ(s.p.vel[8], 0.0);
+  s.p.acc[0] = 4.0;
+  const double x0 = s.p.pos[0], u0 = s.p.vel[0];
+  aos_serial::update2(s);
+  EXPECT_DOUBLE_EQ(s.p.vel[0], u0 + 4.0 * dt);
+  EXPECT_DOUBLE_EQ(s.p.pos[0], x0 + 4.0 * dt * dt);
+}
+
+}  // namespace
+}  // namespace mps

@@ -1,0 +1,152 @@
+// Scene parsing: every rule rejects bad input naming the file, the key and the rule.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "kernels/particles.hpp"
+#include "kernels/scene.hpp"
+#include "tests/test_helpers.hpp"
+
+namespace mps {
+namespace {
+
+using nlohmann::json;
+
+json base_scene() {
+  return json::parse(R"({
+    "name": "t", "spacing": 0.02,
+    "tank": {"length": 0.4, "width": 0.2, "height": 0.4},
+    "wall_layers": 3,
+    "columns": [{"min": [0, 0, 0], "max": [0.1, 0.2, 0.2]}],
+    "time": {"dt": 0.0005, "end": 0.01, "output_interval": 0.005}
+  })");
+}
+
+// Expects parse failure on `key` with a rule containing `rule_part`.
+void expect_rejected(const json& j, const std::string& key, const std::string& rule_part) {
+  try {
+    parse_scene(j.dump(), "scenes/bad.json");
+    FAIL() << "accepted: " << j.dump();
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.file, "scenes/bad.json");
+    EXPECT_EQ(e.key, key) << e.what();
+    EXPECT_NE(e.rule.find(rule_part), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("scenes/bad.json"), std::string::npos);
+  }
+}
+
+TEST(SceneParsing, AcceptsTheBaseScene) {
+  Scene s = parse_scene(base_scene().dump(), "x.json");
+  EXPECT_EQ(s.steps(), 20);
+  EXPECT_EQ(s.output_every(), 10);
+  EXPECT_EQ(s.cells(), (std::array<int, 3>{20, 10, 20}));
+  EXPECT_DOUBLE_EQ(s.physics.radius_ratio, 2.1);  // textbook default when physics is absent
+}
+
+TEST(SceneParsing, RejectsUnknownKeyWithSuggestion) {
+  json j = base_scene();
+  j["wall_layer"] = 3;
+  j.erase("wall_layers");
+  expect_rejected(j, "wall_layers", "is required");
+  j = base_scene();
+  j["tank"]["lenght"] = 0.4;
+  expect_rejected(j, "tank.lenght", "did you mean 'length'");
+  j = base_scene();
+  j["physics"] = {{"sound_sped", 22.0}};
+  expect_rejected(j, "physics.sound_sped", "did you mean 'sound_speed'");
+  j = base_scene();
+  j["colour"] = "blue";
+  expect_rejected(j, "colour", "unknown key");
+}
+
+TEST(SceneParsing, RejectsWrongTypes) {
+  json j = base_scene();
+  j["spacing"] = "0.02";
+  expect_rejected(j, "spacing", "must be a number");
+  j = base_scene();
+  j["wall_layers"] = 2.5;
+  expect_rejected(j, "wall_layers", "must be an integer");
+  j = base_scene();
+  j["tank"] = 3;
+  expect_rejected(j, "tank", "must be a JSON object");
+  j = base_scene();
+  j["columns"][0]["min"] = {0, 0};
+  expect_rejected(j, "columns[0].min", "array of 3 numbers");
+  j = base_scene();
+  j["tank"]["closed_top"] = "yes";
+  expect_rejected(j, "tank.closed_top", "true or false");
+}
+
+TEST(SceneParsing, RejectsInvalidValues) {
+  struct Case {
+    const char* pointer;
+    json value;
+    const char* key;
+    const char* rule;
+  };
+  const Case cases[] = {
+      {"/spacing", 0.0, "spacing", "> 0"},
+      {"/spacing", -0.02, "spacing", "> 0"},
+      {"/time/dt", 0.0, "time.dt", "> 0"},
+      {"/time/dt", -1e-4, "time.dt", "> 0"},
+      {"/time/end", 0.0103, "time.end", "whole number of time steps"},
+      {"/time/output_interval", 0.0, "time.output_interval", "> 0"},
+      {"/wall_layers", 0, "wall_layers", "at least 1"},
+      {"/tank/length", 0.41, "tank.length", "whole number of spacings"},
+      {"/tank/height", -0.4, "tank.height", "> 0"},
+      {"/physics", json{{"radius_ratio", 1.0}}, "physics.radius_ratio", "> 1"},
+      {"/physics", json{{"radius_ratio", 0.5}}, "physics.radius_ratio", "> 1"},
+      {"/physics", json{{"collision_ratio", 2.5}}, "physics.collision_ratio", "below radius_ratio"},
+      {"/physics", json{{"restitution", 1.5}}, "physics.restitution", "[0, 1]"},
+      {"/physics", json{{"sound_speed", 0}}, "physics.sound_speed", "> 0"},
+      {"/physics", json{{"density", -1}}, "physics.density", "> 0"},
+      {"/physics", json{{"kinematic_viscosity", -1e-6}}, "physics.kinematic_viscosity", ">= 0"},
+      {"/columns/0/max", json{0.5, 0.2, 0.2}, "columns[0].max", "outside the tank"},
+      {"/columns/0/min", json{-0.1, 0.0, 0.0}, "columns[0].min", "outside the tank"},
+      {"/columns/0/max", json{0.1, 0.2, 0.0}, "columns[0].max", "must exceed min"},
+      {"/columns", json::array(), "columns", "non-empty"},
+      {"/name", "", "name", "must not be empty"},
+  };
+  for (const Case& c : cases) {
+    json j = base_scene();
+    j[json::json_pointer(c.pointer)] = c.value;
+    SCOPED_TRACE(std::string(c.pointer) + " = " + c.value.dump());
+    expect_rejected(j, c.key, c.rule);
+  }
+}
+
+TEST(SceneParsing, RejectsBadSyntaxAndMissingFiles) {
+  try {
+    parse_scene("{\"name\": \"t\", ", "broken.json");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.file, "broken.json");
+    EXPECT_NE(e.rule.find("not valid JSON"), std::string::npos);
+  }
+  EXPECT_THROW(load_scene("no_such_scene", test::scenes_dir()), SceneError);
+  EXPECT_THROW(load_scene("/nonexistent/x.json", test::scenes_dir()), SceneError);
+}
+
+TEST(SceneParsing, ExpectBlockGuardsGeneratedCounts) {
+  json j = base_scene();
+  j["expect"] = {{"fluid", 661}};  // 6 x 10 x 11 are generated
+  Scene s = parse_scene(j.dump(), "x.json");
+  try {
+    generate_particles(s);
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.key, "expect.fluid");
+    EXPECT_NE(e.rule.find("generation made 660"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SceneParsing, SceneByNameOrPath) {
+  Scene by_name = load_scene("textbook_19136", test::scenes_dir());
+  Scene by_path = load_scene((test::scenes_dir() / "textbook_19136.json").string(), {});
+  EXPECT_EQ(by_name.name, "textbook_19136");
+  EXPECT_EQ(by_path.name, by_name.name);
+  EXPECT_EQ(by_path.steps(), 2000);
+}
+
+}  // namespace
+}  // namespace mps

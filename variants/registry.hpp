@@ -1,0 +1,14 @@
+// The (kernel, variant) registry: every variant folder contributes one entry.
+#pragma once
+
+#include <string_view>
+#include <vector>
+
+#include "variants/solver.hpp"
+
+namespace mps {
+
+const std::vector<VariantEntry>& variants();
+const VariantEntry* find_variant(std::string_view name);
+
+}  // namespace mps
