@@ -1,12 +1,14 @@
-// Kernel-by-kernel comparison with the brute-force reference.
+// Kernel-by-kernel comparison with the brute-force reference, on every field of the state.
 #include "harness/kernel_check.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace mps {
 
 namespace {
+
 // floor: a scale below which differences are round-off by construction.
 double max_relative(const std::vector<double>& got, const std::vector<double>& want,
                     double floor = 0.0) {
@@ -17,44 +19,98 @@ double max_relative(const std::vector<double>& got, const std::vector<double>& w
   }
   return scale > 0 ? diff / scale : diff;
 }
+
+using ReferenceKernel = void (*)(ParticleSet&, const Params&);
+
+ReferenceKernel reference_of(Kernel k) {
+  switch (k) {
+    case Kernel::viscosity: return reference::viscosity;
+    case Kernel::update1: return reference::update1;
+    case Kernel::collision: return reference::collision;
+    case Kernel::pressure:
+    case Kernel::pressure_output: return reference::pressure;
+    case Kernel::pressure_gradient: return reference::pressure_gradient;
+    case Kernel::update2: return reference::update2;
+    case Kernel::bucket: return nullptr;
+  }
+  return nullptr;
+}
+
+// acc_defined: false while acc holds collision's staged velocities (the textbook's scratch
+// use), which last until the next kernel that writes an acceleration.
+KernelDifference compare(Kernel k, int step, const ParticleSet& got, const ParticleSet& want,
+                         const Params& p, bool acc_defined) {
+  struct Field {
+    const char* name;
+    double diff;
+  };
+  std::vector<Field> fields = {
+      {"position", max_relative(got.pos, want.pos)},
+      {"velocity", max_relative(got.vel, want.vel)},
+      // P = rho A2 (n - n0) cancels two numbers of size n0, so its round-off scales with
+      // rho A2 n0 = rho c^2, not with P (on a perfect lattice P is round-off).
+      {"pressure", max_relative(got.prs, want.prs, p.density * p.A2 * p.n0)},
+  };
+  if (acc_defined) fields.push_back({"acceleration", max_relative(got.acc, want.acc)});
+  const Field worst =
+      *std::max_element(fields.begin(), fields.end(), [](auto& a, auto& b) { return a.diff < b.diff; });
+  return {k, step, worst.name, worst.diff, got.type == want.type};
+}
+
 }  // namespace
 
 std::vector<KernelDifference> compare_with_reference(const VariantEntry& variant,
                                                      const reference::Cloud& cloud) {
-  struct Case {
-    Kernel kernel;
-    void (*reference)(ParticleSet&, const Params&);
-    const char* field;
-  };
-  const Case cases[] = {
-      {Kernel::viscosity, reference::viscosity, "acceleration"},
-      {Kernel::update1, reference::update1, "position"},
-      {Kernel::collision, reference::collision, "velocity"},
-      {Kernel::pressure, reference::pressure, "pressure"},
-      {Kernel::pressure_gradient, reference::pressure_gradient, "acceleration"},
-      {Kernel::update2, reference::update2, "position"},
-      {Kernel::pressure_output, reference::pressure, "pressure"},
-  };
   std::vector<KernelDifference> out;
-  for (const Case& c : cases) {
+  for (const auto& info : kKernels) {
+    if (info.id == Kernel::bucket) continue;  // its lists are what the others walk
     auto solver = variant.make(cloud.params, SolverOptions{});
     solver->load(cloud.state);
     solver->run(Kernel::bucket);
-    solver->run(c.kernel);
-    const ParticleSet& got = solver->canonical();
+    solver->run(info.id);
     ParticleSet want = cloud.state;
-    c.reference(want, cloud.params);
-    const std::string field = c.field;
-    double d = field == "acceleration" ? max_relative(got.acc, want.acc)
-               : field == "velocity"   ? max_relative(got.vel, want.vel)
-               // P = rho A2 (n - n0) cancels two numbers of size n0, so its round-off scales
-               // with rho A2 n0 = rho c^2, not with P (on a perfect lattice P is round-off).
-               : field == "pressure"
-                   ? max_relative(got.prs, want.prs,
-                                  cloud.params.density * cloud.params.A2 * cloud.params.n0)
-                                       : std::max(max_relative(got.pos, want.pos),
-                                                  max_relative(got.vel, want.vel));
-    out.push_back({c.kernel, field, d, got.type == want.type});
+    reference_of(info.id)(want, cloud.params);
+    out.push_back(compare(info.id, 0, solver->canonical(), want, cloud.params,
+                          info.id != Kernel::collision));
+  }
+  return out;
+}
+
+std::vector<KernelDifference> compare_steps_with_reference(const VariantEntry& variant,
+                                                           const reference::Cloud& cloud,
+                                                           int steps) {
+  std::vector<KernelDifference> out;
+  auto solver = variant.make(cloud.params, SolverOptions{});
+  solver->load(cloud.state);
+  ParticleSet want = cloud.state;
+  bool acc_defined = true;
+  const double margin = cloud.params.bucket_edge - cloud.params.re;
+  for (int step = 1; step <= steps; ++step) {
+    const ParticleSet before = want;
+    for (Kernel k : kStepKernels) {
+      solver->run(k);
+      if (k == Kernel::bucket) continue;
+      reference_of(k)(want, cloud.params);
+      if (k == Kernel::collision) acc_defined = false;
+      if (k == Kernel::viscosity || k == Kernel::update1 || k == Kernel::pressure_gradient ||
+          k == Kernel::update2)
+        acc_defined = true;
+      out.push_back(compare(k, step, solver->canonical(), want, cloud.params, acc_defined));
+    }
+    // Lists built at the step's start stay complete only while nothing moves further than
+    // the bucket margin; past that the brute force sees neighbours no bucket variant can.
+    for (std::size_t i = 0; i < want.size(); ++i) {
+      if (want.type[i] != kFluid) continue;
+      double d2 = 0;
+      for (int a = 0; a < 3; ++a) d2 += std::pow(want.pos[3 * i + a] - before.pos[3 * i + a], 2);
+      if (d2 >= margin * margin)
+        throw std::invalid_argument("cloud particle " + std::to_string(i) +
+                                    " moved further than the bucket margin in one step");
+    }
+    solver->run(Kernel::pressure_output);
+    reference::pressure(want, cloud.params);
+    out.push_back(compare(Kernel::pressure_output, step, solver->canonical(), want, cloud.params,
+                          acc_defined));
   }
   return out;
 }

@@ -11,13 +11,21 @@ namespace mps {
 
 struct KernelDifference {
   Kernel kernel;
-  std::string field;     // the field the kernel writes
+  int step;              // 0: the kernel alone on fresh buckets; k >= 1: within step k
+  std::string field;     // the field with the largest difference
   double max_relative;   // largest |variant - reference| / the field's scale (see .cpp)
   bool types_equal;      // same ghost set afterwards
 };
 
-// Runs bucket then each neighbour and update kernel once from the cloud's state.
+// Each neighbour and update kernel once, from the cloud's state, right after a bucket build.
 std::vector<KernelDifference> compare_with_reference(const VariantEntry& variant,
                                                      const reference::Cloud& cloud);
+
+// Whole time steps in order (buckets built once per step, as in a run, so the later kernels
+// see lists made before the particles moved), compared after every kernel. The cloud must
+// move less than the bucket margin per step (throws std::invalid_argument otherwise).
+std::vector<KernelDifference> compare_steps_with_reference(const VariantEntry& variant,
+                                                           const reference::Cloud& cloud,
+                                                           int steps);
 
 }  // namespace mps

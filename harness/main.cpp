@@ -19,6 +19,22 @@
 namespace {
 
 using namespace mps;
+
+const CLI::Validator kPositive(
+    [](std::string& v) {
+      try {
+        return std::stod(v) > 0 ? std::string() : "must be > 0 (got " + v + ")";
+      } catch (const std::exception&) {
+        return "must be a number (got " + v + ")";
+      }
+    },
+    "> 0");
+
+std::string validation_groups() {
+  std::string s;
+  for (const auto& g : validation_group_list()) s += (s.empty() ? "" : ", ") + g;
+  return s;
+}
 namespace fs = std::filesystem;
 
 enum Exit { kOk = 0, kFailedCheck = 1, kBadInput = 2, kUnstable = 3, kInterrupted = 130 };
@@ -79,8 +95,7 @@ int cmd_run(const RunArgs& a) {
                      std::to_string(s.dt) + " s)");
   }
   if (steps < 1) throw BadInput("--steps/--time must give at least one step");
-  const long every = a.every >= 0 ? a.every : s.output_every();
-  if (a.every == 0) throw BadInput("--every must be at least 1");
+  const long every = a.every > 0 ? a.every : s.output_every();
 
   ParticleSet particles = generate_particles(s);
   const Params params = make_params(s);
@@ -169,9 +184,10 @@ int cmd_run(const RunArgs& a) {
   return kOk;
 }
 
-int cmd_validate(bool quick, const std::string& variant) {
+int cmd_validate(bool quick, const std::string& variant, const std::vector<std::string>& only) {
   variant_or_fail(variant);
   ValidateOptions o;
+  o.only = only;
   o.quick = quick;
   o.scenes_dir = scenes_dir();
   o.data_dir = data_dir();
@@ -206,10 +222,14 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "run a scene and print the timing summary");
   run->add_option("--scene", run_args.scene, "scene name (in scenes/) or path")->required();
   run->add_option("--variant", run_args.variant, "variant (default aos_serial)");
-  run->add_option("--steps", run_args.steps, "number of steps (default: the scene's end time)");
-  run->add_option("--time", run_args.time, "simulated seconds instead of --steps");
-  run->add_option("--output", run_args.output, "directory for ParaView .vtu/.pvd files");
-  run->add_option("--every", run_args.every, "output every K steps (default: the scene's interval)");
+  run->add_option("--steps", run_args.steps, "number of steps (default: the scene's end time)")
+      ->check(kPositive);
+  run->add_option("--time", run_args.time, "simulated seconds instead of --steps")
+      ->check(kPositive);
+  auto* output = run->add_option("--output", run_args.output, "directory for ParaView .vtu/.pvd files");
+  run->add_option("--every", run_args.every, "output every K steps (default: the scene's interval)")
+      ->check(kPositive)
+      ->needs(output);
   run->add_option("--json", run_args.json_file, "write the summary as JSON to FILE");
 
   bool quick = false;
@@ -217,6 +237,9 @@ int main(int argc, char** argv) {
   auto* val = app.add_subcommand("validate", "physics validation; exit 1 on any failure");
   val->add_flag("--quick", quick, "fewer experimental points and shorter runs, same bounds");
   val->add_option("--variant", validate_variant, "variant to validate (default aos_serial)");
+  std::vector<std::string> only;
+  val->add_option("--only", only, "run only these checks: " + validation_groups())
+      ->check(CLI::IsMember(validation_group_list()));
 
   try {
     app.parse(argc, argv);
@@ -227,11 +250,14 @@ int main(int argc, char** argv) {
   try {
     if (*info) return cmd_info(info_scene, info_json);
     if (*run) return cmd_run(run_args);
-    if (*val) return cmd_validate(quick, validate_variant);
+    if (*val) return cmd_validate(quick, validate_variant, only);
   } catch (const SceneError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kBadInput;
   } catch (const BadInput& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kBadInput;
+  } catch (const std::filesystem::filesystem_error& e) {  // e.g. an unwritable --output
     std::fprintf(stderr, "error: %s\n", e.what());
     return kBadInput;
   } catch (const std::exception& e) {

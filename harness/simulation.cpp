@@ -22,6 +22,10 @@ RunResult run_simulation(Solver& solver, const Params& params, const RunSettings
   std::optional<PvdSeries> series;
   if (cfg.output_every > 0 && !cfg.output_dir.empty()) {
     series.emplace(cfg.output_dir, cfg.output_stem);
+    // The initial frame shows the initial pressure; untimed, and harmless to the run since
+    // every step rebuilds buckets and recomputes pressure before using it.
+    solver.run(Kernel::bucket);
+    solver.run(Kernel::pressure_output);
     series->write(solver.canonical(), 0, 0.0);
     r.pvd = series->pvd_path();
   }
@@ -31,9 +35,9 @@ RunResult run_simulation(Solver& solver, const Params& params, const RunSettings
   for (long step = 1; step <= cfg.steps; ++step) {
     for (Kernel k : kStepKernels) timed_run(solver, k, r.kernels);
     const bool output_step = cfg.output_every > 0 && step % cfg.output_every == 0;
-    if (output_step) timed_run(solver, Kernel::pressure_output, r.kernels);
     const double time = step * params.dt;
 
+    // The guard runs before pressure_output, which would walk a broken state's neighbours.
     auto t0 = std::chrono::steady_clock::now();
     r.instability = solver.check_stability();
     // A particle that leaves the domain becomes a ghost at rest, so an explosion that throws
@@ -59,6 +63,7 @@ RunResult run_simulation(Solver& solver, const Params& params, const RunSettings
       break;
     }
     r.steps_done = step;
+    if (output_step) timed_run(solver, Kernel::pressure_output, r.kernels);
     if (output_step && series) {
       t0 = std::chrono::steady_clock::now();
       series->write(solver.canonical(), step, time);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -54,7 +55,7 @@ CheckResult check_kernels(const std::string& variant) {
   const VariantEntry* v = find_variant(variant);
   CheckResult r;
   r.name = "kernels of " + variant + " against brute-force all-pairs";
-  r.bound = "every kernel: largest difference < 1e-12 of the field's scale, same ghosts";
+  r.bound = "every kernel, alone and within 3 steps: every field within 1e-12 of its scale, same ghosts";
   double worst = 0.0;
   bool ok = true;
   std::ostringstream d;
@@ -64,13 +65,24 @@ CheckResult check_kernels(const std::string& variant) {
   for (const auto& [label, spec] : {std::pair{"lattice", lattice}, std::pair{"jittered", jittered},
                                     std::pair{"random", random}}) {
     const reference::Cloud cloud = reference::make_cloud(spec);
-    for (const KernelDifference& k : compare_with_reference(*v, cloud)) {
+    std::vector<KernelDifference> diffs = compare_with_reference(*v, cloud);
+    if (!spec.random)  // random clouds put pairs 0.3 l0 apart: they explode in one step
+      for (const KernelDifference& k : compare_steps_with_reference(*v, cloud, 3)) diffs.push_back(k);
+    for (const KernelDifference& k : diffs) {
       worst = std::max(worst, k.max_relative);
       ok = ok && k.max_relative < 1e-12 && k.types_equal;
+      if (k.step > 0 && k.max_relative < 1e-12 && k.types_equal) continue;  // summarised below
       d << "    " << label << " cloud (" << cloud.state.size() << " particles)  "
-        << name(k.kernel) << ": " << format("%.2e", k.max_relative) << " (" << k.field << ")"
+        << name(k.kernel) << (k.step > 0 ? " in step " + std::to_string(k.step) : "") << ": "
+        << format("%.2e", k.max_relative) << " (" << k.field << ")"
         << (k.types_equal ? "" : " GHOST SET DIFFERS") << "\n";
     }
+    double steps_worst = 0.0;
+    for (const KernelDifference& k : diffs)
+      if (k.step > 0) steps_worst = std::max(steps_worst, k.max_relative);
+    if (!spec.random)
+      d << "    " << label << " cloud: 3 whole steps, every kernel compared: largest "
+        << format("%.2e", steps_worst) << "\n";
   }
   r.figure = format("largest relative difference %.2e", worst);
   r.pass = ok;
@@ -187,8 +199,12 @@ std::vector<CheckResult> check_dam_break(const ValidateOptions& o, const std::st
   const Params& p = l.params;
   const std::vector<ExperimentPoint> experiment =
       read_experiment_csv(o.data_dir / "martin_moyce_1952_a2.25in.csv");
-  const Box& column = l.scene.columns.front();
-  const double width = column.max[0] - column.min[0];
+  // Each particle stands for an l0 cube of water: the column's width is its number of
+  // particles across times l0, measured from the wall's face (half a spacing before the
+  // first fluid particle) to the front particle's face, so Z = 1 at T = 0 as in the
+  // experiment. The far wall's face is L from the near one.
+  const double x0 = min_fluid_x(l.particles) - 0.5 * p.l0;
+  const double width = surge_front(l.particles) + 0.5 * p.l0 - x0;
   const double g = gravity_magnitude(l.scene);
   const double far_wall_Z = l.scene.tank[0] / width;
   const double time_scale = std::sqrt(2.0 * g / width);  // T = t * time_scale
@@ -199,7 +215,8 @@ std::vector<CheckResult> check_dam_break(const ValidateOptions& o, const std::st
     if (e.Z < far_wall_Z && used < max_points) t_last = e.T / time_scale, ++used;
   const long steps = full_run ? l.scene.steps() : static_cast<long>(std::ceil(t_last / p.dt)) + 2;
 
-  std::vector<double> times{0.0}, fronts{surge_front(l.particles)};
+  auto front_of = [&](const ParticleSet& st) { return surge_front(st) + 0.5 * p.l0 - x0; };
+  std::vector<double> times{0.0}, fronts{front_of(l.particles)};
   auto solver = make_solver(o.variant, p);
   solver->load(l.particles);
   RunSettings cfg;
@@ -207,7 +224,7 @@ std::vector<CheckResult> check_dam_break(const ValidateOptions& o, const std::st
   cfg.progress = o.progress;
   cfg.after_step = [&](long, double t, Solver& s) {
     times.push_back(t);
-    fronts.push_back(surge_front(s.canonical()));
+    fronts.push_back(front_of(s.canonical()));
   };
   RunResult run = run_simulation(*solver, p, cfg);
   FrontComparison c = compare_front(times, fronts, width, g, far_wall_Z, experiment, max_points);
@@ -218,7 +235,8 @@ std::vector<CheckResult> check_dam_break(const ValidateOptions& o, const std::st
   front.figure = format("mean relative error %.1f %%, largest %.1f %%", 100 * c.mean_relative,
                         100 * c.max_relative) +
                  " over " + std::to_string(c.rows.size()) + " points before the far wall";
-  front.bound = "mean < 15 %";
+  front.bound = "mean < 15 % (front and width from the wall's face, width " +
+                format("%.2f m", width) + ")";
   front.pass = !run.instability && !c.rows.empty() && c.mean_relative < 0.15;
   std::ostringstream d;
   d << "         T   Z (experiment)   Z (simulation)   error\n";
@@ -265,10 +283,17 @@ std::vector<ExperimentPoint> read_experiment_csv(const std::filesystem::path& fi
 }
 
 double surge_front(const ParticleSet& s) {
-  double front = -1e300;
+  double front = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < s.size(); ++i)
     if (s.type[i] == kFluid) front = std::max(front, s.pos[3 * i]);
   return front;
+}
+
+double min_fluid_x(const ParticleSet& s) {
+  double x = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.type[i] == kFluid) x = std::min(x, s.pos[3 * i]);
+  return x;
 }
 
 FrontComparison compare_front(const std::vector<double>& times, const std::vector<double>& fronts,
@@ -299,19 +324,28 @@ FrontComparison compare_front(const std::vector<double>& times, const std::vecto
   return c;
 }
 
+std::vector<std::string> validation_group_list() {
+  return {"constants", "kernels", "hydrostatic", "textbook_19136", "dambreak_41352"};
+}
+
 std::vector<CheckResult> validate(const ValidateOptions& o) {
   std::vector<CheckResult> all;
+  auto wanted = [&](const std::string& group) {
+    return o.only.empty() || std::find(o.only.begin(), o.only.end(), group) != o.only.end();
+  };
   auto add = [&](CheckResult r) {
     if (o.report) o.report(r);
     all.push_back(std::move(r));
   };
-  add(check_constants());
-  add(check_kernels(o.variant));
-  for (auto& r : check_hydrostatic(o)) add(r);
+  if (wanted("constants")) add(check_constants());
+  if (wanted("kernels")) add(check_kernels(o.variant));
+  if (wanted("hydrostatic"))
+    for (auto& r : check_hydrostatic(o)) add(r);
   // --quick: fewer experimental points and no full 2,000-step splash count; same bounds.
-  const std::size_t points = o.quick ? 2 : 1000;
-  for (auto& r : check_dam_break(o, "textbook_19136", !o.quick, o.quick ? 3 : 1000)) add(r);
-  for (auto& r : check_dam_break(o, "dambreak_41352", false, points)) add(r);
+  if (wanted("textbook_19136"))
+    for (auto& r : check_dam_break(o, "textbook_19136", !o.quick, o.quick ? 3 : 1000)) add(r);
+  if (wanted("dambreak_41352"))
+    for (auto& r : check_dam_break(o, "dambreak_41352", false, o.quick ? 2 : 1000)) add(r);
   return all;
 }
 

@@ -25,7 +25,12 @@ struct ValidateOptions {
   std::string variant = "aos_serial";
   bool progress = false;
   std::function<void(const CheckResult&)> report;  // called as each check finishes
+  std::vector<std::string> only;                    // groups to run; empty: all
 };
+
+// The groups of checks, in the order they run: constants, kernels, hydrostatic, and one per
+// dam-break scene.
+std::vector<std::string> validation_group_list();
 
 std::vector<CheckResult> validate(const ValidateOptions& options);
 
@@ -36,8 +41,9 @@ struct ExperimentPoint {
 };
 std::vector<ExperimentPoint> read_experiment_csv(const std::filesystem::path& file);
 
-// Largest x of fluid particles (the surge front, x measured from the wall the column leans on).
+// Largest and smallest x of fluid particles (the surge front is the largest).
 double surge_front(const ParticleSet& s);
+double min_fluid_x(const ParticleSet& s);
 
 struct FrontRow {
   double T, Z_experiment, Z_simulated, relative_error;

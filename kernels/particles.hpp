@@ -25,9 +25,11 @@ struct ParticleSet {
 ParticleSet generate_particles(const Scene& scene);
 
 // True when the point lies outside the domain box (the particle must become a ghost).
+// Written as "not inside" so a NaN coordinate counts as outside: it then never reaches a
+// bucket index, and the stability guard reports the ghost's non-finite position.
 inline bool outside_domain(const Params& p, double x, double y, double z) {
-  return x > p.domain_max[0] || x < p.domain_min[0] || y > p.domain_max[1] ||
-         y < p.domain_min[1] || z > p.domain_max[2] || z < p.domain_min[2];
+  return !(x <= p.domain_max[0] && x >= p.domain_min[0] && y <= p.domain_max[1] &&
+           y >= p.domain_min[1] && z <= p.domain_max[2] && z >= p.domain_min[2]);
 }
 
 // Bucket coordinate on one axis: floor((x - min) / DB) + 1 (x - min >= 0 in the domain).

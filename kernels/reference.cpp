@@ -144,19 +144,24 @@ Cloud make_cloud(const CloudSpec& c) {
     const bool wall = points[i][2] < c.wall_layers * l0 - 0.5 * l0;
     s.type[i] = wall ? kWall : kFluid;
     if (i % 97 == 13) s.type[i] = kGhost;  // a few ghosts, which every kernel must skip
-    if (s.type[i] == kFluid) {
-      at(s.vel, i) = c.speed * Vec(uni(rng), uni(rng), uni(rng));
-      at(s.acc, i) = 5.0 * Vec(uni(rng), uni(rng), uni(rng));
-    }
+    if (s.type[i] == kFluid) at(s.vel, i) = c.speed * Vec(uni(rng), uni(rng), uni(rng));
+    // Walls and ghosts get an acceleration too, so an update that moved them would show.
+    at(s.acc, i) = 5.0 * Vec(uni(rng), uni(rng), uni(rng));
     if (s.type[i] != kGhost) s.prs[i] = 2000.0 * (1.0 + uni(rng));
   }
-  // One fast particle near the top that leaves the domain in an update.
-  for (int i = n - 1; i >= 0; --i)
-    if (s.type[i] == kFluid) {
-      at(s.pos, i)[2] = extent[2] + 0.45 * l0;
-      at(s.vel, i) = Vec(0, 0, 5.0);
-      break;
-    }
+  // Two fluid particles near the top that leave the domain: a fast one in update1 (x += u dt),
+  // a strongly accelerated one at rest in update2 (x += a dt^2) as well.
+  std::vector<int> top;
+  for (int i = n - 1; i >= 0 && top.size() < 2; --i)
+    if (s.type[i] == kFluid) top.push_back(i);
+  const double top_z = cloud.params.domain_max[2];
+  if (top.size() == 2) {
+    at(s.pos, top[0])[2] = top_z - 0.05 * l0;
+    at(s.vel, top[0]) = Vec(0, 0, 5.0);
+    at(s.pos, top[1])[2] = top_z - 0.01 * l0;
+    at(s.vel, top[1]).setZero();
+    at(s.acc, top[1]) = Vec(0, 0, 1000.0);
+  }
   return cloud;
 }
 

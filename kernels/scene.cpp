@@ -155,11 +155,38 @@ std::array<int, 3> Scene::cells() const {
 
 Scene parse_scene(const std::string& text, const std::string& file) {
   json root;
+  // nlohmann keeps the last of two equal keys; a scene must not say a thing twice.
+  std::vector<std::set<std::string>> open_objects;
+  std::vector<std::string> path;
+  std::string duplicate;
+  auto track = [&](int depth, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+        open_objects.emplace_back();
+        break;
+      case json::parse_event_t::object_end:
+        open_objects.pop_back();
+        break;
+      case json::parse_event_t::key: {
+        const std::string key = parsed.get<std::string>();
+        path.resize(static_cast<std::size_t>(std::max(depth - 1, 0)));
+        path.push_back(key);
+        if (!open_objects.back().insert(key).second && duplicate.empty()) {
+          for (const auto& k : path) duplicate += (duplicate.empty() ? "" : ".") + k;
+        }
+        break;
+      }
+      default:
+        break;
+    }
+    return true;
+  };
   try {
-    root = json::parse(text);
+    root = json::parse(text, track);
   } catch (const json::parse_error& e) {
     throw SceneError(file, "(syntax)", std::string("not valid JSON: ") + e.what());
   }
+  if (!duplicate.empty()) throw SceneError(file, duplicate, "appears twice in the same object");
   ObjectReader r(root, "", file);
   Scene s;
   s.name = r.string("name");
@@ -182,8 +209,11 @@ Scene parse_scene(const std::string& text, const std::string& file) {
   }
 
   s.wall_layers = static_cast<int>(r.integer("wall_layers", 1, "must be at least 1"));
-  if (r.has("headroom_layers"))
+  if (s.wall_layers > 10) r.fail("wall_layers", "must be at most 10 (got " + std::to_string(s.wall_layers) + ")");
+  if (r.has("headroom_layers")) {
     s.headroom_layers = static_cast<int>(r.integer("headroom_layers", 0, "must be >= 0"));
+    if (s.headroom_layers > 1000) r.fail("headroom_layers", "must be at most 1000");
+  }
 
   {
     const json& cols = r.get("columns");
@@ -201,6 +231,14 @@ Scene parse_scene(const std::string& text, const std::string& file) {
           b.fail(b.key(box.min[a] < -1e-12 ? "min" : "max"),
                  std::string("column lies outside the tank on ") + axis[a] + " (tank is 0.." +
                      fmt(s.tank[a]) + " m)");
+      }
+      for (int a = 0; a < 3; ++a) {
+        // The same index rule as the generator: the box must hold at least one lattice point.
+        const double lo = std::ceil(box.min[a] / s.spacing - 1e-9);
+        const double hi = std::min(std::floor(box.max[a] / s.spacing + 1e-9), s.tank[a] / s.spacing - 1.0 + 1e-9);
+        if (lo > hi)
+          b.fail(b.key("max"), std::string("column holds no lattice point on ") + axis[a] +
+                                   " (spacing " + fmt(s.spacing) + " m)");
       }
       s.columns.push_back(box);
     }
@@ -236,7 +274,10 @@ Scene parse_scene(const std::string& text, const std::string& file) {
     ph.restitution = p.number_or("restitution", ph.restitution,
                                  [](double v) { return v >= 0.0 && v <= 1.0; },
                                  "must be within [0, 1]");
-    ph.bucket_margin = p.number_or("bucket_margin", ph.bucket_margin, non_negative, "must be >= 0");
+    // Particles move between the bucket build and the last neighbour kernel of a step.
+    ph.bucket_margin = p.number_or("bucket_margin", ph.bucket_margin,
+                                   [](double v) { return v > 0.0 && v <= 10.0; },
+                                   "must be > 0 (particles move after the bucket build) and <= 10");
     p.finish();
   }
 

@@ -21,9 +21,22 @@ TEST_P(KernelsAgainstBruteForce, EveryKernelOnEveryCloud) {
                     reference::CloudSpec{.random = true, .seed = 11},
                     reference::CloudSpec{.nx = 5, .ny = 17, .nz = 6, .jitter = 0.2, .speed = 2.0, .seed = 21}}) {
     reference::Cloud cloud = reference::make_cloud(spec);
-    for (const KernelDifference& k : compare_with_reference(*v, cloud)) {
-      EXPECT_LT(k.max_relative, 1e-12) << name(k.kernel) << " (" << k.field << ")";
-      EXPECT_TRUE(k.types_equal) << name(k.kernel);
+    std::vector<KernelDifference> diffs = compare_with_reference(*v, cloud);
+    if (!spec.random)  // random clouds put pairs 0.3 l0 apart: they explode in one step
+      for (const KernelDifference& k : compare_steps_with_reference(*v, cloud, 3)) diffs.push_back(k);
+    for (const KernelDifference& k : diffs) {
+      EXPECT_LT(k.max_relative, 1e-12) << name(k.kernel) << " step " << k.step << " (" << k.field << ")";
+      EXPECT_TRUE(k.types_equal) << name(k.kernel) << " step " << k.step;
+    }
+    // The clouds exercise ghosting in both updates.
+    std::size_t ghosts0 = cloud.state.count(kGhost);
+    EXPECT_GT(cloud.state.size(), 0u);
+    for (Kernel k : {Kernel::update1, Kernel::update2}) {
+      auto solver = v->make(cloud.params, {});
+      solver->load(cloud.state);
+      solver->run(Kernel::bucket);
+      solver->run(k);
+      EXPECT_GT(solver->canonical().count(kGhost), ghosts0) << name(k);
     }
   }
 }
@@ -145,6 +158,62 @@ TEST(Analytic, UpdatesAndGhosting) {
   aos_serial::update2(s);
   EXPECT_DOUBLE_EQ(s.p.vel[0], u0 + 4.0 * dt);
   EXPECT_DOUBLE_EQ(s.p.pos[0], x0 + 4.0 * dt * dt);
+  EXPECT_EQ(s.p.pos[3], 0.02);  // the wall still has not moved
+  EXPECT_EQ(s.p.vel[3], 0.0);
+}
+
+// Cutoffs are strict (r^2 < radius^2): a pair exactly at the radius is not a neighbour.
+struct PairAtRadius {
+  AosState s;
+  double dist2;
+};
+PairAtRadius two_fluid_particles(double separation) {
+  reference::Cloud cloud = reference::make_cloud({.nx = 4, .ny = 4, .nz = 4, .wall_layers = 0});
+  PairAtRadius out;
+  ParticleSet p;
+  p.resize(3);
+  p.type = {kFluid, kFluid, kGhost};
+  p.pos = {0.02, 0.02, 0.02, 0.02 + separation, 0.02, 0.02, 0.0, 0.0, 0.0};
+  const double d = p.pos[3] - p.pos[0];
+  out.dist2 = d * d;  // exactly what the kernels compute
+  out.s.params = cloud.params;
+  out.s.load(p);
+  return out;
+}
+
+TEST(Cutoff, CollisionIsStrictAtRlim) {
+  for (bool just_inside : {false, true}) {
+    PairAtRadius c = two_fluid_particles(0.018);
+    c.s.params.rlim2 = just_inside ? std::nextafter(c.dist2, 1.0) : c.dist2;
+    c.s.p.vel = {0.5, 0, 0, -0.5, 0, 0, 0, 0, 0};
+    aos_serial::bucket(c.s);
+    aos_serial::collision(c.s);
+    if (just_inside)
+      EXPECT_LT(c.s.p.vel[0], 0.0);  // bounced
+    else
+      EXPECT_EQ(c.s.p.vel[0], 0.5);  // untouched: the pair sits exactly on rlim
+  }
+}
+
+TEST(Cutoff, MinimumPressureIsStrictAtRe) {
+  // i and j exactly re apart (w = 0 there, so only the minimum can tell), k one l0 above i.
+  for (bool just_inside : {false, true}) {
+    PairAtRadius c = two_fluid_particles(0.042);
+    ParticleSet& p = c.s.p;
+    p.type[2] = kFluid;
+    p.pos[6] = p.pos[0], p.pos[7] = p.pos[1], p.pos[8] = p.pos[2] + 0.02;
+    c.s.params.re2 = just_inside ? std::nextafter(c.dist2, 1.0) : c.dist2;
+    c.s.params.re = std::sqrt(c.s.params.re2);
+    p.prs = {500.0, 100.0, 1000.0};
+    aos_serial::bucket(c.s);
+    aos_serial::pressure_gradient(c.s);
+    const Params& q = c.s.params;
+    const double pmin = just_inside ? 100.0 : 500.0;
+    const double r = 0.02, w = q.re / r - 1.0;
+    // a_z = (A3 / rho) (P_k - Pmin) dz w / r^2 (j contributes w = 0 when inside)
+    const double want = q.A3 / q.density * (1000.0 - pmin) * 0.02 * w / (r * r);
+    EXPECT_NEAR(p.acc[2], want, 1e-9 * std::abs(want)) << just_inside;
+  }
 }
 
 }  // namespace

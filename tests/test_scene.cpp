@@ -106,12 +106,28 @@ TEST(SceneParsing, RejectsInvalidValues) {
       {"/columns/0/max", json{0.1, 0.2, 0.0}, "columns[0].max", "must exceed min"},
       {"/columns", json::array(), "columns", "non-empty"},
       {"/name", "", "name", "must not be empty"},
+      {"/columns/0", json{{"min", {0.001, 0, 0}}, {"max", {0.019, 0.2, 0.2}}}, "columns[0].max",
+       "no lattice point"},
+      {"/wall_layers", 11, "wall_layers", "at most 10"},
+      {"/physics", json{{"bucket_margin", 0.0}}, "physics.bucket_margin", "> 0"},
   };
   for (const Case& c : cases) {
     json j = base_scene();
     j[json::json_pointer(c.pointer)] = c.value;
     SCOPED_TRACE(std::string(c.pointer) + " = " + c.value.dump());
     expect_rejected(j, c.key, c.rule);
+  }
+}
+
+TEST(SceneParsing, RejectsDuplicateKeys) {
+  std::string text = base_scene().dump();
+  text.replace(text.find("\"length\""), 0, "\"width\":0.3,");
+  try {
+    parse_scene(text, "dup.json");
+    FAIL() << text;
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.key, "tank.width") << e.what();
+    EXPECT_NE(e.rule.find("twice"), std::string::npos);
   }
 }
 

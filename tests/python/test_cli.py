@@ -74,3 +74,31 @@ def test_absurd_time_step_exits_3_with_reason_and_last_state(run_mps, scene_file
     last = meshio.read(j["instability"]["state_file"])
     assert len(last.points) == 8136
     assert str(out) in j["instability"]["state_file"]
+
+
+def test_failed_check_exits_1(run_mps, tmp_path, mps_bin):
+    """A planted experiment (the surge twice as far) must make the front check fail."""
+    from conftest import ROOT
+    import os
+    import subprocess
+    src = (ROOT / "scenes" / "data" / "martin_moyce_1952_a2.25in.csv").read_text().splitlines()
+    planted = [line if line.startswith("#") or line.startswith("T,") else
+               f"{line.split(',')[0]},{2 * float(line.split(',')[1]):.3f}" for line in src]
+    (tmp_path / "martin_moyce_1952_a2.25in.csv").write_text("\n".join(planted) + "\n")
+    env = dict(os.environ, MPS_NO_PROGRESS="1", MPS_DATA_DIR=str(tmp_path))
+    r = subprocess.run([str(mps_bin), "validate", "--quick", "--only", "textbook_19136"],
+                       capture_output=True, text=True, env=env, timeout=600)
+    assert r.returncode == 1, r.stdout + r.stderr
+    assert "FAIL  surge front of textbook_19136" in r.stdout
+    assert "0 passed, 1 failed" in r.stdout
+    ok = run_mps("validate", "--only", "constants", "kernels")
+    assert ok.returncode == 0 and "2 passed, 0 failed" in ok.stdout
+
+
+def test_option_rules(run_mps):
+    r = run_mps("run", "--scene", "hydrostatic", "--every", "3")
+    assert r.returncode == 2 and "--every requires --output" in r.stderr
+    r = run_mps("run", "--scene", "hydrostatic", "--steps", "-3")
+    assert r.returncode == 2 and "must be > 0" in r.stderr
+    r = run_mps("run", "--scene", "hydrostatic", "--steps", "2", "--output", "/proc/no/such")
+    assert r.returncode == 2

@@ -19,11 +19,13 @@ class AosSerialSolver final : public Solver {
     const double* x = s_.p.pos.data();
     const double* u = s_.p.vel.data();
     for (std::size_t i = 0; i < s_.p.size(); ++i) {
-      if (s_.p.type[i] != kFluid) continue;
+      if (s_.p.type[i] == kWall) continue;
       const double* xi = x + 3 * i;
       const double* ui = u + 3 * i;
+      // A ghost keeps the position where it left: non-finite means it left by blowing up.
       if (!std::isfinite(xi[0]) || !std::isfinite(xi[1]) || !std::isfinite(xi[2]))
         return Instability{static_cast<long>(i), "position is not finite"};
+      if (s_.p.type[i] == kGhost) continue;
       if (!std::isfinite(ui[0]) || !std::isfinite(ui[1]) || !std::isfinite(ui[2]))
         return Instability{static_cast<long>(i), "velocity is not finite"};
       const double speed2 = ui[0] * ui[0] + ui[1] * ui[1] + ui[2] * ui[2];
