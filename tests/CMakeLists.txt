@@ -9,4 +9,4 @@ gtest_discover_tests(mps_tests DISCOVERY_TIMEOUT 60)
 
 # The physics validation with fewer experimental points (same bounds): about a minute.
 add_test(NAME validate_quick COMMAND mps validate --quick)
-set_tests_properties(validate_quick PROPERTIES ENVIRONMENT "MPS_NO_PROGRESS=1" TIMEOUT 600)
+set_tests_properties(validate_quick PROPERTIES ENVIRONMENT "MPS_NO_PROGRESS=1" TIMEOUT 600 COST 1000)
