@@ -31,7 +31,8 @@ ReferenceKernel reference_of(Kernel k) {
     case Kernel::pressure_output: return reference::pressure;
     case Kernel::pressure_gradient: return reference::pressure_gradient;
     case Kernel::update2: return reference::update2;
-    case Kernel::bucket: return nullptr;
+    case Kernel::bucket:
+    case Kernel::relocate: return nullptr;
   }
   return nullptr;
 }
@@ -60,13 +61,16 @@ KernelDifference compare(Kernel k, int step, const ParticleSet& got, const Parti
 }  // namespace
 
 std::vector<KernelDifference> compare_with_reference(const VariantEntry& variant,
-                                                     const reference::Cloud& cloud) {
+                                                     const reference::Cloud& cloud,
+                                                     const SolverOptions& options) {
   std::vector<KernelDifference> out;
   for (const auto& info : kKernels) {
-    if (info.id == Kernel::bucket) continue;  // its lists are what the others walk
-    auto solver = variant.make(cloud.params, SolverOptions{});
+    // The bucket build and relocation make the layout the others walk; checked through them.
+    if (info.id == Kernel::bucket || info.id == Kernel::relocate) continue;
+    auto solver = variant.make(cloud.params, options);
     solver->load(cloud.state);
     solver->run(Kernel::bucket);
+    solver->run(Kernel::relocate);
     solver->run(info.id);
     ParticleSet want = cloud.state;
     reference_of(info.id)(want, cloud.params);
@@ -78,9 +82,9 @@ std::vector<KernelDifference> compare_with_reference(const VariantEntry& variant
 
 std::vector<KernelDifference> compare_steps_with_reference(const VariantEntry& variant,
                                                            const reference::Cloud& cloud,
-                                                           int steps) {
+                                                           int steps, const SolverOptions& options) {
   std::vector<KernelDifference> out;
-  auto solver = variant.make(cloud.params, SolverOptions{});
+  auto solver = variant.make(cloud.params, options);
   solver->load(cloud.state);
   ParticleSet want = cloud.state;
   bool acc_defined = true;
@@ -89,7 +93,7 @@ std::vector<KernelDifference> compare_steps_with_reference(const VariantEntry& v
     const ParticleSet before = want;
     for (Kernel k : kStepKernels) {
       solver->run(k);
-      if (k == Kernel::bucket) continue;
+      if (k == Kernel::bucket || k == Kernel::relocate) continue;
       reference_of(k)(want, cloud.params);
       if (k == Kernel::collision) acc_defined = false;
       if (k == Kernel::viscosity || k == Kernel::update1 || k == Kernel::pressure_gradient ||

@@ -19,13 +19,15 @@ struct KernelDifference {
 
 // Each neighbour and update kernel once, from the cloud's state, right after a bucket build.
 std::vector<KernelDifference> compare_with_reference(const VariantEntry& variant,
-                                                     const reference::Cloud& cloud);
+                                                     const reference::Cloud& cloud,
+                                                     const SolverOptions& options = {});
 
 // Whole time steps in order (buckets built once per step, as in a run, so the later kernels
 // see lists made before the particles moved), compared after every kernel. The cloud must
 // move less than the bucket margin per step (throws std::invalid_argument otherwise).
 std::vector<KernelDifference> compare_steps_with_reference(const VariantEntry& variant,
                                                            const reference::Cloud& cloud,
-                                                           int steps);
+                                                           int steps,
+                                                           const SolverOptions& options = {});
 
 }  // namespace mps

@@ -1,4 +1,6 @@
 // build/mps: the suite's command line (info, run, validate).
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
@@ -8,6 +10,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "harness/choice.hpp"
 #include "harness/progress.hpp"
 #include "harness/scene_info.hpp"
 #include "harness/simulation.hpp"
@@ -49,21 +52,6 @@ fs::path env_dir(const char* var, const fs::path& fallback) {
 fs::path scenes_dir() { return env_dir("MPS_SCENES_DIR", fs::path(MPS_SOURCE_DIR) / "scenes"); }
 fs::path data_dir() { return env_dir("MPS_DATA_DIR", fs::path(MPS_SOURCE_DIR) / "scenes" / "data"); }
 
-struct BadInput : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-const VariantEntry& variant_or_fail(const std::string& name) {
-  const VariantEntry* v = find_variant(name);
-  if (!v) {
-    std::string known;
-    for (const auto& e : variants()) (known += ' ') += e.info.name;
-    throw BadInput("unknown variant '" + name + "'; known:" + known);
-  }
-  Availability a = v->availability();
-  if (!a.available) throw BadInput("variant '" + name + "' cannot run on this machine: " + a.reason);
-  return *v;
-}
 
 int cmd_info(const std::string& scene_name, bool json) {
   Scene s = load_scene(scene_name, scenes_dir());
@@ -77,14 +65,16 @@ int cmd_info(const std::string& scene_name, bool json) {
 }
 
 struct RunArgs {
-  std::string scene, variant = "aos_serial", output, json_file;
+  std::string scene, variant = "aos_serial", tuning, output, json_file;
+  int threads = 1, bucket_capacity = 0;
   long steps = -1, every = -1;
   double time = -1;
 };
 
 int cmd_run(const RunArgs& a) {
   Scene s = load_scene(a.scene, scenes_dir());
-  const VariantEntry& v = variant_or_fail(a.variant);
+  const SolverChoice choice = resolve_choice(a.variant, a.tuning, a.threads);
+  const VariantEntry& v = *choice.variant;
   if (a.steps >= 0 && a.time >= 0) throw BadInput("give --steps or --time, not both");
   long steps = s.steps();
   if (a.steps >= 0) steps = a.steps;
@@ -99,7 +89,9 @@ int cmd_run(const RunArgs& a) {
 
   ParticleSet particles = generate_particles(s);
   const Params params = make_params(s);
-  auto solver = v.make(params, SolverOptions{});
+  SolverOptions options = choice.options();
+  options.bucket_capacity = a.bucket_capacity;
+  auto solver = v.make(params, options);
   solver->load(particles);
 
   RunSettings cfg;
@@ -117,7 +109,7 @@ int cmd_run(const RunArgs& a) {
 
   const double particle_steps = static_cast<double>(r.particles) * r.steps_done;
   const double kernel_total = r.kernels.total();
-  std::printf("%s on %s: %ld of %ld steps (t = %.4f s), %zu particles\n", std::string(v.info.name).c_str(),
+  std::printf("%s on %s: %ld of %ld steps (t = %.4f s), %zu particles\n", choice.label().c_str(),
               s.name.c_str(), r.steps_done, steps, r.steps_done * params.dt, r.particles);
   std::printf("wall %.3f s (kernels %.3f s, guard %.3f s, output %.3f s)\n", r.wall_seconds,
               kernel_total, r.guard_seconds, r.output_seconds);
@@ -130,6 +122,8 @@ int cmd_run(const RunArgs& a) {
   std::printf("%.3g particle-steps/s, %zu ghosts, checksum %016llx\n",
               r.wall_seconds > 0 ? particle_steps / r.wall_seconds : 0.0, r.ghosts,
               static_cast<unsigned long long>(r.checksum));
+  for (const auto& [counter, value] : solver->counters())
+    std::printf("  %s: %g\n", counter.c_str(), value);
   if (!r.pvd.empty()) std::printf("ParaView series: %s\n", r.pvd.string().c_str());
 
   std::string status = "ok";
@@ -153,7 +147,8 @@ int cmd_run(const RunArgs& a) {
         {"particles", r.particles},
         {"variant", v.info.name},
         {"precision", v.info.precision},
-        {"threads", 1},
+        {"tuning", choice.tuning.name()},
+        {"threads", choice.threads},
         {"steps_requested", steps},
         {"steps", r.steps_done},
         {"simulated_time", r.steps_done * params.dt},
@@ -170,6 +165,7 @@ int cmd_run(const RunArgs& a) {
       j["kernel_seconds"][std::string(k.name)] = r.kernels.seconds[index(k.id)];
       j["kernel_calls"][std::string(k.name)] = r.kernels.calls[index(k.id)];
     }
+    for (const auto& [counter, value] : solver->counters()) j["counters"][counter] = value;
     if (r.instability)
       j["instability"] = {{"step", r.unstable_step},
                           {"particle", r.instability->particle},
@@ -184,9 +180,11 @@ int cmd_run(const RunArgs& a) {
   return kOk;
 }
 
-int cmd_validate(bool quick, const std::string& variant, const std::vector<std::string>& only) {
-  variant_or_fail(variant);
+int cmd_validate(bool quick, const std::string& variant, int threads,
+                 const std::vector<std::string>& only) {
+  resolve_choice(variant, "", threads);
   ValidateOptions o;
+  o.threads = threads;
   o.only = only;
   o.quick = quick;
   o.scenes_dir = scenes_dir();
@@ -208,7 +206,20 @@ int cmd_validate(bool quick, const std::string& variant, const std::vector<std::
 
 }  // namespace
 
+// OpenMP threads drift onto one core unless bound, and libgomp reads its environment when it
+// loads, before main: so when OMP_PROC_BIND or OMP_PLACES is unset, set close/cores and start
+// again, recording that the harness chose them.
+void bind_openmp_threads(char** argv) {
+  if (std::getenv("OMP_PROC_BIND") && std::getenv("OMP_PLACES")) return;
+  if (std::getenv("MPS_OMP_BINDING_SET")) return;  // already re-executed once
+  if (!std::getenv("OMP_PROC_BIND")) setenv("OMP_PROC_BIND", "close", 1);
+  if (!std::getenv("OMP_PLACES")) setenv("OMP_PLACES", "cores", 1);
+  setenv("MPS_OMP_BINDING_SET", "1", 1);
+  execv("/proc/self/exe", argv);  // returns only on failure: carry on unbound
+}
+
 int main(int argc, char** argv) {
+  bind_openmp_threads(argv);
   CLI::App app{"mps: explicit MPS (EMPS) benchmark suite"};
   app.require_subcommand(1);
 
@@ -221,7 +232,12 @@ int main(int argc, char** argv) {
   RunArgs run_args;
   auto* run = app.add_subcommand("run", "run a scene and print the timing summary");
   run->add_option("--scene", run_args.scene, "scene name (in scenes/) or path")->required();
-  run->add_option("--variant", run_args.variant, "variant (default aos_serial)");
+  run->add_option("--variant", run_args.variant, "variant (default aos_serial; see mps list)");
+  run->add_option("--tuning", run_args.tuning, "OpenMP schedule of the neighbour loops (default dynamic,64)");
+  run->add_option("--threads", run_args.threads, "OpenMP threads (default 1)")->check(kPositive);
+  run->add_option("--bucket-capacity", run_args.bucket_capacity,
+                  "AoSoA slots per bucket to start with (default: from the initial state)")
+      ->check(kPositive);
   run->add_option("--steps", run_args.steps, "number of steps (default: the scene's end time)")
       ->check(kPositive);
   run->add_option("--time", run_args.time, "simulated seconds instead of --steps")
@@ -237,6 +253,8 @@ int main(int argc, char** argv) {
   auto* val = app.add_subcommand("validate", "physics validation; exit 1 on any failure");
   val->add_flag("--quick", quick, "fewer experimental points and shorter runs, same bounds");
   val->add_option("--variant", validate_variant, "variant to validate (default aos_serial)");
+  int validate_threads = 1;
+  val->add_option("--threads", validate_threads, "OpenMP threads (default 1)")->check(kPositive);
   std::vector<std::string> only;
   val->add_option("--only", only, "run only these checks: " + validation_groups())
       ->check(CLI::IsMember(validation_group_list()));
@@ -250,7 +268,7 @@ int main(int argc, char** argv) {
   try {
     if (*info) return cmd_info(info_scene, info_json);
     if (*run) return cmd_run(run_args);
-    if (*val) return cmd_validate(quick, validate_variant, only);
+    if (*val) return cmd_validate(quick, validate_variant, validate_threads, only);
   } catch (const SceneError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kBadInput;

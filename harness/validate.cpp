@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "harness/choice.hpp"
 #include "harness/kernel_check.hpp"
 #include "harness/simulation.hpp"
 #include "kernels/params.hpp"
@@ -31,10 +32,9 @@ double gravity_magnitude(const Scene& s) {
   return g.norm();
 }
 
-std::unique_ptr<Solver> make_solver(const std::string& variant, const Params& p) {
-  const VariantEntry* v = find_variant(variant);
-  if (!v) throw std::invalid_argument("unknown variant '" + variant + "'");
-  return v->make(p, SolverOptions{});
+std::unique_ptr<Solver> make_solver(const ValidateOptions& o, const Params& p) {
+  const SolverChoice c = resolve_choice(o.variant, "", o.threads);
+  return c.variant->make(p, c.options());
 }
 
 CheckResult check_constants() {
@@ -118,7 +118,7 @@ std::vector<CheckResult> check_hydrostatic(const ValidateOptions& o) {
   long samples = 0;
   double max_speed = 0.0, sum_speed2 = 0.0, max_bulk_speed = 0.0;
   long speed_samples = 0;
-  auto solver = make_solver(o.variant, p);
+  auto solver = make_solver(o, p);
   solver->load(h.particles);
   RunSettings cfg;
   cfg.steps = steps;
@@ -217,7 +217,7 @@ std::vector<CheckResult> check_dam_break(const ValidateOptions& o, const std::st
 
   auto front_of = [&](const ParticleSet& st) { return surge_front(st) + 0.5 * p.l0 - x0; };
   std::vector<double> times{0.0}, fronts{front_of(l.particles)};
-  auto solver = make_solver(o.variant, p);
+  auto solver = make_solver(o, p);
   solver->load(l.particles);
   RunSettings cfg;
   cfg.steps = steps;

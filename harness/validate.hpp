@@ -23,6 +23,7 @@ struct ValidateOptions {
   bool quick = false;
   std::filesystem::path scenes_dir, data_dir;
   std::string variant = "aos_serial";
+  int threads = 1;
   bool progress = false;
   std::function<void(const CheckResult&)> report;  // called as each check finishes
   std::vector<std::string> only;                    // groups to run; empty: all

@@ -30,10 +30,12 @@ struct CostModel {
 
 // X(id, textbook name, targets, radius, passes, flops/candidate, flops/pair,
 //   flops/particle, bytes/candidate, bytes/particle)
-// The time step runs them in table order; pressure_output is the textbook's second MkPrs,
-// run only on steps that write output.
+// The time step runs them in table order; relocate copies each bucket's particles into the
+// AoSoA blocks (a no-op for layouts that have none); pressure_output is the textbook's second
+// MkPrs, run only on steps that write output.
 #define MPS_KERNELS(X)                                                                        \
   X(bucket, "MkBkt", non_ghost, none, 0, 0, 0, 9, 0, 52)                                     \
+  X(relocate, "paper Fig. 3", non_ghost, none, 0, 0, 0, 0, 0, 104)                            \
   X(viscosity, "VscTrm", fluid, effective, 1, 8, 12, 6, 52, 72)                              \
   X(update1, "UpPcl1", fluid, none, 0, 0, 0, 12, 0, 124)                                     \
   X(collision, "ChkCol", fluid, collision, 1, 8, 20, 0, 52, 72)                              \
@@ -76,9 +78,8 @@ inline std::optional<Kernel> kernel_from_name(std::string_view s) {
 }
 
 // The kernels of one time step, in the order of emps-algorithm.md.
-inline constexpr std::array kStepKernels = {Kernel::bucket,   Kernel::viscosity,
-                                            Kernel::update1,  Kernel::collision,
-                                            Kernel::pressure, Kernel::pressure_gradient,
-                                            Kernel::update2};
+inline constexpr std::array kStepKernels = {
+    Kernel::bucket,   Kernel::relocate,          Kernel::viscosity, Kernel::update1,
+    Kernel::collision, Kernel::pressure, Kernel::pressure_gradient, Kernel::update2};
 
 }  // namespace mps

@@ -11,6 +11,7 @@
 
 #include "kernels/kernel_table.hpp"
 #include "kernels/particles.hpp"
+#include "variants/tuning.hpp"
 
 namespace mps {
 
@@ -33,12 +34,15 @@ class Solver {
   // NaN/Inf in position or velocity, or a speed above the sound speed; cheap, every step.
   virtual std::optional<Instability> check_stability() const = 0;
   virtual std::size_t ghost_count() const = 0;
+  // Variant-specific counters worth reporting (e.g. AoSoA bucket overflows), name -> value.
+  virtual std::vector<std::pair<std::string, double>> counters() const { return {}; }
 };
 
 // Run-time choices a variant is built with.
 struct SolverOptions {
   int threads = 1;
-  std::string tuning;  // OpenMP schedule of the neighbour loops, e.g. "dynamic,64"
+  Tuning tuning = kSerialTuning;  // OpenMP schedule of the neighbour loops
+  int bucket_capacity = 0;        // AoSoA slots per bucket; 0: from the initial state
 };
 
 struct VariantInfo {
@@ -47,7 +51,8 @@ struct VariantInfo {
   std::string_view parallelism;  // serial, OpenMP
   std::string_view isa;          // scalar, AVX-512F
   std::string_view precision;    // fp64
-  std::string_view description;
+  std::string_view description;  // what it is and the techniques it uses
+  bool tunable;                  // takes the OpenMP tunings (else only "none")
 };
 
 using SolverFactory = std::unique_ptr<Solver> (*)(const Params&, const SolverOptions&);
@@ -62,8 +67,9 @@ struct VariantEntry {
   VariantInfo info;
   SolverFactory make;
   Availability (*availability)();
-  // For each kernel, the kernel whose implementation it honestly reuses (or itself).
-  std::array<Kernel, kKernelCount> implemented_by;
+  // For each kernel: empty when the variant has its own implementation, else what it
+  // honestly shares or why it does nothing.
+  std::array<std::string_view, kKernelCount> sharing;
 };
 
 }  // namespace mps

@@ -5,6 +5,7 @@
 
 #include "kernels/params.hpp"
 #include "kernels/particles.hpp"
+#include "variants/common/table_solver.hpp"
 
 namespace mps {
 
@@ -15,12 +16,24 @@ struct AosState {
   // and each particle's successor; -1 ends a list. Lists run in increasing particle id.
   std::vector<int> bucket_first, bucket_last, next;
 
+  AosState() = default;
+  AosState(const Params& prm, const SolverOptions&) : params(prm) {}
+
   void load(const ParticleSet& state) {
     p = state;
     bucket_first.assign(params.buckets, -1);
     bucket_last.assign(params.buckets, -1);
     next.assign(p.size(), -1);
   }
+  const ParticleSet& canonical() const { return p; }
+  std::size_t size() const { return p.size(); }
+  std::size_t ghost_count() const { return p.count(kGhost); }
+  ParticleView view(std::size_t i) const {
+    const double* x = &p.pos[3 * i];
+    const double* u = &p.vel[3 * i];
+    return {p.type[i], x[0], x[1], x[2], u[0], u[1], u[2]};
+  }
+  std::vector<std::pair<std::string, double>> counters() const { return {}; }
 };
 
 // Calls f(j) for every particle j in the 27 buckets around the bucket that holds x

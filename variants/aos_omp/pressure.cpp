@@ -1,0 +1,14 @@
+// aos_omp pressure (textbook MkPrs), OpenMP over non-ghost particles, tuned schedule.
+#include "variants/aos_omp/kernels.hpp"
+#include "variants/common/aos_kernels.hpp"
+
+namespace mps::aos_omp {
+
+void pressure(AosState& s) {
+  const int n = static_cast<int>(s.p.size());
+#pragma omp parallel for schedule(runtime)
+  for (int i = 0; i < n; ++i)
+    if (s.p.type[i] != kGhost) aos::pressure_of(s, i);
+}
+
+}  // namespace mps::aos_omp

@@ -1,0 +1,14 @@
+// aos_omp provisional update (textbook UpPcl1), OpenMP over fluid particles, static.
+#include "variants/aos_omp/kernels.hpp"
+#include "variants/common/aos_kernels.hpp"
+
+namespace mps::aos_omp {
+
+void update1(AosState& s) {
+  const int n = static_cast<int>(s.p.size());
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i)
+    if (s.p.type[i] == kFluid) aos::update1_of(s, i);
+}
+
+}  // namespace mps::aos_omp

@@ -1,0 +1,66 @@
+// A Solver made of a layout's state and one function per kernel, from the kernel table.
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include "variants/common/openmp.hpp"
+#include "variants/solver.hpp"
+
+namespace mps {
+
+// The stability guard on any layout: at(i) gives type and the position/velocity components.
+template <class Access>
+std::optional<Instability> find_instability(std::size_t n, double sound_speed, Access&& at) {
+  const double c2 = sound_speed * sound_speed;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto p = at(i);  // {type, x, y, z, u, v, w}
+    if (p.type == kWall) continue;
+    // A ghost keeps the position where it left: non-finite means it left by blowing up.
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      return Instability{static_cast<long>(i), "position is not finite"};
+    if (p.type == kGhost) continue;
+    if (!std::isfinite(p.u) || !std::isfinite(p.v) || !std::isfinite(p.w))
+      return Instability{static_cast<long>(i), "velocity is not finite"};
+    const double speed2 = p.u * p.u + p.v * p.v + p.w * p.w;
+    if (speed2 > c2)
+      return Instability{static_cast<long>(i), "speed " + std::to_string(std::sqrt(speed2)) +
+                                                   " m/s exceeds the sound speed " +
+                                                   std::to_string(sound_speed) + " m/s"};
+  }
+  return std::nullopt;
+}
+
+struct ParticleView {
+  int type;
+  double x, y, z, u, v, w;
+};
+
+// State must provide: State(const Params&, const SolverOptions&), load(const ParticleSet&),
+// const ParticleSet& canonical(), view(i) -> ParticleView, size(), ghost_count(), counters().
+template <class State>
+class TableSolver final : public Solver {
+ public:
+  using Function = void (*)(State&);
+  TableSolver(const Params& p, const SolverOptions& o, const std::array<Function, kKernelCount>& f)
+      : state_(p, o), options_(o), functions_(f) {}
+  void load(const ParticleSet& s) override { state_.load(s); }
+  const ParticleSet& canonical() override { return state_.canonical(); }
+  void run(Kernel k) override {
+    if (options_.tuning.schedule != Schedule::none) apply_openmp(options_.threads, options_.tuning);
+    functions_[index(k)](state_);
+  }
+  std::optional<Instability> check_stability() const override {
+    return find_instability(state_.size(), state_.params.sound_speed,
+                            [this](std::size_t i) { return state_.view(i); });
+  }
+  std::size_t ghost_count() const override { return state_.ghost_count(); }
+  std::vector<std::pair<std::string, double>> counters() const override { return state_.counters(); }
+
+ private:
+  State state_;
+  SolverOptions options_;
+  std::array<Function, kKernelCount> functions_;
+};
+
+}  // namespace mps
