@@ -35,6 +35,7 @@ TEST_P(KernelsAgainstBruteForce, EveryKernelOnEveryCloud) {
       auto solver = v->make(cloud.params, {});
       solver->load(cloud.state);
       solver->run(Kernel::bucket);
+      solver->run(Kernel::relocate);
       solver->run(k);
       EXPECT_GT(solver->canonical().count(kGhost), ghosts0) << name(k);
     }

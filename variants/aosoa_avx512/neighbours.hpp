@@ -1,0 +1,64 @@
+// aosoa_avx512 candidate walk: the 27 buckets' AoSoA blocks streamed 8 slots at a time with
+// aligned loads (no gathers); masks for the tail, empty or left slots and j != i.
+// AVX-512 translation units only.
+#pragma once
+
+#include "variants/aosoa_avx512/state.hpp"
+#include "variants/common/avx512.hpp"
+
+namespace mps::aosoa_avx512 {
+namespace {
+
+struct Block {
+  std::size_t group;  // offset of the group's x in block_pos / block_vel
+  long slot;          // global slot of lane 0 (block_prs, slot_index)
+  __mmask8 live;      // lanes holding a particle that is not i and still in the domain
+  __m512d dx, dy, dz, dist2;
+};
+
+template <class F>
+inline void for_each_block(const AosoaState& s, int i, double xi, double yi, double zi, F&& f) {
+  const Params& p = s.params;
+  const int ix = bucket_coord(xi, p.domain_min[0], p.bucket_edge_inv);
+  const int iy = bucket_coord(yi, p.domain_min[1], p.bucket_edge_inv);
+  const int iz = bucket_coord(zi, p.domain_min[2], p.bucket_edge_inv);
+  const double* pos = s.block_pos.data();
+  const int* index = s.slot_index.data();
+  const int* used = s.used.data();
+  const __m512d vx = _mm512_set1_pd(xi), vy = _mm512_set1_pd(yi), vz = _mm512_set1_pd(zi);
+  for (int jz = iz - 1; jz <= iz + 1; ++jz)
+    for (int jy = iy - 1; jy <= iy + 1; ++jy)
+      for (int jx = ix - 1; jx <= ix + 1; ++jx) {
+        const int b = jz * p.nbxy + jy * p.nbx + jx;
+        const long first = static_cast<long>(b) * s.capacity;
+        for (int k = 0; k < used[b]; k += AosoaState::kLanes) {
+          Block blk;
+          blk.slot = first + k;
+          blk.group = AosoaState::block_offset(blk.slot);
+          const __m512i idx = _mm512_castsi256_si512(
+              _mm256_load_si256(reinterpret_cast<const __m256i*>(index + blk.slot)));
+          const __mmask8 filled = static_cast<__mmask8>(
+              _mm512_mask_cmpge_epi32_mask(simd::tail_mask(used[b] - k), idx, _mm512_setzero_si512()));
+          blk.live = simd::not_self(filled, _mm512_castsi512_si256(idx), i);
+          blk.dx = _mm512_sub_pd(_mm512_load_pd(pos + blk.group), vx);
+          blk.dy = _mm512_sub_pd(_mm512_load_pd(pos + blk.group + 8), vy);
+          blk.dz = _mm512_sub_pd(_mm512_load_pd(pos + blk.group + 16), vz);
+          blk.dist2 = simd::norm2(blk.dx, blk.dy, blk.dz);
+          f(blk);
+        }
+      }
+}
+
+// Mirror particle i's position and velocity (and a departure) into its slot.
+inline void mirror(AosoaState& s, int i) {
+  const long g = s.slot_of[i];
+  const std::size_t off = AosoaState::block_offset(g);
+  for (int k = 0; k < 3; ++k) {
+    s.block_pos[off + 8 * k] = s.p.pos[3 * i + k];
+    s.block_vel[off + 8 * k] = s.p.vel[3 * i + k];
+  }
+  if (s.p.type[i] == kGhost) s.slot_index[g] = AosoaState::kLeft;
+}
+
+}  // namespace
+}  // namespace mps::aosoa_avx512

@@ -1,0 +1,35 @@
+// aosoa_avx512: registry entry for the paper's proposed method (baseline code; the kernels
+// run only where AVX-512F is available).
+#include "variants/aosoa_avx512/kernels.hpp"
+#include "variants/common/cpu_features.hpp"
+
+namespace mps {
+
+VariantEntry aosoa_avx512_entry() {
+  VariantEntry e{};
+  e.info = {"aosoa_avx512", "AoSoA", "OpenMP", "AVX-512F", "fp64",
+            "The paper's method: AoS arrays for everything else and, every step after the bucket "
+            "build, each bucket's particles relocated in id order into AoSoA blocks of 8 (x8 y8 "
+            "z8 positions and velocities, a slot -> particle index, a count; empty slots 0 and "
+            "-1); neighbour loops stream the 27 buckets' blocks with aligned AVX-512F loads and "
+            "masks; updates mirror into the slots; capacity from the initial state, grown (and "
+            "counted) on overflow; OpenMP over particles with the tuning.",
+            true};
+  e.make = [](const Params& p, const SolverOptions& o) -> std::unique_ptr<Solver> {
+    SolverOptions opt = o;
+    if (opt.tuning == kSerialTuning) opt.tuning = kDefaultTuning;
+#define MPS_FN(id, ...) &aosoa_avx512::id,
+    return std::make_unique<TableSolver<AosoaState>>(
+        p, opt, std::array<void (*)(AosoaState&), kKernelCount>{MPS_KERNELS(MPS_FN)});
+#undef MPS_FN
+  };
+  e.availability = avx512f_availability;
+  e.sharing[index(Kernel::bucket)] = "serial: bucket of each particle and counts";
+  e.sharing[index(Kernel::relocate)] = "serial, as the paper's Figure 3";
+  e.sharing[index(Kernel::update1)] = "plain per-particle loop, mirrored into the slots";
+  e.sharing[index(Kernel::update2)] = "plain per-particle loop, mirrored into the slots";
+  e.sharing[index(Kernel::pressure_output)] = "same code as pressure";
+  return e;
+}
+
+}  // namespace mps

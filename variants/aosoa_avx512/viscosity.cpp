@@ -1,0 +1,34 @@
+// aosoa_avx512 viscosity + gravity (VscTrm): 8 relocated candidates per aligned AVX-512 load.
+#include "variants/aosoa_avx512/kernels.hpp"
+#include "variants/aosoa_avx512/neighbours.hpp"
+
+namespace mps::aosoa_avx512 {
+
+void viscosity(AosoaState& s) {
+  const Params& p = s.params;
+  const int n = static_cast<int>(s.size());
+  const double* vel = s.block_vel.data();
+#pragma omp parallel for schedule(runtime)
+  for (int i = 0; i < n; ++i) {
+    if (s.p.type[i] != kFluid) continue;
+    const double* xi = &s.p.pos[3 * i];
+    const double* ui = &s.p.vel[3 * i];
+    const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
+    const __m512d u = _mm512_set1_pd(ui[0]), v = _mm512_set1_pd(ui[1]), w = _mm512_set1_pd(ui[2]);
+    __m512d sx = _mm512_setzero_pd(), sy = sx, sz = sx;
+    for_each_block(s, i, xi[0], xi[1], xi[2], [&](const Block& b) {
+      const __mmask8 m = simd::below(b.live, b.dist2, re2);
+      if (!m) return;
+      const __m512d wt = simd::weight(m, b.dist2, re);
+      sx = simd::add_product(sx, m, _mm512_sub_pd(_mm512_load_pd(vel + b.group), u), wt);
+      sy = simd::add_product(sy, m, _mm512_sub_pd(_mm512_load_pd(vel + b.group + 8), v), wt);
+      sz = simd::add_product(sz, m, _mm512_sub_pd(_mm512_load_pd(vel + b.group + 16), w), wt);
+    });
+    double* a = &s.p.acc[3 * i];
+    a[0] = _mm512_reduce_add_pd(sx) * p.A1 + p.gravity[0];
+    a[1] = _mm512_reduce_add_pd(sy) * p.A1 + p.gravity[1];
+    a[2] = _mm512_reduce_add_pd(sz) * p.A1 + p.gravity[2];
+  }
+}
+
+}  // namespace mps::aosoa_avx512

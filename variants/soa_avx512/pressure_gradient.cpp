@@ -1,0 +1,37 @@
+// soa_avx512 pressure gradient (PrsGrdTrm): masked minimum, then the repulsive gradient sum.
+#include "variants/soa_avx512/kernels.hpp"
+#include "variants/soa_avx512/neighbours.hpp"
+
+namespace mps::soa_avx512 {
+
+void pressure_gradient(SoaState& s) {
+  const Params& p = s.params;
+  const int n = static_cast<int>(s.size());
+  const double inv_density = 1.0 / p.density;
+#pragma omp parallel for schedule(runtime)
+  for (int i = 0; i < n; ++i) {
+    if (s.type[i] != kFluid) continue;
+    const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
+    __m512d lowest = _mm512_set1_pd(s.p[i]);
+    for_each_block(s, i, s.x[i], s.y[i], s.z[i], [&](const Block& b) {
+      const __mmask8 m = simd::below(b.live, b.dist2, re2);
+      lowest = _mm512_mask_min_pd(lowest, m, lowest, gather(b, m, s.p.data()));
+    });
+    const __m512d pmin = _mm512_set1_pd(_mm512_reduce_min_pd(lowest));
+    __m512d sx = _mm512_setzero_pd(), sy = sx, sz = sx;
+    for_each_block(s, i, s.x[i], s.y[i], s.z[i], [&](const Block& b) {
+      const __mmask8 m = simd::below(b.live, b.dist2, re2);
+      if (!m) return;
+      const __m512d dp = _mm512_sub_pd(gather(b, m, s.p.data()), pmin);
+      const __m512d w = _mm512_mul_pd(simd::weight(m, b.dist2, re), _mm512_maskz_div_pd(m, dp, b.dist2));
+      sx = simd::add_product(sx, m, b.dx, w);
+      sy = simd::add_product(sy, m, b.dy, w);
+      sz = simd::add_product(sz, m, b.dz, w);
+    });
+    s.ax[i] = _mm512_reduce_add_pd(sx) * inv_density * p.A3;
+    s.ay[i] = _mm512_reduce_add_pd(sy) * inv_density * p.A3;
+    s.az[i] = _mm512_reduce_add_pd(sz) * inv_density * p.A3;
+  }
+}
+
+}  // namespace mps::soa_avx512

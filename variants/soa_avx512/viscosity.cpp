@@ -1,0 +1,30 @@
+// soa_avx512 viscosity + gravity (VscTrm): 8 gathered candidates per AVX-512 step, masked.
+#include "variants/soa_avx512/kernels.hpp"
+#include "variants/soa_avx512/neighbours.hpp"
+
+namespace mps::soa_avx512 {
+
+void viscosity(SoaState& s) {
+  const Params& p = s.params;
+  const int n = static_cast<int>(s.size());
+#pragma omp parallel for schedule(runtime)
+  for (int i = 0; i < n; ++i) {
+    if (s.type[i] != kFluid) continue;
+    const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
+    const __m512d ui = _mm512_set1_pd(s.u[i]), vi = _mm512_set1_pd(s.v[i]), wi = _mm512_set1_pd(s.w[i]);
+    __m512d sx = _mm512_setzero_pd(), sy = sx, sz = sx;
+    for_each_block(s, i, s.x[i], s.y[i], s.z[i], [&](const Block& b) {
+      const __mmask8 m = simd::below(b.live, b.dist2, re2);
+      if (!m) return;
+      const __m512d w = simd::weight(m, b.dist2, re);
+      sx = simd::add_product(sx, m, _mm512_sub_pd(gather(b, m, s.u.data()), ui), w);
+      sy = simd::add_product(sy, m, _mm512_sub_pd(gather(b, m, s.v.data()), vi), w);
+      sz = simd::add_product(sz, m, _mm512_sub_pd(gather(b, m, s.w.data()), wi), w);
+    });
+    s.ax[i] = _mm512_reduce_add_pd(sx) * p.A1 + p.gravity[0];
+    s.ay[i] = _mm512_reduce_add_pd(sy) * p.A1 + p.gravity[1];
+    s.az[i] = _mm512_reduce_add_pd(sz) * p.A1 + p.gravity[2];
+  }
+}
+
+}  // namespace mps::soa_avx512
