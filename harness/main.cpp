@@ -10,6 +10,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "harness/check.hpp"
 #include "harness/choice.hpp"
 #include "harness/progress.hpp"
 #include "harness/scene_info.hpp"
@@ -180,6 +181,118 @@ int cmd_run(const RunArgs& a) {
   return kOk;
 }
 
+int cmd_list(bool json) {
+  nlohmann::json j;
+  for (const auto& k : kKernels)
+    j["kernels"].push_back({{"name", k.name},
+                            {"textbook_name", k.textbook_name},
+                            {"passes", k.cost.neighbour_passes},
+                            {"flops_per_candidate", k.cost.flops_per_candidate},
+                            {"flops_per_pair", k.cost.flops_per_pair},
+                            {"bytes_per_candidate", k.cost.bytes_per_candidate}});
+  for (const auto& v : variants()) {
+    const Availability a = v.availability();
+    nlohmann::json tunings = nlohmann::json::array();
+    for (const Tuning& t : tunings_of(v)) tunings.push_back(t.name());
+    nlohmann::json sharing = nlohmann::json::object();
+    for (const auto& k : kKernels) sharing[std::string(k.name)] = v.sharing[index(k.id)].empty() ? "own" : v.sharing[index(k.id)];
+    j["variants"].push_back({{"name", v.info.name}, {"layout", v.info.layout},
+                             {"parallelism", v.info.parallelism}, {"isa", v.info.isa},
+                             {"precision", v.info.precision}, {"description", v.info.description},
+                             {"available", a.available}, {"reason", a.reason},
+                             {"tunings", tunings}, {"default_tuning", v.info.tunable ? kDefaultTuning.name() : kSerialTuning.name()},
+                             {"kernels", sharing}});
+  }
+  if (json) {
+    std::cout << j.dump(2) << "\n";
+    return kOk;
+  }
+  std::printf("kernels (in step order):");
+  for (const auto& k : kKernels) std::printf(" %s", std::string(k.name).c_str());
+  std::printf("\n\n");
+  for (const auto& v : j["variants"]) {
+    std::printf("%-14s %-6s %-7s %-9s %s  %s\n", v["name"].get<std::string>().c_str(),
+                v["layout"].get<std::string>().c_str(), v["parallelism"].get<std::string>().c_str(),
+                v["isa"].get<std::string>().c_str(), v["precision"].get<std::string>().c_str(),
+                v["available"].get<bool>() ? "available"
+                                           : ("UNAVAILABLE: " + v["reason"].get<std::string>()).c_str());
+    std::printf("    %s\n", v["description"].get<std::string>().c_str());
+    std::string t;
+    for (const auto& n : v["tunings"]) t += " " + n.get<std::string>();
+    std::printf("    tunings:%s (default %s)\n", t.c_str(), v["default_tuning"].get<std::string>().c_str());
+    for (const auto& [k, how] : v["kernels"].items())
+      if (how != "own") std::printf("    %-18s %s\n", k.c_str(), how.get<std::string>().c_str());
+  }
+  return kOk;
+}
+
+struct CheckArgs {
+  std::string scene = "dambreak_41352";
+  long steps = 20;
+  std::vector<std::string> variants, tunings;
+  std::vector<int> threads;
+  int bucket_capacity = 0;
+};
+
+int cmd_check(const CheckArgs& a) {
+  Scene s = load_scene(a.scene, scenes_dir());
+  const Params params = make_params(s);
+  const ParticleSet initial = generate_particles(s);
+  std::vector<int> threads = a.threads;
+  if (threads.empty()) {
+    threads = {1};
+    if (physical_cores() > 1) threads.push_back(physical_cores());
+  }
+  std::vector<SolverChoice> runs;
+  std::vector<std::string> skipped;
+  for (const auto& v : variants()) {
+    if (!a.variants.empty() && std::find(a.variants.begin(), a.variants.end(), v.info.name) == a.variants.end()) continue;
+    if (Availability av = v.availability(); !av.available) {
+      skipped.push_back(std::string(v.info.name) + ": " + av.reason);
+      continue;
+    }
+    for (const Tuning& t : tunings_of(v)) {
+      if (!a.tunings.empty() && v.info.tunable &&
+          std::find(a.tunings.begin(), a.tunings.end(), t.name()) == a.tunings.end())
+        continue;
+      for (int n : threads) {
+        if (!v.info.tunable && n != 1) continue;
+        runs.push_back(resolve_choice(std::string(v.info.name), t.name(), n));
+      }
+    }
+  }
+  for (const auto& name : a.variants)
+    if (!find_variant(name)) resolve_choice(name, "", 1);  // throws: unknown variant
+  const CheckTolerances tol = CheckTolerances::for_steps(a.steps);
+  std::printf("mps check: %s, %ld steps from the same initial state, against aos_serial\n",
+              s.name.c_str(), a.steps);
+  std::printf("tolerances: position %.0e l0, velocity %.0e and pressure %.0e of the field's "
+              "largest value, identical ghost set\n\n",
+              tol.position_l0, tol.velocity, tol.pressure);
+  const SolverChoice reference = resolve_choice("aos_serial", "", 1);
+  const ParticleSet ref = run_steps(reference, params, initial, a.steps);
+  std::printf("%-36s %11s %11s %11s %7s %17s %s\n", "variant/tuning/threads", "pos/l0", "velocity",
+              "pressure", "ghosts", "checksum", "");
+  int failed = 0;
+  for (const SolverChoice& c : runs) {
+    std::vector<std::pair<std::string, double>> counters;
+    const ParticleSet got = run_steps(c, params, initial, a.steps, a.bucket_capacity, &counters);
+    const StateDifference d = compare_states(ref, got, params.l0);
+    const bool ok = within(d, tol);
+    failed += ok ? 0 : 1;
+    std::printf("%-36s %11.2e %11.2e %11.2e %7s %016llx %s", c.label().c_str(), d.position_l0,
+                d.velocity, d.pressure, d.ghosts_equal ? "same" : "DIFFER",
+                static_cast<unsigned long long>(d.checksum), ok ? "PASS" : "FAIL");
+    for (const auto& [k, v] : counters)
+      if (k == "bucket_overflows" && v > 0) std::printf("  (%g bucket overflows handled)", v);
+    std::printf("\n");
+    std::fflush(stdout);
+  }
+  for (const auto& sk : skipped) std::printf("%-36s unavailable: %s\n", sk.substr(0, sk.find(':')).c_str(), sk.substr(sk.find(':') + 2).c_str());
+  std::printf("%zu passed, %d failed\n", runs.size() - failed, failed);
+  return failed ? kFailedCheck : kOk;
+}
+
 int cmd_validate(bool quick, const std::string& variant, int threads,
                  const std::vector<std::string>& only) {
   resolve_choice(variant, "", threads);
@@ -259,6 +372,19 @@ int main(int argc, char** argv) {
   val->add_option("--only", only, "run only these checks: " + validation_groups())
       ->check(CLI::IsMember(validation_group_list()));
 
+  bool list_json = false;
+  auto* list = app.add_subcommand("list", "kernels, variants, tunings, availability");
+  list->add_flag("--json", list_json, "print JSON");
+
+  CheckArgs check_args;
+  auto* check = app.add_subcommand("check", "every variant, tuning and thread count against aos_serial");
+  check->add_option("--scene", check_args.scene, "scene (default dambreak_41352)");
+  check->add_option("--steps", check_args.steps, "steps from the initial state (default 20)")->check(kPositive);
+  check->add_option("--variants", check_args.variants, "variants (default: every available one)")->delimiter(',');
+  check->add_option("--tunings", check_args.tunings, "tunings, space separated (default: all)");
+  check->add_option("--threads", check_args.threads, "thread counts (default: 1 and all cores)")->delimiter(',')->check(kPositive);
+  check->add_option("--bucket-capacity", check_args.bucket_capacity, "AoSoA slots per bucket to start with")->check(kPositive);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -267,6 +393,8 @@ int main(int argc, char** argv) {
   }
   try {
     if (*info) return cmd_info(info_scene, info_json);
+    if (*list) return cmd_list(list_json);
+    if (*check) return cmd_check(check_args);
     if (*run) return cmd_run(run_args);
     if (*val) return cmd_validate(quick, validate_variant, validate_threads, only);
   } catch (const SceneError& e) {

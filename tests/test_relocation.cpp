@@ -1,0 +1,100 @@
+// The AoSoA relocation: every non-ghost particle in exactly one slot of its own bucket, empty
+// slots 0 / -1, counts that match, and bucket overflow handled without changing results.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "harness/check.hpp"
+#include "tests/test_helpers.hpp"
+#include "variants/aosoa_avx512/kernels.hpp"
+#include "variants/registry.hpp"
+
+namespace mps {
+namespace {
+
+bool aosoa_available() { return find_variant("aosoa_avx512")->availability().available; }
+
+void expect_consistent(const AosoaState& s) {
+  const Params& p = s.params;
+  std::vector<int> seen(s.size(), 0);
+  for (int b = 0; b < p.buckets; ++b) {
+    for (int k = 0; k < s.capacity; ++k) {
+      const long g = static_cast<long>(b) * s.capacity + k;
+      const std::size_t off = AosoaState::block_offset(g);
+      const int i = s.slot_index[g];
+      if (k >= s.used[b]) {  // empty: index -1, data 0
+        ASSERT_EQ(i, AosoaState::kEmpty) << "bucket " << b << " slot " << k;
+        for (int c = 0; c < 3; ++c) {
+          ASSERT_EQ(s.block_pos[off + 8 * c], 0.0);
+          ASSERT_EQ(s.block_vel[off + 8 * c], 0.0);
+        }
+        ASSERT_EQ(s.block_prs[g], 0.0);
+        continue;
+      }
+      ASSERT_GE(i, 0);
+      ++seen[i];
+      ASSERT_EQ(s.slot_of[i], g);
+      ASSERT_EQ(bucket_of(p, s.p.pos[3 * i], s.p.pos[3 * i + 1], s.p.pos[3 * i + 2]), b);
+      for (int c = 0; c < 3; ++c) {
+        ASSERT_EQ(s.block_pos[off + 8 * c], s.p.pos[3 * i + c]);
+        ASSERT_EQ(s.block_vel[off + 8 * c], s.p.vel[3 * i + c]);
+      }
+      if (k > 0) ASSERT_LT(s.slot_index[g - 1], i) << "slots in particle-id order";
+    }
+    ASSERT_EQ(s.used[b], s.count[b]);
+  }
+  for (std::size_t i = 0; i < s.size(); ++i) ASSERT_EQ(seen[i], s.p.type[i] == kGhost ? 0 : 1) << i;
+}
+
+TEST(Relocation, EveryParticleInOneSlotOfItsBucket) {
+  if (!aosoa_available()) GTEST_SKIP() << "no AVX-512 here";
+  Scene scene = test::reference_scene("textbook_19136");
+  AosoaState s(make_params(scene), SolverOptions{});
+  s.load(generate_particles(scene));
+  aosoa_avx512::bucket(s);
+  aosoa_avx512::relocate(s);
+  expect_consistent(s);
+  // After particles move (and buckets empty out and fill up) the next relocation is clean too.
+  for (int step = 0; step < 30; ++step)
+    for (Kernel k : kStepKernels) {
+      if (k == Kernel::bucket) aosoa_avx512::bucket(s);
+      if (k == Kernel::relocate) aosoa_avx512::relocate(s);
+      if (k == Kernel::viscosity) aosoa_avx512::viscosity(s);
+      if (k == Kernel::update1) aosoa_avx512::update1(s);
+      if (k == Kernel::collision) aosoa_avx512::collision(s);
+      if (k == Kernel::pressure) aosoa_avx512::pressure(s);
+      if (k == Kernel::pressure_gradient) aosoa_avx512::pressure_gradient(s);
+      if (k == Kernel::update2) aosoa_avx512::update2(s);
+    }
+  aosoa_avx512::bucket(s);
+  aosoa_avx512::relocate(s);
+  expect_consistent(s);
+}
+
+TEST(Relocation, OverflowGrowsTheBlocksAndKeepsTheResults) {
+  if (!aosoa_available()) GTEST_SKIP() << "no AVX-512 here";
+  Scene scene = test::reference_scene("hydrostatic");
+  const Params params = make_params(scene);
+  const ParticleSet initial = generate_particles(scene);
+  // Capacity 8 where the lattice puts up to 27 particles in a bucket: a crowded start.
+  AosoaState s(params, SolverOptions{1, kDefaultTuning, 8});
+  s.load(initial);
+  EXPECT_EQ(s.capacity, 8);
+  aosoa_avx512::bucket(s);
+  EXPECT_EQ(s.overflows, 1);
+  EXPECT_GE(s.capacity, s.max_occupancy);
+  aosoa_avx512::relocate(s);
+  expect_consistent(s);
+
+  std::vector<std::pair<std::string, double>> counters;
+  const ParticleSet ref = run_steps(resolve_choice("aos_serial", "", 1), params, initial, 20);
+  const ParticleSet got =
+      run_steps(resolve_choice("aosoa_avx512", "dynamic,64", 2), params, initial, 20, 8, &counters);
+  std::map<std::string, double> c(counters.begin(), counters.end());
+  EXPECT_GE(c["bucket_overflows"], 1);
+  const StateDifference d = compare_states(ref, got, params.l0);
+  EXPECT_TRUE(within(d, CheckTolerances{})) << d.position_l0 << " " << d.velocity;
+}
+
+}  // namespace
+}  // namespace mps
