@@ -10,7 +10,7 @@ APT_PACKAGES := cmake ninja-build g++ make pkg-config libgtest-dev libbenchmark-
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 STAMP := $(shell date -u +%Y%m%d-%H%M%S)-$(shell hostname -s)
 
-.PHONY: all setup deps venv configure build test bench validate clean
+.PHONY: all setup deps venv configure build test sanitize bench validate clean
 
 all: build
 
@@ -47,6 +47,17 @@ test: build venv
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 	MPS_BUILD_DIR=$(abspath $(BUILD)) $(VENV)/bin/python -m pytest -q tests/python
 
+# The variant checks under AddressSanitizer and UBSan (valgrind cannot run AVX-512 code),
+# so an out-of-bounds AoSoA write cannot hide; bucket capacity 8 forces the overflow path.
+ASAN_BUILD ?= build-asan
+SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+sanitize: deps
+	cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=$(SANITIZE_FLAGS)"
+	cmake --build $(ASAN_BUILD) -j $(JOBS) --target mps mps_tests
+	$(ASAN_BUILD)/tests/mps_tests --gtest_filter='AllVariants*:Check.*:Relocation.*:Buckets.*:StabilityGuard.*'
+	MPS_NO_PROGRESS=1 $(ASAN_BUILD)/mps check --scene hydrostatic --steps 10 --threads 1,2 --tunings dynamic,64 static
+	MPS_NO_PROGRESS=1 $(ASAN_BUILD)/mps check --scene hydrostatic --steps 10 --threads 2 --tunings dynamic,8 --bucket-capacity 8
+
 validate: build
 	$(BUILD)/mps validate
 
@@ -57,4 +68,4 @@ bench: build venv
 	@echo "results in results/$(STAMP)"
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD)
