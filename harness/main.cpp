@@ -161,6 +161,10 @@ int cmd_run(const RunArgs& a) {
         {"checksum", r.checksum},
         {"status", status},
         {"build", build_json()},
+        {"openmp",
+         {{"OMP_PROC_BIND", std::getenv("OMP_PROC_BIND") ? std::getenv("OMP_PROC_BIND") : ""},
+          {"OMP_PLACES", std::getenv("OMP_PLACES") ? std::getenv("OMP_PLACES") : ""},
+          {"set_by_harness", std::getenv("MPS_OMP_BINDING_SET") != nullptr}}},
     };
     for (const auto& k : kKernels) {
       j["kernel_seconds"][std::string(k.name)] = r.kernels.seconds[index(k.id)];
