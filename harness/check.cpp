@@ -27,6 +27,11 @@ double max_diff(const std::vector<double>& a, const std::vector<double>& b) {
 
 StateDifference compare_states(const ParticleSet& ref, const ParticleSet& s, double l0) {
   StateDifference d;
+  if (ref.size() != s.size()) {  // a variant that lost or invented particles
+    d.position_l0 = d.velocity = d.pressure = INFINITY;
+    d.ghosts_equal = false;
+    return d;
+  }
   d.position_l0 = max_diff(ref.pos, s.pos) / l0;
   const double u = max_abs(ref.vel), p = max_abs(ref.prs);
   d.velocity = u > 0 ? max_diff(ref.vel, s.vel) / u : max_diff(ref.vel, s.vel);

@@ -2,6 +2,7 @@
 #include "harness/choice.hpp"
 
 #include <omp.h>
+#include <sched.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -47,22 +48,21 @@ SolverChoice resolve_choice(const std::string& variant, const std::string& tunin
 }
 
 int physical_cores() {
-  // Distinct (physical id, core id) pairs; falls back to the online CPUs.
-  std::ifstream in("/proc/cpuinfo");
+  // Distinct (package, core) pairs among the CPUs this process may run on (affinity and
+  // cgroups respected); falls back to the CPU count OpenMP sees.
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) != 0) return omp_get_num_procs();
   std::set<std::pair<int, int>> cores;
-  std::string line;
-  int physical = 0;
-  while (std::getline(in, line)) {
-    std::istringstream ls(line.substr(line.find(':') == std::string::npos ? 0 : line.find(':') + 1));
-    if (line.rfind("physical id", 0) == 0) ls >> physical;
-    if (line.rfind("core id", 0) == 0) {
-      int core = 0;
-      ls >> core;
-      cores.insert({physical, core});
-    }
+  for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
+    if (!CPU_ISSET(cpu, &set)) continue;
+    const std::string dir = "/sys/devices/system/cpu/cpu" + std::to_string(cpu) + "/topology/";
+    int package = -1, core = -1;
+    std::ifstream(dir + "physical_package_id") >> package;
+    std::ifstream(dir + "core_id") >> core;
+    cores.insert({package, core < 0 ? cpu : core});
   }
-  if (!cores.empty()) return static_cast<int>(cores.size());
-  return static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN));
+  return cores.empty() ? omp_get_num_procs() : static_cast<int>(cores.size());
 }
 
 }  // namespace mps

@@ -265,8 +265,11 @@ int cmd_check(const CheckArgs& a) {
       }
     }
   }
-  for (const auto& name : a.variants)
-    if (!find_variant(name)) resolve_choice(name, "", 1);  // throws: unknown variant
+  for (const auto& name : a.variants) resolve_choice(name, "", 1);  // unknown or unavailable: exit 2
+  for (const auto& name : a.tunings)
+    if (!tuning_from_name(name) || name == kSerialTuning.name())
+      throw BadInput("unknown tuning '" + name + "' (see mps list)");
+  if (runs.empty()) throw BadInput("nothing to check: no available variant matches");
   const CheckTolerances tol = CheckTolerances::for_steps(a.steps);
   std::printf("mps check: %s, %ld steps from the same initial state, against aos_serial\n",
               s.name.c_str(), a.steps);
@@ -275,8 +278,14 @@ int cmd_check(const CheckArgs& a) {
               tol.position_l0, tol.velocity, tol.pressure);
   const SolverChoice reference = resolve_choice("aos_serial", "", 1);
   const ParticleSet ref = run_steps(reference, params, initial, a.steps);
+  if (a.steps > 60)
+    std::printf("note: over %ld steps round-off grows and the bounds grow with it; beyond about 60 "
+                "steps they no longer resolve a single dropped lane in one step\n",
+                a.steps);
   std::printf("%-36s %11s %11s %11s %7s %17s %s\n", "variant/tuning/threads", "pos/l0", "velocity",
               "pressure", "ghosts", "checksum", "");
+  std::printf("%-36s %11s %11s %11s %7s %016llx %s\n", reference.label().c_str(), "-", "-", "-", "-",
+              static_cast<unsigned long long>(checksum(ref)), "reference");
   int failed = 0;
   for (const SolverChoice& c : runs) {
     std::vector<std::pair<std::string, double>> counters;
@@ -337,6 +346,8 @@ void bind_openmp_threads(char** argv) {
 
 int main(int argc, char** argv) {
   bind_openmp_threads(argv);
+  if (const char* f = std::getenv("MPS_INJECT_FAULT"); f && *f)
+    std::fprintf(stderr, "WARNING: MPS_INJECT_FAULT=%s: kernels are deliberately broken (tests only)\n", f);
   CLI::App app{"mps: explicit MPS (EMPS) benchmark suite"};
   app.require_subcommand(1);
 

@@ -25,6 +25,7 @@ RunResult run_simulation(Solver& solver, const Params& params, const RunSettings
     // The initial frame shows the initial pressure; untimed, and harmless to the run since
     // every step rebuilds buckets and recomputes pressure before using it.
     solver.run(Kernel::bucket);
+    solver.run(Kernel::relocate);  // every neighbour kernel walks the relocated layout
     solver.run(Kernel::pressure_output);
     series->write(solver.canonical(), 0, 0.0);
     r.pvd = series->pvd_path();

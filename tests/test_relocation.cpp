@@ -5,6 +5,7 @@
 #include <map>
 
 #include "harness/check.hpp"
+#include "kernels/reference.hpp"
 #include "tests/test_helpers.hpp"
 #include "variants/aosoa_avx512/kernels.hpp"
 #include "variants/registry.hpp"
@@ -46,6 +47,54 @@ void expect_consistent(const AosoaState& s) {
   for (std::size_t i = 0; i < s.size(); ++i) ASSERT_EQ(seen[i], s.p.type[i] == kGhost ? 0 : 1) << i;
 }
 
+// Between relocations every kernel keeps the slots a mirror of the AoS arrays: a relocated
+// particle's slot holds its current position and velocity, or kLeft once it became a ghost.
+void expect_mirrored(const AosoaState& s, const char* after) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const long g = s.slot_of[i];
+    if (g < 0) continue;
+    if (s.p.type[i] == kGhost) {
+      ASSERT_EQ(s.slot_index[g], AosoaState::kLeft) << after << ": particle " << i;
+      continue;
+    }
+    ASSERT_EQ(s.slot_index[g], static_cast<int>(i)) << after;
+    const std::size_t off = AosoaState::block_offset(g);
+    for (int c = 0; c < 3; ++c) {
+      ASSERT_EQ(s.block_pos[off + 8 * c], s.p.pos[3 * i + c]) << after << ": particle " << i;
+      ASSERT_EQ(s.block_vel[off + 8 * c], s.p.vel[3 * i + c]) << after << ": particle " << i;
+    }
+  }
+}
+
+void run_kernel(AosoaState& s, Kernel k) {
+  switch (k) {
+    case Kernel::bucket: aosoa_avx512::bucket(s); break;
+    case Kernel::relocate: aosoa_avx512::relocate(s); break;
+    case Kernel::viscosity: aosoa_avx512::viscosity(s); break;
+    case Kernel::update1: aosoa_avx512::update1(s); break;
+    case Kernel::collision: aosoa_avx512::collision(s); break;
+    case Kernel::pressure: aosoa_avx512::pressure(s); break;
+    case Kernel::pressure_gradient: aosoa_avx512::pressure_gradient(s); break;
+    case Kernel::update2: aosoa_avx512::update2(s); break;
+    case Kernel::pressure_output: aosoa_avx512::pressure_output(s); break;
+  }
+}
+
+TEST(Relocation, SlotsMirrorEveryKernelIncludingNewGhosts) {
+  if (!aosoa_available()) GTEST_SKIP() << "no AVX-512 here";
+  // The cloud has particles that leave the domain in update1 and update2.
+  reference::Cloud cloud = reference::make_cloud({.jitter = 0.3, .seed = 9});
+  AosoaState s(cloud.params, SolverOptions{});
+  s.load(cloud.state);
+  const std::size_t ghosts0 = s.ghost_count();
+  for (int step = 0; step < 3; ++step)
+    for (Kernel k : kStepKernels) {
+      run_kernel(s, k);
+      if (k != Kernel::bucket) expect_mirrored(s, std::string(name(k)).c_str());
+    }
+  EXPECT_GT(s.ghost_count(), ghosts0);
+}
+
 TEST(Relocation, EveryParticleInOneSlotOfItsBucket) {
   if (!aosoa_available()) GTEST_SKIP() << "no AVX-512 here";
   Scene scene = test::reference_scene("textbook_19136");
@@ -56,16 +105,16 @@ TEST(Relocation, EveryParticleInOneSlotOfItsBucket) {
   expect_consistent(s);
   // After particles move (and buckets empty out and fill up) the next relocation is clean too.
   for (int step = 0; step < 30; ++step)
-    for (Kernel k : kStepKernels) {
-      if (k == Kernel::bucket) aosoa_avx512::bucket(s);
-      if (k == Kernel::relocate) aosoa_avx512::relocate(s);
-      if (k == Kernel::viscosity) aosoa_avx512::viscosity(s);
-      if (k == Kernel::update1) aosoa_avx512::update1(s);
-      if (k == Kernel::collision) aosoa_avx512::collision(s);
-      if (k == Kernel::pressure) aosoa_avx512::pressure(s);
-      if (k == Kernel::pressure_gradient) aosoa_avx512::pressure_gradient(s);
-      if (k == Kernel::update2) aosoa_avx512::update2(s);
-    }
+    for (Kernel k : kStepKernels) run_kernel(s, k);
+  aosoa_avx512::bucket(s);
+  aosoa_avx512::relocate(s);
+  expect_consistent(s);
+  // An overflow in the middle of a run, with live slots: shrink, then the next build grows.
+  const long overflows = s.overflows;
+  s.allocate(8);
+  for (Kernel k : kStepKernels) run_kernel(s, k);
+  EXPECT_EQ(s.overflows, overflows + 1);
+  EXPECT_GE(s.capacity, s.max_occupancy);
   aosoa_avx512::bucket(s);
   aosoa_avx512::relocate(s);
   expect_consistent(s);

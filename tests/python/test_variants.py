@@ -20,14 +20,63 @@ def test_list_json_describes_every_variant(run_mps):
     assert serial["tunings"] == ["none"] and serial["precision"] == "fp64"
 
 
+def available_variants(run_mps):
+    listed = json.loads(run_mps("list", "--json").stdout)["variants"]
+    return [v for v in listed if v["available"]]
+
+
+def check_rows(stdout):
+    return [line for line in stdout.splitlines()
+            if "/threads:" in line and not line.rstrip().endswith("reference")]
+
+
 def test_check_small_scene_every_variant_one_and_two_threads(run_mps):
     r = run_mps("check", "--scene", "hydrostatic", "--steps", "20", "--threads", "1,2",
                 "--tunings", "dynamic,64", "static")
     assert r.returncode == 0, r.stdout + r.stderr
-    rows = [line for line in r.stdout.splitlines() if "/threads:" in line]
-    assert len(rows) == 1 + 3 * 2 * 2  # serial + 3 variants x 2 tunings x 2 thread counts
+    rows = check_rows(r.stdout)
+    want = sum(1 if not v["tunings"] or v["tunings"] == ["none"] else 2 * 2
+               for v in available_variants(run_mps))
+    assert len(rows) == want
     assert all(line.rstrip().endswith("PASS") for line in rows), r.stdout
-    assert "13 passed, 0 failed" in r.stdout
+    assert f"{want} passed, 0 failed" in r.stdout
+
+
+def test_check_fails_on_an_injected_dropped_lane(mps_bin, run_mps):
+    simd = [v["name"] for v in available_variants(run_mps) if v["isa"] != "scalar"]
+    if not simd:
+        import pytest
+        pytest.skip("no SIMD variant can run here")
+    env = dict(os.environ, MPS_NO_PROGRESS="1", MPS_INJECT_FAULT="drop_lane")
+    r = subprocess.run([str(mps_bin), "check", "--scene", "hydrostatic", "--steps", "20",
+                        "--threads", "2", "--tunings", "dynamic,64"],
+                       capture_output=True, text=True, env=env, timeout=300)
+    assert r.returncode == 1, r.stdout
+    assert "deliberately broken" in r.stderr
+    for line in check_rows(r.stdout):
+        name = line.split("/")[0]
+        assert line.rstrip().endswith("FAIL" if name in simd else "PASS"), line
+
+
+def test_output_frames_agree_in_every_variant(run_mps, tmp_path):
+    """Frames 0 and 2 (written after the output pressure pass) match across layouts."""
+    import meshio
+    import numpy as np
+    frames = {}
+    for v in available_variants(run_mps):
+        out = tmp_path / v["name"]
+        r = run_mps("run", "--scene", "hydrostatic", "--steps", "2", "--every", "2", "--output", out,
+                    "--variant", v["name"])
+        assert r.returncode == 0, r.stderr
+        frames[v["name"]] = [meshio.read(out / f"hydrostatic_00000{k}.vtu").point_data["pressure"]
+                             for k in (0, 2)]
+    ref = frames["aos_serial"]
+    assert ref[1].max() > 1.0  # gravity has compressed the water by step 2
+    # P = rho A2 (n - n0) cancels numbers of size n0: round-off scales with rho c^2.
+    scale = 1000.0 * 22.0 ** 2
+    for name, p in frames.items():
+        for k in (0, 1):
+            np.testing.assert_allclose(p[k], ref[k], rtol=0, atol=1e-12 * scale, err_msg=name)
 
 
 def test_unavailable_variant_is_reported_and_refused(mps_bin):
@@ -43,9 +92,13 @@ def test_unavailable_variant_is_reported_and_refused(mps_bin):
     r = run("check", "--scene", "hydrostatic", "--steps", "5", "--tunings", "dynamic,64")
     assert r.returncode == 0, r.stdout
     assert "aosoa_avx512" in r.stdout and "unavailable" in r.stdout
+    r = run("check", "--scene", "hydrostatic", "--steps", "5", "--variants", "soa_avx512")
+    assert r.returncode == 2 and "cannot run on this machine" in r.stderr
 
 
 def test_tuning_and_thread_rules(run_mps):
+    r = run_mps("check", "--scene", "hydrostatic", "--steps", "1", "--tunings", "dynamic,65")
+    assert r.returncode == 2 and "unknown tuning" in r.stderr
     r = run_mps("run", "--scene", "hydrostatic", "--steps", "1", "--variant", "aos_omp", "--tuning", "dynamic,3")
     assert r.returncode == 2 and "has no tuning 'dynamic,3'" in r.stderr
     r = run_mps("run", "--scene", "hydrostatic", "--steps", "1", "--variant", "aos_serial", "--threads", "2")

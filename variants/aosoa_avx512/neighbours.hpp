@@ -39,7 +39,7 @@ inline void for_each_block(const AosoaState& s, int i, double xi, double yi, dou
               _mm256_load_si256(reinterpret_cast<const __m256i*>(index + blk.slot)));
           const __mmask8 filled = static_cast<__mmask8>(
               _mm512_mask_cmpge_epi32_mask(simd::tail_mask(used[b] - k), idx, _mm512_setzero_si512()));
-          blk.live = simd::not_self(filled, _mm512_castsi512_si256(idx), i);
+          blk.live = simd::not_self(filled, _mm512_castsi512_si256(idx), i) & s.lane_mask;
           blk.dx = _mm512_sub_pd(_mm512_load_pd(pos + blk.group), vx);
           blk.dy = _mm512_sub_pd(_mm512_load_pd(pos + blk.group + 8), vy);
           blk.dz = _mm512_sub_pd(_mm512_load_pd(pos + blk.group + 16), vz);

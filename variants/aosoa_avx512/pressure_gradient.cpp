@@ -18,7 +18,9 @@ void pressure_gradient(AosoaState& s) {
     __m512d lowest = _mm512_set1_pd(s.p.prs[i]);
     for_each_block(s, i, xi[0], xi[1], xi[2], [&](const Block& b) {
       const __mmask8 m = simd::below(b.live, b.dist2, re2);
-      lowest = _mm512_mask_min_pd(lowest, m, lowest, _mm512_load_pd(prs + b.slot));
+      // min(a, b) returns b when a is NaN: P_j first, so a NaN P_j is ignored as in the scalar
+      // `if (P_j < Pmin)`.
+      lowest = _mm512_mask_min_pd(lowest, m, _mm512_load_pd(prs + b.slot), lowest);
     });
     const __m512d pmin = _mm512_set1_pd(_mm512_reduce_min_pd(lowest));
     __m512d sx = _mm512_setzero_pd(), sy = sx, sz = sx;

@@ -10,7 +10,7 @@ int round_up(int n, int to) { return (n + to - 1) / to * to; }
 }  // namespace
 
 AosoaState::AosoaState(const Params& prm, const SolverOptions& o)
-    : params(prm), requested_capacity_(o.bucket_capacity) {}
+    : params(prm), lane_mask(simd_lane_mask()), requested_capacity_(o.bucket_capacity) {}
 
 void AosoaState::allocate(int new_capacity) {
   capacity = round_up(std::max(new_capacity, 1), kLanes);

@@ -7,6 +7,7 @@
 #include "kernels/params.hpp"
 #include "kernels/particles.hpp"
 #include "variants/common/aligned.hpp"
+#include "variants/common/fault.hpp"
 #include "variants/common/table_solver.hpp"
 
 namespace mps {
@@ -32,6 +33,7 @@ struct AosoaState {
   AlignedVector<double> block_pos, block_vel, block_prs;
   AlignedVector<int> slot_index;  // particle id of each slot, or kEmpty / kLeft
   std::vector<int> slot_of;       // global slot of each relocated particle, -1 if none
+  unsigned char lane_mask;        // 0xFF; see variants/common/fault.hpp
 
   AosoaState(const Params& prm, const SolverOptions& o);
   void load(const ParticleSet& s);

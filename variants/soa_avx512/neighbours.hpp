@@ -38,7 +38,8 @@ inline void for_each_block(const SoaState& s, int i, double xi, double yi, doubl
         const __m512i types =
             _mm512_mask_i32gather_epi32(ghost, tail, _mm512_castsi256_si512(blk.idx), type, 4);
         blk.live = simd::not_self(
-            static_cast<__mmask8>(_mm512_mask_cmpneq_epi32_mask(tail, types, ghost)), blk.idx, i);
+            static_cast<__mmask8>(_mm512_mask_cmpneq_epi32_mask(tail, types, ghost)), blk.idx, i) &
+            s.lane_mask;
         const __m512d zero = _mm512_setzero_pd();
         blk.dx = _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, tail, blk.idx, x, 8), vx);
         blk.dy = _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, tail, blk.idx, y, 8), vy);

@@ -5,6 +5,7 @@
 
 #include "kernels/params.hpp"
 #include "kernels/particles.hpp"
+#include "variants/common/fault.hpp"
 #include "variants/common/table_solver.hpp"
 
 namespace mps {
@@ -18,8 +19,9 @@ struct SoaState {
   // one contiguous range.
   std::vector<int> bucket_start, bucket_particles, bucket_fill;
   ParticleSet cache;
+  unsigned char lane_mask;  // 0xFF; see variants/common/fault.hpp
 
-  SoaState(const Params& prm, const SolverOptions&) : params(prm) {}
+  SoaState(const Params& prm, const SolverOptions&) : params(prm), lane_mask(simd_lane_mask()) {}
   void load(const ParticleSet& s);
   const ParticleSet& canonical();
   std::size_t size() const { return type.size(); }
