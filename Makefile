@@ -10,7 +10,7 @@ APT_PACKAGES := cmake ninja-build g++ make pkg-config libgtest-dev libbenchmark-
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 STAMP := $(shell date -u +%Y%m%d-%H%M%S)-$(shell hostname -s)
 
-.PHONY: all setup deps venv configure build test sanitize bench validate clean
+.PHONY: all setup deps venv configure build test sanitize bench bench-smoke validate clean
 
 all: build
 
@@ -64,11 +64,30 @@ sanitize: deps
 validate: build
 	$(BUILD)/mps validate
 
-# Until the benchmark harness lands: the full 2,000-step reference run of the paper's scene.
+# The paper reproduction on dambreak_41352: aos_serial at 1 thread, every other variant at
+# 1, 2, 4, ... and all cores with its default tuning, 2,000 steps. BENCH_PROFILE=quick runs
+# 200 steps (a few minutes); BENCH_PROFILE=full every tuning. VARIANTS=a,b THREADS=1,2
+# STEPS=N REPEAT=R narrow or widen it; OUT=DIR names the results directory.
+BENCH_PROFILE ?= default
+ifeq ($(BENCH_PROFILE),quick)
+STEPS ?= 200
+endif
+STEPS ?= 2000
+REPEAT ?= 1
+BENCH_ARGS = --steps $(STEPS) --repeat $(REPEAT) $(if $(VARIANTS),--variants $(VARIANTS)) \
+  $(if $(THREADS),--threads $(THREADS)) $(if $(OUT),--out $(OUT)) \
+  $(if $(filter full,$(BENCH_PROFILE)),--tunings all)
 bench: build venv
-	@mkdir -p results/$(STAMP)
-	$(BUILD)/mps run --scene dambreak_41352 --variant aos_serial --json results/$(STAMP)/aos_serial.json
-	@echo "results in results/$(STAMP)"
+	@case "$(BENCH_PROFILE)" in default|quick|full) ;; *) echo "BENCH_PROFILE must be default, quick or full"; exit 2;; esac
+	$(BUILD)/mps bench $(BENCH_ARGS)
+
+# CI's smoke run: every variant at 2 threads (aos_serial at 1), 50 steps, into a temporary
+# directory, then a check that every record and the context are complete and valid.
+bench-smoke: build venv
+	@dir=$$(mktemp -d)/smoke; \
+	MPS_NO_PROGRESS=1 $(BUILD)/mps bench --steps 50 --threads 2 --out $$dir && \
+	MPS_NO_PROGRESS=1 $(BUILD)/mps bench --steps 50 --threads 1 --variants aos_serial --resume $$dir && \
+	$(VENV)/bin/python -m analysis.schema $$dir
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD)

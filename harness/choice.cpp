@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -48,8 +49,12 @@ SolverChoice resolve_choice(const std::string& variant, const std::string& tunin
 }
 
 int physical_cores() {
-  // Distinct (package, core) pairs among the CPUs this process may run on (affinity and
-  // cgroups respected); falls back to the CPU count OpenMP sees.
+  // With OMP_PLACES=cores, libgomp has already made one place per core this process may use
+  // (and bound the initial thread to the first, so its affinity mask no longer tells).
+  if (const char* places = std::getenv("OMP_PLACES"); places && std::string(places) == "cores" &&
+                                                       omp_get_num_places() > 0)
+    return omp_get_num_places();
+  // Otherwise: distinct (package, core) pairs among the CPUs this process may run on.
   cpu_set_t set;
   CPU_ZERO(&set);
   if (sched_getaffinity(0, sizeof set, &set) != 0) return omp_get_num_procs();

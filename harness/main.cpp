@@ -9,7 +9,9 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
+#include "harness/bench.hpp"
 #include "harness/check.hpp"
 #include "harness/choice.hpp"
 #include "harness/progress.hpp"
@@ -400,6 +402,19 @@ int main(int argc, char** argv) {
   check->add_option("--threads", check_args.threads, "thread counts (default: 1 and all cores)")->delimiter(',')->check(kPositive);
   check->add_option("--bucket-capacity", check_args.bucket_capacity, "AoSoA slots per bucket to start with")->check(kPositive);
 
+  BenchConfig bench_cfg;
+  std::string bench_threads, summarize_dir;
+  auto* bench = app.add_subcommand("bench", "time full simulations for every (variant, tuning, threads)");
+  bench->add_option("--scene", bench_cfg.scene, "scene (default dambreak_41352)");
+  bench->add_option("--variants", bench_cfg.variants, "variants (default: every available one)")->delimiter(',');
+  bench->add_option("--tunings", bench_cfg.tunings, "tunings, space separated, or all (default: each variant's default)");
+  bench->add_option("--threads", bench_threads, "comma-separated thread counts or all (default: 1, 2, 4, ... and all cores)");
+  bench->add_option("--steps", bench_cfg.steps, "steps per run (default 2000)")->check(kPositive);
+  bench->add_option("--repeat", bench_cfg.repeat, "repeats of each configuration (default 1)")->check(kPositive);
+  bench->add_option("--out", bench_cfg.out, "new results directory (default results/<date>-<time>-<host>)");
+  bench->add_option("--resume", bench_cfg.resume, "continue this results directory, skipping records done");
+  bench->add_option("--summarize", summarize_dir, "only print the summary of an existing results directory");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -410,6 +425,33 @@ int main(int argc, char** argv) {
     if (*info) return cmd_info(info_scene, info_json);
     if (*list) return cmd_list(list_json);
     if (*check) return cmd_check(check_args);
+    if (*bench) {
+      if (!summarize_dir.empty()) {
+        if (!std::filesystem::exists(std::filesystem::path(summarize_dir) / "runs.jsonl"))
+          throw BadInput("--summarize " + summarize_dir + ": no runs.jsonl there");
+        summarize_results(summarize_dir, true);
+        return kOk;
+      }
+      if (!bench_threads.empty() && bench_threads != "all") {
+        std::stringstream ss(bench_threads);
+        std::string item;
+        while (std::getline(ss, item, ',')) {
+          int n = 0;
+          try {
+            n = std::stoi(item);
+          } catch (const std::exception&) {
+          }
+          if (n < 1) throw BadInput("--threads: '" + item + "' is not a positive thread count");
+          bench_cfg.threads.push_back(n);
+        }
+      }
+      if (!bench_cfg.out.empty() && !bench_cfg.resume.empty()) throw BadInput("give --out or --resume, not both");
+      bench_cfg.progress = progress_wanted();
+      bench_cfg.stop = &g_stop;
+      std::signal(SIGINT, on_signal);
+      std::signal(SIGTERM, on_signal);
+      return run_bench(bench_cfg);
+    }
     if (*run) return cmd_run(run_args);
     if (*val) return cmd_validate(quick, validate_variant, validate_threads, only);
   } catch (const SceneError& e) {

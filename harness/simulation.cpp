@@ -70,14 +70,18 @@ RunResult run_simulation(Solver& solver, const Params& params, const RunSettings
       series->write(solver.canonical(), step, time);
       r.output_seconds += seconds_since(t0);
     }
-    if (cfg.after_step) cfg.after_step(step, time, solver);
+    if (cfg.after_step) {
+      t0 = std::chrono::steady_clock::now();
+      cfg.after_step(step, time, solver);
+      r.callback_seconds += seconds_since(t0);
+    }
     if (bar.due()) bar.update(step, time, r.particles - solver.ghost_count());
     if (cfg.stop && cfg.stop->load()) {
       r.interrupted = step < cfg.steps;
       break;
     }
   }
-  r.wall_seconds = seconds_since(start);
+  r.wall_seconds = seconds_since(start) - r.callback_seconds;
   bar.update(r.steps_done, r.steps_done * params.dt, r.particles - solver.ghost_count());
   bar.finish();
   r.ghosts = solver.ghost_count();

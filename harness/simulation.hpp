@@ -28,7 +28,8 @@ struct RunSettings {
 
 struct RunResult {
   long steps_done = 0;
-  double wall_seconds = 0;     // the whole loop, guard and output included
+  double wall_seconds = 0;     // the whole loop, guard and output included, after_step not
+  double callback_seconds = 0; // time spent in after_step (diagnostics), excluded from wall
   KernelTimes kernels;
   double guard_seconds = 0, output_seconds = 0;
   std::size_t particles = 0, fluid = 0, ghosts = 0;  // fluid: at the start

@@ -1,0 +1,171 @@
+// Environment capture: /proc, /sys, uname, git, OpenMP affinity, likwid.
+#include "harness/context.hpp"
+
+#include <omp.h>
+#include <sched.h>
+#include <sys/utsname.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#include "harness/choice.hpp"
+#include "harness/scene_info.hpp"
+
+namespace mps {
+
+namespace {
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string s = ss.str();
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  return s;
+}
+
+std::string cpuinfo_field(const std::string& field) {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(field, 0) == 0 && line.find(':') != std::string::npos) {
+      std::string v = line.substr(line.find(':') + 1);
+      return v.empty() ? v : v.substr(v.find_first_not_of(' '));
+    }
+  return "";
+}
+
+std::string os_name() {
+  std::ifstream in("/etc/os-release");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("PRETTY_NAME=", 0) == 0) {
+      std::string v = line.substr(12);
+      if (v.size() >= 2 && v.front() == '"') v = v.substr(1, v.size() - 2);
+      return v;
+    }
+  return "";
+}
+
+nlohmann::json caches() {
+  nlohmann::json out = nlohmann::json::array();
+  for (int k = 0; k < 8; ++k) {
+    const std::string dir = "/sys/devices/system/cpu/cpu0/cache/index" + std::to_string(k) + "/";
+    const std::string size = read_file(dir + "size");
+    if (size.empty()) break;
+    out.push_back({{"level", read_file(dir + "level")}, {"type", read_file(dir + "type")},
+                   {"size", size}, {"shared_with_cpus", read_file(dir + "shared_cpu_list")}});
+  }
+  return out;
+}
+
+long mem_total_kib() {
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  long value = 0;
+  while (in >> key >> value) {
+    if (key == "MemTotal:") return value;
+    in.ignore(256, '\n');
+  }
+  return 0;
+}
+
+// The CPU every OpenMP thread of a parallel region runs on, sampled a few times.
+nlohmann::json observed_affinity(int threads) {
+  omp_set_num_threads(threads);
+  std::vector<std::set<int>> cpus(threads);
+  for (int round = 0; round < 20; ++round) {
+#pragma omp parallel
+    {
+      volatile double x = 0;
+      for (int k = 0; k < 200000; ++k) x = x + k;  // long enough for the scheduler to place us
+#pragma omp critical
+      cpus[omp_get_thread_num()].insert(sched_getcpu());
+    }
+  }
+  nlohmann::json out = nlohmann::json::array();
+  for (int t = 0; t < threads; ++t) out.push_back({{"thread", t}, {"cpus", cpus[t]}});
+  return out;
+}
+
+const char* env_or_empty(const char* name) {
+  const char* v = std::getenv(name);
+  return v ? v : "";
+}
+
+}  // namespace
+
+std::string command_output(const std::string& command) {
+  std::array<char, 512> buf{};
+  std::string out;
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen((command + " 2>&1").c_str(), "r"), pclose);
+  if (!pipe) return "";
+  while (fgets(buf.data(), buf.size(), pipe.get())) out += buf.data();
+  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+  return out;
+}
+
+CounterAccess likwid_counter_access() {
+  if (command_output("command -v likwid-perfctr").empty())
+    return {false, "likwid-perfctr is not installed"};
+  const std::string probe = command_output("likwid-perfctr -g FLOPS_DP -C 0 true");
+  for (const char* sign : {"Cannot get access to MSRs", "perf_event", "not supported", "ERROR",
+                           "Error", "Cannot"})
+    if (probe.find(sign) != std::string::npos) {
+      std::string first = probe.substr(probe.find(sign));
+      return {false, "likwid-perfctr cannot count here: " + first.substr(0, first.find('\n')) +
+                         " (hardware counters are not exposed, e.g. in a VM)"};
+    }
+  return {true, ""};
+}
+
+nlohmann::json machine_context(const std::vector<int>& thread_counts) {
+  nlohmann::json c;
+  utsname u{};
+  uname(&u);
+  const std::string flags = cpuinfo_field("flags");
+  nlohmann::json isa = nlohmann::json::array();
+  for (const char* f : {"sse4_2", "avx", "avx2", "fma", "avx512f", "avx512dq", "avx512cd",
+                        "avx512bw", "avx512vl", "avx512_fp16"})
+    if ((" " + flags + " ").find(std::string(" ") + f + " ") != std::string::npos) isa.push_back(f);
+  c["cpu"] = {{"model", cpuinfo_field("model name")},
+              {"physical_cores", physical_cores()},
+              {"logical_cpus", omp_get_num_procs()},
+              {"isa", isa},
+              {"caches", caches()},
+              {"hypervisor", flags.find("hypervisor") != std::string::npos}};
+  c["memory_bytes"] = mem_total_kib() * 1024.0;
+  c["os"] = {{"name", os_name()}, {"kernel", std::string(u.release)}, {"host", std::string(u.nodename)}};
+  c["build"] = build_json();
+  const std::string src = MPS_SOURCE_DIR;
+  c["git"] = {{"commit", command_output("git -C '" + src + "' rev-parse HEAD")},
+              {"dirty", !command_output("git -C '" + src + "' status --porcelain").empty()}};
+  c["openmp"] = {{"OMP_PROC_BIND", env_or_empty("OMP_PROC_BIND")},
+                 {"OMP_PLACES", env_or_empty("OMP_PLACES")},
+                 {"OMP_NUM_THREADS", env_or_empty("OMP_NUM_THREADS")},
+                 {"set_by_harness", std::getenv("MPS_OMP_BINDING_SET") != nullptr}};
+  for (int t : thread_counts) c["openmp"]["observed_affinity"][std::to_string(t)] = observed_affinity(t);
+  const CounterAccess likwid = likwid_counter_access();
+  c["likwid"] = {
+#ifdef MPS_HAVE_LIKWID
+      {"marker_api_compiled", true},
+#else
+      {"marker_api_compiled", false},
+#endif
+      {"counters_usable", likwid.usable},
+      {"reason", likwid.reason}};
+  const std::time_t now = std::time(nullptr);
+  char date[64];
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  c["date"] = date;
+  return c;
+}
+
+}  // namespace mps

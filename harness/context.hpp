@@ -1,0 +1,24 @@
+// The machine and build a result was measured on, stamped into every results directory.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace mps {
+
+// CPU, cores, ISA, caches, memory, OS, compiler and flags, git commit and dirtiness, OpenMP
+// settings and the CPU each thread actually ran on for the given thread counts, likwid, date.
+nlohmann::json machine_context(const std::vector<int>& thread_counts);
+
+// Whether likwid-perfctr can count here; reason says why not (e.g. no MSR access in a VM).
+struct CounterAccess {
+  bool usable = false;
+  std::string reason;
+};
+CounterAccess likwid_counter_access();
+
+// Output of a shell command (stdout and stderr), trimmed; empty when it cannot run.
+std::string command_output(const std::string& command);
+
+}  // namespace mps

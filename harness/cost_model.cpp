@@ -1,0 +1,60 @@
+// Counting candidates and in-range pairs with the textbook's bucket walk.
+#include "harness/cost_model.hpp"
+
+#include <algorithm>
+
+#include "variants/common/aos_state.hpp"
+
+namespace mps {
+
+double KernelCounts::flops() const {
+  // The table's per-candidate and per-pair flops cover all passes of a distinct pair;
+  // candidates and pairs here count every pass.
+  const CostModel& c = info(kernel).cost;
+  const double passes = std::max(c.neighbour_passes, 1);
+  return candidates / passes * c.flops_per_candidate + pairs / passes * c.flops_per_pair +
+         particles * c.flops_per_particle;
+}
+
+std::array<KernelCounts, kKernelCount> count_work(const ParticleSet& state, const Params& p) {
+  AosState s(p, SolverOptions{});
+  s.load(state);
+  // Linked lists as the textbook builds them.
+  for (int i = 0; i < static_cast<int>(state.size()); ++i) {
+    if (state.type[i] == kGhost) continue;
+    const int b = bucket_of(p, state.pos[3 * i], state.pos[3 * i + 1], state.pos[3 * i + 2]);
+    const int last = s.bucket_last[b];
+    s.bucket_last[b] = i;
+    (last == -1 ? s.bucket_first[b] : s.next[last]) = i;
+  }
+  // Per target set (fluid, non-ghost): particles, candidates, pairs within re and rlim.
+  double n[2] = {0, 0}, cand[2] = {0, 0}, in_re[2] = {0, 0}, in_rlim[2] = {0, 0};
+  for (int i = 0; i < static_cast<int>(state.size()); ++i) {
+    if (state.type[i] == kGhost) continue;
+    const double* x = &state.pos[3 * i];
+    double c = 0, re = 0, rl = 0;
+    for_each_candidate(s, x[0], x[1], x[2], [&](int j) {
+      ++c;
+      if (j == i || state.type[j] == kGhost) return;
+      const double* y = &state.pos[3 * j];
+      const double d2 = (y[0] - x[0]) * (y[0] - x[0]) + (y[1] - x[1]) * (y[1] - x[1]) + (y[2] - x[2]) * (y[2] - x[2]);
+      re += d2 < p.re2;
+      rl += d2 < p.rlim2;
+    });
+    for (int set = 0; set < 2; ++set)
+      if (set == 1 || state.type[i] == kFluid) n[set] += 1, cand[set] += c, in_re[set] += re, in_rlim[set] += rl;
+  }
+  std::array<KernelCounts, kKernelCount> out{};
+  for (const auto& k : kKernels) {
+    KernelCounts& o = out[index(k.id)];
+    o.kernel = k.id;
+    const int set = k.cost.targets == Targets::fluid ? 0 : 1;
+    o.particles = n[set];
+    if (k.cost.radius == Radius::none) continue;
+    o.candidates = cand[set] * k.cost.neighbour_passes;
+    o.pairs = (k.cost.radius == Radius::collision ? in_rlim[set] : in_re[set]) * k.cost.neighbour_passes;
+  }
+  return out;
+}
+
+}  // namespace mps
