@@ -19,6 +19,7 @@ find_package(CLI11 2.1 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
 find_library(LIKWID_LIBRARY likwid)
 find_path(LIKWID_INCLUDE_DIR likwid-marker.h)
 
@@ -71,6 +72,10 @@ endif()
 
 add_executable(mps harness/main.cpp)
 target_link_libraries(mps PRIVATE mps_harness CLI11::CLI11)
+
+add_executable(mps_kernels harness/kernel_bench.cpp)
+target_link_libraries(mps_kernels PRIVATE mps_harness benchmark::benchmark)
+target_compile_definitions(mps_kernels PRIVATE MPS_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
 enable_testing()
 add_subdirectory(tests)

@@ -65,28 +65,40 @@ validate: build
 	$(BUILD)/mps validate
 
 # The paper reproduction on dambreak_41352: aos_serial at 1 thread, every other variant at
-# 1, 2, 4, ... and all cores with its default tuning, 2,000 steps. BENCH_PROFILE=quick runs
-# 200 steps (a few minutes); BENCH_PROFILE=full every tuning. VARIANTS=a,b THREADS=1,2
-# STEPS=N REPEAT=R narrow or widen it; OUT=DIR names the results directory.
+# 1, 2, 4, ... and all cores with its default tuning, 2,000 steps; then the kernel benchmarks
+# over all tunings (and the machine's ceilings). BENCH_PROFILE=quick: 200 steps and default
+# tunings only; BENCH_PROFILE=full: every tuning in the full runs too. VARIANTS=a,b
+# THREADS=1,2 STEPS=N REPEAT=R narrow or widen it; OUT=DIR names the results directory;
+# LIKWID=1 adds likwid-perfctr counters where the machine has them.
 BENCH_PROFILE ?= default
 ifeq ($(BENCH_PROFILE),quick)
 STEPS ?= 200
+KERNEL_MIN_TIME ?= 0.02
+KERNEL_FILTER ?= /(none|dynamic,64)/
 endif
 STEPS ?= 2000
 REPEAT ?= 1
+KERNEL_MIN_TIME ?= 0.2
+KERNEL_FILTER ?= .
+LIKWID ?= 0
+OUT ?= results/$(STAMP)
 BENCH_ARGS = --steps $(STEPS) --repeat $(REPEAT) $(if $(VARIANTS),--variants $(VARIANTS)) \
-  $(if $(THREADS),--threads $(THREADS)) $(if $(OUT),--out $(OUT)) \
-  $(if $(filter full,$(BENCH_PROFILE)),--tunings all)
+  $(if $(THREADS),--threads $(THREADS)) $(if $(filter full,$(BENCH_PROFILE)),--tunings all)
 bench: build venv
 	@case "$(BENCH_PROFILE)" in default|quick|full) ;; *) echo "BENCH_PROFILE must be default, quick or full"; exit 2;; esac
-	$(BUILD)/mps bench $(BENCH_ARGS)
+	$(BUILD)/mps bench $(BENCH_ARGS) --out $(OUT)
+	BUILD=$(BUILD) VENV_PYTHON=$(VENV)/bin/python harness/kernel_benchmarks.sh $(OUT) $(KERNEL_MIN_TIME) $(LIKWID) '$(KERNEL_FILTER)'
+	$(VENV)/bin/python -m analysis.schema $(OUT)
+	@echo "results in $(OUT) (figures: python -m analysis, once the analysis lands)"
 
-# CI's smoke run: every variant at 2 threads (aos_serial at 1), 50 steps, into a temporary
-# directory, then a check that every record and the context are complete and valid.
+# CI's smoke run: every variant at 2 threads (aos_serial at 1), 50 steps, kernel benchmarks
+# of the default tunings with a short minimum time, into a temporary directory; then a check
+# that every record and the context are complete and valid.
 bench-smoke: build venv
 	@dir=$$(mktemp -d)/smoke; \
 	MPS_NO_PROGRESS=1 $(BUILD)/mps bench --steps 50 --threads 2 --out $$dir && \
 	MPS_NO_PROGRESS=1 $(BUILD)/mps bench --steps 50 --threads 1 --variants aos_serial --resume $$dir && \
+	BUILD=$(BUILD) VENV_PYTHON=$(VENV)/bin/python harness/kernel_benchmarks.sh $$dir 0.005 0 '/(none|dynamic,64)/' && \
 	$(VENV)/bin/python -m analysis.schema $$dir
 
 clean:

@@ -69,6 +69,22 @@ def check_context(ctx):
     return problems
 
 
+def check_kernels(doc):
+    """Google Benchmark JSON: names kernel/variant/tuning/threads:N with the rate counters."""
+    problems = []
+    benches = doc.get("benchmarks", [])
+    if not benches:
+        return ["kernels.json holds no benchmark"]
+    for b in benches:
+        parts = b.get("name", "").split("/")
+        if len(parts) < 4 or parts[0] not in KERNELS or not parts[3].startswith("threads:"):
+            problems.append(f"kernels.json: unexpected name {b.get('name')!r}")
+        for c in ("particles_per_second", "pairs_per_second", "candidates_per_second", "real_time"):
+            if not _typed(b.get(c), float):
+                problems.append(f"kernels.json {b.get('name')}: {c} missing")
+    return problems
+
+
 def check_directory(directory):
     directory = pathlib.Path(directory)
     problems = []
@@ -90,6 +106,9 @@ def check_directory(directory):
              r.get("repeat")) for r in records]
     if len(set(keys)) != len(keys):
         problems.append("duplicate records")
+    kernels = directory / "kernels.json"
+    if kernels.exists():
+        problems += check_kernels(json.loads(kernels.read_text()))
     ctx_file = directory / "context.json"
     if not ctx_file.exists():
         problems.append("context.json missing")

@@ -34,6 +34,10 @@ class Solver {
   // NaN/Inf in position or velocity, or a speed above the sound speed; cheap, every step.
   virtual std::optional<Instability> check_stability() const = 0;
   virtual std::size_t ghost_count() const = 0;
+  // A copy of the whole solver state, and copying one back (kernel benchmarks restore what a
+  // kernel wrote between iterations so repeated runs do not drift).
+  virtual std::unique_ptr<Solver> clone() const = 0;
+  virtual void assign(const Solver& other) = 0;
   // Variant-specific counters worth reporting (e.g. AoSoA bucket overflows), name -> value.
   virtual std::vector<std::pair<std::string, double>> counters() const { return {}; }
 };

@@ -55,6 +55,10 @@ class TableSolver final : public Solver {
                             [this](std::size_t i) { return state_.view(i); });
   }
   std::size_t ghost_count() const override { return state_.ghost_count(); }
+  std::unique_ptr<Solver> clone() const override { return std::make_unique<TableSolver>(*this); }
+  void assign(const Solver& other) override {
+    state_ = dynamic_cast<const TableSolver&>(other).state_;
+  }
   std::vector<std::pair<std::string, double>> counters() const override { return state_.counters(); }
 
  private:

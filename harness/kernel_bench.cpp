@@ -1,0 +1,147 @@
+// build/mps_kernels: every kernel x variant x tuning x thread count under Google Benchmark, on
+// a frozen dam-break state (dambreak_41352 at t = 0.3 s, made once by the reference, cached).
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "harness/choice.hpp"
+#include "harness/cost_model.hpp"
+#include "harness/kernel_timer.hpp"
+#include "harness/simulation.hpp"
+#include "kernels/particles.hpp"
+#include "kernels/scene.hpp"
+
+namespace {
+
+using namespace mps;
+namespace fs = std::filesystem;
+
+constexpr const char* kScene = "dambreak_41352";
+constexpr long kFrozenStep = 600;  // t = 0.3 s at dt = 0.0005 s: the surge is under way
+
+void write_state(const fs::path& file, const ParticleSet& s) {
+  const fs::path tmp = file.string() + ".part";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    const std::uint64_t n = s.size();
+    out.write("MPSSTATE", 8);
+    out.write(reinterpret_cast<const char*>(&n), sizeof n);
+    for (const auto* v : {&s.pos, &s.vel, &s.acc})
+      out.write(reinterpret_cast<const char*>(v->data()), 3 * n * sizeof(double));
+    out.write(reinterpret_cast<const char*>(s.prs.data()), n * sizeof(double));
+    out.write(reinterpret_cast<const char*>(s.type.data()), n * sizeof(int));
+  }
+  fs::rename(tmp, file);
+}
+
+bool read_state(const fs::path& file, std::size_t expected, ParticleSet& s) {
+  std::ifstream in(file, std::ios::binary);
+  char magic[8];
+  std::uint64_t n = 0;
+  if (!in.read(magic, 8) || std::string(magic, 8) != "MPSSTATE" ||
+      !in.read(reinterpret_cast<char*>(&n), sizeof n) || n != expected)
+    return false;
+  s.resize(n);
+  for (auto* v : {&s.pos, &s.vel, &s.acc}) in.read(reinterpret_cast<char*>(v->data()), 3 * n * sizeof(double));
+  in.read(reinterpret_cast<char*>(s.prs.data()), n * sizeof(double));
+  in.read(reinterpret_cast<char*>(s.type.data()), n * sizeof(int));
+  return static_cast<bool>(in);
+}
+
+struct Frozen {
+  Params params;
+  ParticleSet state;
+};
+
+const Frozen& frozen() {
+  static const Frozen f = [] {
+    const Scene scene = load_scene(kScene, fs::path(MPS_SOURCE_DIR) / "scenes");
+    Frozen out{make_params(scene), generate_particles(scene)};
+    const fs::path file = fs::path(MPS_BINARY_DIR) / (std::string("frozen_") + kScene + "_step600.bin");
+    if (read_state(file, out.state.size(), out.state)) return out;
+    std::fprintf(stderr, "mps_kernels: making the frozen state (%s advanced %ld steps by aos_serial), "
+                 "once, into %s ...\n", kScene, kFrozenStep, file.string().c_str());
+    const SolverChoice ref = resolve_choice("aos_serial", "", 1);
+    auto solver = ref.variant->make(out.params, ref.options());
+    solver->load(out.state);
+    RunSettings cfg;
+    cfg.steps = kFrozenStep;
+    run_simulation(*solver, out.params, cfg);
+    out.state = solver->canonical();
+    write_state(file, out.state);
+    return out;
+  }();
+  return f;
+}
+
+// Kernels that overwrite their own inputs; the others recompute their output from unchanged
+// inputs and can be repeated as they are.
+bool drifts(Kernel k) {
+  return k == Kernel::update1 || k == Kernel::collision || k == Kernel::update2;
+}
+
+void run_kernel(benchmark::State& st, SolverChoice choice, Kernel k) {
+  const Frozen& f = frozen();
+  auto solver = choice.variant->make(f.params, choice.options());
+  solver->load(f.state);
+  // Bring the state to where the kernel runs in a step: the kernels before it, untimed.
+  for (Kernel before : kStepKernels) {
+    if (before == k) break;
+    solver->run(before);
+  }
+  if (k == Kernel::pressure_output)
+    for (Kernel rest : kStepKernels) solver->run(rest);
+  const auto work = count_work(solver->canonical(), f.params)[index(k)];
+  const auto snapshot = solver->clone();
+  for (auto _ : st) {
+    if (drifts(k)) {
+      st.PauseTiming();
+      solver->assign(*snapshot);
+      st.ResumeTiming();
+    }
+    marker_start(k);
+    solver->run(k);
+    marker_stop(k);
+  }
+  using C = benchmark::Counter;
+  st.counters["particles_per_second"] = C(work.particles, C::kIsIterationInvariantRate);
+  st.counters["pairs_per_second"] = C(work.pairs, C::kIsIterationInvariantRate);
+  st.counters["candidates_per_second"] = C(work.candidates, C::kIsIterationInvariantRate);
+  st.counters["flops_per_second"] = C(work.flops(), C::kIsIterationInvariantRate);
+  st.counters["threads"] = choice.threads;
+}
+
+bool neighbour_kernel(Kernel k) { return info(k).cost.radius != Radius::none; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  std::vector<int> threads = {1};
+  if (physical_cores() > 1) threads.push_back(physical_cores());
+  for (const auto& k : kKernels) {
+    for (const auto& v : variants()) {
+      if (!v.availability().available) continue;
+      // Tunings steer only the neighbour loops; the others run with the default.
+      std::vector<Tuning> tunings = tunings_of(v);
+      if (!neighbour_kernel(k.id)) tunings = {v.info.tunable ? kDefaultTuning : kSerialTuning};
+      for (const Tuning& t : tunings)
+        for (int n : threads) {
+          if (!v.info.tunable && n > 1) continue;
+          const SolverChoice c = resolve_choice(std::string(v.info.name), t.name(), n);
+          const std::string name = std::string(k.name) + "/" + c.label();
+          benchmark::RegisterBenchmark(name.c_str(), run_kernel, c, k.id)
+              ->UseRealTime()
+              ->Unit(benchmark::kMillisecond);
+        }
+    }
+  }
+  markers_init();
+  benchmark::RunSpecifiedBenchmarks();
+  markers_close();
+  benchmark::Shutdown();
+  return 0;
+}

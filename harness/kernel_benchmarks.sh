@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Kernel benchmarks (build/mps_kernels) into a results directory: the machine's ceilings from
+# likwid-bench into its context.json, then Google Benchmark, under likwid-perfctr with the
+# FLOPS_DP and MEM groups when LIKWID=1 and counters are usable (said why not, otherwise).
+# usage: kernel_benchmarks.sh RESULTS_DIR MIN_TIME LIKWID(0|1) [BENCHMARK_FILTER]
+set -euo pipefail
+out=$1 min_time=$2 likwid=${3:-0} filter=${4:-.}
+build=${BUILD:-build}
+python=${VENV_PYTHON:-.venv/bin/python}
+[ -f "$out/context.json" ] || { echo "kernel_benchmarks.sh: $out/context.json missing (run mps bench first)"; exit 2; }
+cores=$("$python" -c "import json,sys; print(json.load(open(sys.argv[1]))['cpu']['physical_cores'])" "$out/context.json")
+
+# Ceilings for the roofline: peak double-precision FLOP/s and copy bandwidth on all cores.
+if command -v likwid-bench > /dev/null; then
+  if grep -qw avx512f /proc/cpuinfo; then peak=peakflops_avx512_fma copy=copy_avx512
+  else peak=peakflops_avx_fma copy=copy_avx; fi
+  echo "ceilings: likwid-bench -t $peak and -t $copy on $cores cores"
+  mflops=$(likwid-bench -t $peak -W N:512kB:"$cores" 2>&1 | awk '/^MFlops\/s/ {print $2}')
+  mbytes=$(likwid-bench -t $copy -W N:2GB:"$cores" 2>&1 | awk '/^MByte\/s/ {print $2}')
+  "$python" - "$out/context.json" "$peak" "${mflops:-}" "$copy" "${mbytes:-}" "$cores" <<'PY'
+import json, sys
+path, peak, mflops, copy, mbytes, cores = sys.argv[1:]
+ctx = json.load(open(path))
+ctx["ceilings"] = {"source": "likwid-bench", "threads": int(cores),
+                   "peak_flops_test": peak, "peak_gflops_per_second": float(mflops) / 1e3 if mflops else None,
+                   "bandwidth_test": copy, "bandwidth_gbytes_per_second": float(mbytes) / 1e3 if mbytes else None}
+json.dump(ctx, open(path, "w"), indent=2)
+PY
+else
+  echo "ceilings: likwid-bench is not installed; context.json gets no ceilings"
+fi
+
+args=(--benchmark_min_time="$min_time" --benchmark_filter="$filter" --benchmark_out_format=json)
+if [ "$likwid" = 1 ]; then
+  probe=$(likwid-perfctr -g FLOPS_DP -C 0 true 2>&1 || true)
+  if echo "$probe" | grep -qiE "cannot|error|not supported"; then
+    echo "LIKWID=1: likwid-perfctr cannot count on this machine: $(echo "$probe" | grep -iE "cannot|error|not supported" | head -1)"
+    echo "LIKWID=1: (hardware counters are not exposed, as in a VM); running the kernel benchmarks without counters"
+  else
+    for group in FLOPS_DP MEM; do
+      echo "likwid-perfctr -m -g $group on cores 0-$((cores - 1))"
+      likwid-perfctr -C 0-$((cores - 1)) -g $group -m -o "$out/likwid_$group.txt" \
+        "$build/mps_kernels" "${args[@]}" --benchmark_out="$out/kernels_likwid_$group.json"
+    done
+  fi
+fi
+"$build/mps_kernels" "${args[@]}" --benchmark_out="$out/kernels.json"
+echo "kernel benchmarks in $out/kernels.json"
