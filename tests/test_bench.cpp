@@ -5,6 +5,7 @@
 #include "harness/cost_model.hpp"
 #include "kernels/reference.hpp"
 #include "tests/test_helpers.hpp"
+#include "variants/registry.hpp"
 
 namespace mps {
 namespace {
@@ -36,6 +37,44 @@ TEST(CostModel, PairCountsMatchBruteForce) {
   EXPECT_GT(counts[index(Kernel::pressure)].candidates, all_pairs);
   EXPECT_EQ(counts[index(Kernel::update1)].particles, c.state.count(kFluid));
   EXPECT_GT(counts[index(Kernel::pressure_gradient)].flops(), counts[index(Kernel::viscosity)].flops());
+}
+
+}  // namespace
+}  // namespace mps
+
+namespace mps {
+namespace {
+
+// Kernel benchmarks repeat a kernel on one state: restoring a snapshot (or nothing, for the
+// kernels that recompute their output from unchanged inputs) must give the same result again.
+TEST(KernelBenchmarks, RepeatedKernelsDoNotDrift) {
+  Scene scene = test::reference_scene("hydrostatic");
+  const Params params = make_params(scene);
+  const ParticleSet initial = generate_particles(scene);
+  for (const auto& v : variants()) {
+    if (!v.availability().available) continue;
+    auto solver = v.make(params, SolverOptions{2, v.info.tunable ? kDefaultTuning : kSerialTuning, 0});
+    solver->load(initial);
+    for (int step = 0; step < 5; ++step)
+      for (Kernel k : kStepKernels) solver->run(k);
+    for (Kernel k : kStepKernels) {
+      const auto snapshot = solver->clone();
+      solver->run(k);
+      const ParticleSet first = solver->canonical();
+      const bool drifts = k == Kernel::update1 || k == Kernel::collision || k == Kernel::update2;
+      if (drifts) solver->assign(*snapshot);
+      solver->run(k);
+      EXPECT_EQ(checksum(solver->canonical()), checksum(first)) << v.info.name << " " << name(k);
+      if (k == Kernel::update1 || k == Kernel::update2) {  // and the snapshot really was needed
+        solver->assign(*snapshot);
+        solver->run(k);
+        solver->run(k);
+        EXPECT_NE(checksum(solver->canonical()), checksum(first)) << v.info.name << " " << name(k);
+      }
+      solver->assign(*snapshot);
+      solver->run(k);  // leave the state one kernel further, as in a step
+    }
+  }
 }
 
 }  // namespace
