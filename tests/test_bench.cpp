@@ -65,7 +65,9 @@ TEST(KernelBenchmarks, RepeatedKernelsDoNotDrift) {
       if (drifts) solver->assign(*snapshot);
       solver->run(k);
       EXPECT_EQ(checksum(solver->canonical()), checksum(first)) << v.info.name << " " << name(k);
-      if (k == Kernel::update1 || k == Kernel::update2) {  // and the snapshot really was needed
+      // update1 moves particles again when repeated: the snapshot really is needed. (update2
+      // repeated adds a zeroed acceleration, so it must be restored to keep its real input.)
+      if (k == Kernel::update1) {
         solver->assign(*snapshot);
         solver->run(k);
         solver->run(k);
