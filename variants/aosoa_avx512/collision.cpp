@@ -21,18 +21,12 @@ void collision(AosoaState& s) {
       const __m512d u = _mm512_set1_pd(ui[0]), v = _mm512_set1_pd(ui[1]), w = _mm512_set1_pd(ui[2]);
       __m512d dvx = _mm512_setzero_pd(), dvy = dvx, dvz = dvx;
       for_each_block(s, i, xi[0], xi[1], xi[2], [&](const Block& b) {
-        __mmask8 m = simd::below(b.live, b.dist2, rlim2);
+        const __mmask8 m = simd::below(b.live, b.dist2, rlim2);
         if (!m) return;
-        const __m512d du = _mm512_sub_pd(u, _mm512_load_pd(vel + b.group));
-        const __m512d dv = _mm512_sub_pd(v, _mm512_load_pd(vel + b.group + 8));
-        const __m512d dw = _mm512_sub_pd(w, _mm512_load_pd(vel + b.group + 16));
-        __m512d f = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(du, b.dx), _mm512_mul_pd(dv, b.dy)),
-                                  _mm512_mul_pd(dw, b.dz));
-        m = _mm512_mask_cmp_pd_mask(m, f, _mm512_setzero_pd(), _CMP_GT_OQ);
-        f = _mm512_mul_pd(f, _mm512_maskz_div_pd(m, cm, b.dist2));
-        dvx = simd::add_product(dvx, m, b.dx, f);
-        dvy = simd::add_product(dvy, m, b.dy, f);
-        dvz = simd::add_product(dvz, m, b.dz, f);
+        simd::collision_pair(m, b.dx, b.dy, b.dz, b.dist2,
+                             _mm512_sub_pd(u, _mm512_load_pd(vel + b.group)),
+                             _mm512_sub_pd(v, _mm512_load_pd(vel + b.group + 8)),
+                             _mm512_sub_pd(w, _mm512_load_pd(vel + b.group + 16)), cm, dvx, dvy, dvz);
       });
       double* a = &s.p.acc[3 * i];
       a[0] = ui[0] - _mm512_reduce_add_pd(dvx);

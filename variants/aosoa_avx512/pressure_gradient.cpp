@@ -27,11 +27,8 @@ void pressure_gradient(AosoaState& s) {
     for_each_block(s, i, xi[0], xi[1], xi[2], [&](const Block& b) {
       const __mmask8 m = simd::below(b.live, b.dist2, re2);
       if (!m) return;
-      const __m512d dp = _mm512_sub_pd(_mm512_load_pd(prs + b.slot), pmin);
-      const __m512d w = _mm512_mul_pd(simd::weight(m, b.dist2, re), _mm512_maskz_div_pd(m, dp, b.dist2));
-      sx = simd::add_product(sx, m, b.dx, w);
-      sy = simd::add_product(sy, m, b.dy, w);
-      sz = simd::add_product(sz, m, b.dz, w);
+      simd::pressure_gradient_pair(m, b.dx, b.dy, b.dz, b.dist2, re,
+                                   _mm512_sub_pd(_mm512_load_pd(prs + b.slot), pmin), sx, sy, sz);
     });
     double* a = &s.p.acc[3 * i];
     a[0] = _mm512_reduce_add_pd(sx) * inv_density * p.A3;

@@ -19,10 +19,9 @@ void viscosity(AosoaState& s) {
     for_each_block(s, i, xi[0], xi[1], xi[2], [&](const Block& b) {
       const __mmask8 m = simd::below(b.live, b.dist2, re2);
       if (!m) return;
-      const __m512d wt = simd::weight(m, b.dist2, re);
-      sx = simd::add_product(sx, m, _mm512_sub_pd(_mm512_load_pd(vel + b.group), u), wt);
-      sy = simd::add_product(sy, m, _mm512_sub_pd(_mm512_load_pd(vel + b.group + 8), v), wt);
-      sz = simd::add_product(sz, m, _mm512_sub_pd(_mm512_load_pd(vel + b.group + 16), w), wt);
+      simd::viscosity_pair(m, b.dist2, re, _mm512_sub_pd(_mm512_load_pd(vel + b.group), u),
+                           _mm512_sub_pd(_mm512_load_pd(vel + b.group + 8), v),
+                           _mm512_sub_pd(_mm512_load_pd(vel + b.group + 16), w), sx, sy, sz);
     });
     double* a = &s.p.acc[3 * i];
     a[0] = _mm512_reduce_add_pd(sx) * p.A1 + p.gravity[0];

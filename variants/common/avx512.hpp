@@ -37,6 +37,41 @@ inline __m512d add_product(__m512d sum, __mmask8 m, __m512d a, __m512d b) {
   return _mm512_mask_add_pd(sum, m, sum, _mm512_mul_pd(a, b));
 }
 
+// The pair interactions of kernels/pair_interactions.hpp on 8 candidates (active lanes m).
+
+// Viscosity: s += (u_j - u_i) w.
+inline void viscosity_pair(__mmask8 m, __m512d dist2, __m512d re, __m512d du, __m512d dv,
+                           __m512d dw, __m512d& sx, __m512d& sy, __m512d& sz) {
+  const __m512d w = weight(m, dist2, re);
+  sx = add_product(sx, m, du, w);
+  sy = add_product(sy, m, dv, w);
+  sz = add_product(sz, m, dw, w);
+}
+
+// Collision, with du = u_i - u_j: lanes where f = du . d > 0 add d f (collision_mass / r^2) to
+// the removed velocity (the scalar code subtracts each term at once; here they are summed per
+// lane and subtracted after the reduction).
+inline void collision_pair(__mmask8 m, __m512d dx, __m512d dy, __m512d dz, __m512d dist2,
+                           __m512d du, __m512d dv, __m512d dw, __m512d collision_mass,
+                           __m512d& rx, __m512d& ry, __m512d& rz) {
+  __m512d f = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(du, dx), _mm512_mul_pd(dv, dy)),
+                            _mm512_mul_pd(dw, dz));
+  m = _mm512_mask_cmp_pd_mask(m, f, _mm512_setzero_pd(), _CMP_GT_OQ);
+  f = _mm512_mul_pd(f, _mm512_maskz_div_pd(m, collision_mass, dist2));
+  rx = add_product(rx, m, dx, f);
+  ry = add_product(ry, m, dy, f);
+  rz = add_product(rz, m, dz, f);
+}
+
+// Pressure gradient: s += d w (P_j - Pmin) / r^2.
+inline void pressure_gradient_pair(__mmask8 m, __m512d dx, __m512d dy, __m512d dz, __m512d dist2,
+                                   __m512d re, __m512d dp, __m512d& sx, __m512d& sy, __m512d& sz) {
+  const __m512d w = _mm512_mul_pd(weight(m, dist2, re), _mm512_maskz_div_pd(m, dp, dist2));
+  sx = add_product(sx, m, dx, w);
+  sy = add_product(sy, m, dy, w);
+  sz = add_product(sz, m, dz, w);
+}
+
 inline __mmask8 tail_mask(int remaining) {
   return remaining >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << remaining) - 1);
 }

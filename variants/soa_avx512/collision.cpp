@@ -18,18 +18,11 @@ void collision(SoaState& s) {
       const __m512d ui = _mm512_set1_pd(s.u[i]), vi = _mm512_set1_pd(s.v[i]), wi = _mm512_set1_pd(s.w[i]);
       __m512d dvx = _mm512_setzero_pd(), dvy = dvx, dvz = dvx;
       for_each_block(s, i, s.x[i], s.y[i], s.z[i], [&](const Block& b) {
-        __mmask8 m = simd::below(b.live, b.dist2, rlim2);
+        const __mmask8 m = simd::below(b.live, b.dist2, rlim2);
         if (!m) return;
-        const __m512d du = _mm512_sub_pd(ui, gather(b, m, s.u.data()));
-        const __m512d dv = _mm512_sub_pd(vi, gather(b, m, s.v.data()));
-        const __m512d dw = _mm512_sub_pd(wi, gather(b, m, s.w.data()));
-        __m512d f = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(du, b.dx), _mm512_mul_pd(dv, b.dy)),
-                                  _mm512_mul_pd(dw, b.dz));
-        m = _mm512_mask_cmp_pd_mask(m, f, _mm512_setzero_pd(), _CMP_GT_OQ);
-        f = _mm512_mul_pd(f, _mm512_maskz_div_pd(m, cm, b.dist2));
-        dvx = simd::add_product(dvx, m, b.dx, f);
-        dvy = simd::add_product(dvy, m, b.dy, f);
-        dvz = simd::add_product(dvz, m, b.dz, f);
+        simd::collision_pair(m, b.dx, b.dy, b.dz, b.dist2, _mm512_sub_pd(ui, gather(b, m, s.u.data())),
+                             _mm512_sub_pd(vi, gather(b, m, s.v.data())),
+                             _mm512_sub_pd(wi, gather(b, m, s.w.data())), cm, dvx, dvy, dvz);
       });
       s.ax[i] = s.u[i] - _mm512_reduce_add_pd(dvx);
       s.ay[i] = s.v[i] - _mm512_reduce_add_pd(dvy);

@@ -16,10 +16,9 @@ void viscosity(SoaState& s) {
     for_each_block(s, i, s.x[i], s.y[i], s.z[i], [&](const Block& b) {
       const __mmask8 m = simd::below(b.live, b.dist2, re2);
       if (!m) return;
-      const __m512d w = simd::weight(m, b.dist2, re);
-      sx = simd::add_product(sx, m, _mm512_sub_pd(gather(b, m, s.u.data()), ui), w);
-      sy = simd::add_product(sy, m, _mm512_sub_pd(gather(b, m, s.v.data()), vi), w);
-      sz = simd::add_product(sz, m, _mm512_sub_pd(gather(b, m, s.w.data()), wi), w);
+      simd::viscosity_pair(m, b.dist2, re, _mm512_sub_pd(gather(b, m, s.u.data()), ui),
+                           _mm512_sub_pd(gather(b, m, s.v.data()), vi),
+                           _mm512_sub_pd(gather(b, m, s.w.data()), wi), sx, sy, sz);
     });
     s.ax[i] = _mm512_reduce_add_pd(sx) * p.A1 + p.gravity[0];
     s.ay[i] = _mm512_reduce_add_pd(sy) * p.A1 + p.gravity[1];
