@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "variants/common/aos_state.hpp"
+#include "variants/common/aos_kernels.hpp"
 
 namespace mps {
 
@@ -19,14 +19,7 @@ double KernelCounts::flops() const {
 std::array<KernelCounts, kKernelCount> count_work(const ParticleSet& state, const Params& p) {
   AosState s(p, SolverOptions{});
   s.load(state);
-  // Linked lists as the textbook builds them.
-  for (int i = 0; i < static_cast<int>(state.size()); ++i) {
-    if (state.type[i] == kGhost) continue;
-    const int b = bucket_of(p, state.pos[3 * i], state.pos[3 * i + 1], state.pos[3 * i + 2]);
-    const int last = s.bucket_last[b];
-    s.bucket_last[b] = i;
-    (last == -1 ? s.bucket_first[b] : s.next[last]) = i;
-  }
+  aos::build_buckets(s);  // the textbook's linked lists, walked as the reference walks them
   // Per target set (fluid, non-ghost): particles, candidates, pairs within re and rlim.
   double n[2] = {0, 0}, cand[2] = {0, 0}, in_re[2] = {0, 0}, in_rlim[2] = {0, 0};
   for (int i = 0; i < static_cast<int>(state.size()); ++i) {

@@ -250,7 +250,7 @@ std::vector<CheckResult> check_dam_break(const ValidateOptions& o, const std::st
   if (full_run) {
     CheckResult lost;
     lost.name = "particles " + scene + " loses to the domain box in " + std::to_string(steps) + " steps";
-    lost.figure = std::to_string(run.ghosts) + " ghosts (the textbook's code lost 14 in 2,100 steps)";
+    lost.figure = std::to_string(run.ghosts) + " ghosts (the textbook's code had lost 14 by step 2,000, 15 by 2,100)";
     lost.bound = "fewer than 100 (tens is plausible, hundreds is a bug)";
     lost.pass = !run.instability && run.steps_done == steps && run.ghosts < 100;
     out.push_back(lost);
