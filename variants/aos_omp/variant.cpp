@@ -12,11 +12,8 @@ VariantEntry aos_omp_entry() {
             "tuning's schedule, update loops are static.",
             true};
   e.make = [](const Params& p, const SolverOptions& o) -> std::unique_ptr<Solver> {
-    SolverOptions opt = o;
-    if (opt.tuning == kSerialTuning) opt.tuning = kDefaultTuning;
 #define MPS_FN(id, ...) &aos_omp::id,
-    return std::make_unique<TableSolver<AosState>>(
-        p, opt, std::array<void (*)(AosState&), kKernelCount>{MPS_KERNELS(MPS_FN)});
+    return make_table_solver<AosState>(p, o, true, {MPS_KERNELS(MPS_FN)});
 #undef MPS_FN
   };
   e.availability = [] { return Availability{}; };

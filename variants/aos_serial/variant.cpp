@@ -12,8 +12,7 @@ VariantEntry aos_serial_entry() {
             false};
   e.make = [](const Params& p, const SolverOptions& o) -> std::unique_ptr<Solver> {
 #define MPS_FN(id, ...) &aos_serial::id,
-    return std::make_unique<TableSolver<AosState>>(
-        p, o, std::array<void (*)(AosState&), kKernelCount>{MPS_KERNELS(MPS_FN)});
+    return make_table_solver<AosState>(p, o, false, {MPS_KERNELS(MPS_FN)});
 #undef MPS_FN
   };
   e.availability = [] { return Availability{}; };

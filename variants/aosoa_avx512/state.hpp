@@ -40,11 +40,7 @@ struct AosoaState {
   const ParticleSet& canonical() const { return p; }
   std::size_t size() const { return p.size(); }
   std::size_t ghost_count() const { return p.count(kGhost); }
-  ParticleView view(std::size_t i) const {
-    const double* x = &p.pos[3 * i];
-    const double* u = &p.vel[3 * i];
-    return {p.type[i], x[0], x[1], x[2], u[0], u[1], u[2]};
-  }
+  ParticleView view(std::size_t i) const { return view_of(p, i); }
   std::vector<std::pair<std::string, double>> counters() const;
   // Reallocates the blocks for a new capacity (all slots empty).
   void allocate(int new_capacity);

@@ -16,11 +16,8 @@ VariantEntry aosoa_avx512_entry() {
             "counted) on overflow; OpenMP over particles with the tuning.",
             true};
   e.make = [](const Params& p, const SolverOptions& o) -> std::unique_ptr<Solver> {
-    SolverOptions opt = o;
-    if (opt.tuning == kSerialTuning) opt.tuning = kDefaultTuning;
 #define MPS_FN(id, ...) &aosoa_avx512::id,
-    return std::make_unique<TableSolver<AosoaState>>(
-        p, opt, std::array<void (*)(AosoaState&), kKernelCount>{MPS_KERNELS(MPS_FN)});
+    return make_table_solver<AosoaState>(p, o, true, {MPS_KERNELS(MPS_FN)});
 #undef MPS_FN
   };
   e.availability = avx512f_availability;

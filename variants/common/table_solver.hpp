@@ -36,6 +36,13 @@ struct ParticleView {
   double x, y, z, u, v, w;
 };
 
+// The view of particle i in the canonical AoS arrays.
+inline ParticleView view_of(const ParticleSet& p, std::size_t i) {
+  const double* x = &p.pos[3 * i];
+  const double* u = &p.vel[3 * i];
+  return {p.type[i], x[0], x[1], x[2], u[0], u[1], u[2]};
+}
+
 // State must provide: State(const Params&, const SolverOptions&), load(const ParticleSet&),
 // const ParticleSet& canonical(), view(i) -> ParticleView, size(), ghost_count(), counters().
 template <class State>
@@ -66,5 +73,13 @@ class TableSolver final : public Solver {
   SolverOptions options_;
   std::array<Function, kKernelCount> functions_;
 };
+
+// A variant's factory: an OpenMP variant asked for no tuning gets the default one.
+template <class State>
+std::unique_ptr<Solver> make_table_solver(const Params& p, SolverOptions o, bool tunable,
+                                          const std::array<void (*)(State&), kKernelCount>& f) {
+  if (tunable && o.tuning == kSerialTuning) o.tuning = kDefaultTuning;
+  return std::make_unique<TableSolver<State>>(p, o, f);
+}
 
 }  // namespace mps

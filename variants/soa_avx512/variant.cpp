@@ -13,11 +13,8 @@ VariantEntry soa_avx512_entry() {
             "cutoff, ghosts, j != i and the tail; OpenMP over particles with the tuning.",
             true};
   e.make = [](const Params& p, const SolverOptions& o) -> std::unique_ptr<Solver> {
-    SolverOptions opt = o;
-    if (opt.tuning == kSerialTuning) opt.tuning = kDefaultTuning;
 #define MPS_FN(id, ...) &soa_avx512::id,
-    return std::make_unique<TableSolver<SoaState>>(
-        p, opt, std::array<void (*)(SoaState&), kKernelCount>{MPS_KERNELS(MPS_FN)});
+    return make_table_solver<SoaState>(p, o, true, {MPS_KERNELS(MPS_FN)});
 #undef MPS_FN
   };
   e.availability = avx512f_availability;
