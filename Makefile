@@ -10,7 +10,7 @@ APT_PACKAGES := cmake ninja-build g++ make pkg-config libgtest-dev libbenchmark-
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 STAMP := $(shell date -u +%Y%m%d-%H%M%S)-$(shell hostname -s)
 
-.PHONY: all setup deps venv configure build test sanitize bench bench-smoke validate clean
+.PHONY: all setup deps venv configure build test sanitize bench bench-smoke figures validate clean
 
 all: build
 
@@ -89,17 +89,23 @@ bench: build venv
 	$(BUILD)/mps bench $(BENCH_ARGS) --out $(OUT)
 	BUILD=$(BUILD) VENV_PYTHON=$(VENV)/bin/python harness/kernel_benchmarks.sh $(OUT) $(KERNEL_MIN_TIME) $(LIKWID) '$(KERNEL_FILTER)'
 	$(VENV)/bin/python -m analysis.schema $(OUT)
-	@echo "results in $(OUT) (figures: python -m analysis, once the analysis lands)"
+	$(VENV)/bin/python -m analysis report $(OUT)
+
+# Figures and REPORT.md of the newest results directory (RESULTS=DIR for another one);
+# `python -m analysis compare OLD NEW` compares two.
+figures: venv
+	$(VENV)/bin/python -m analysis report $(if $(RESULTS),$(RESULTS),--latest results)
 
 # CI's smoke run: every variant at 2 threads (aos_serial at 1), 50 steps, kernel benchmarks
 # of the default tunings with a short minimum time, into a temporary directory; then a check
-# that every record and the context are complete and valid.
+# that every record and the context are complete and valid, and the report drawn from them.
 bench-smoke: build venv
 	@dir=$$(mktemp -d)/smoke; \
 	MPS_NO_PROGRESS=1 $(BUILD)/mps bench --steps 50 --threads 2 --out $$dir && \
 	MPS_NO_PROGRESS=1 $(BUILD)/mps bench --steps 50 --threads 1 --variants aos_serial --resume $$dir && \
 	BUILD=$(BUILD) VENV_PYTHON=$(VENV)/bin/python harness/kernel_benchmarks.sh $$dir 0.005 0 '/(none|dynamic,64)/' && \
-	$(VENV)/bin/python -m analysis.schema $$dir
+	$(VENV)/bin/python -m analysis.schema $$dir && \
+	$(VENV)/bin/python -m analysis report $$dir
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD)

@@ -7,16 +7,16 @@ import math
 import pathlib
 import sys
 
-KERNELS = ["bucket", "relocate", "viscosity", "update1", "collision", "pressure",
-           "pressure_gradient", "update2", "pressure_output"]
 RECORD = {"schema": int, "scene": str, "particles": int, "variant": str, "tuning": str,
           "precision": str, "threads": int, "steps": int, "repeat": int, "status": str}
 MEASURED = {"warmup_seconds": float, "measured_steps": int, "wall_seconds": float,
             "kernel_seconds": dict, "in_range_pairs_per_step": dict,
             "particle_steps_per_second": float, "pairs_per_second": float,
             "candidates_per_second": float, "ghosts": int, "checksum": str, "counters": dict}
+# Derived or machine-dependent: a record may lack them (counters need hardware counters).
+OPTIONAL = {"counters", "candidates_per_second"}
 CONTEXT = {"cpu": dict, "memory_bytes": float, "os": dict, "build": dict, "git": dict,
-           "openmp": dict, "likwid": dict, "date": str}
+           "openmp": dict, "likwid": dict, "date": str, "catalogue": dict}
 
 
 def _typed(value, kind):
@@ -27,14 +27,16 @@ def _typed(value, kind):
     return isinstance(value, kind)
 
 
-def check_record(rec):
+def check_record(rec, kernels):
+    """kernels: the kernel table's names (context.json's catalogue) or None when unknown."""
     problems = []
     fields = dict(RECORD)
     if rec.get("status") in ("ok", "unstable"):
         fields.update(MEASURED)
     for key, kind in fields.items():
         if key not in rec:
-            problems.append(f"missing {key}")
+            if key not in OPTIONAL:
+                problems.append(f"missing {key}")
         elif not _typed(rec[key], kind):
             problems.append(f"{key} is {type(rec[key]).__name__}, not {kind.__name__}")
     if rec.get("status") not in ("ok", "unstable", "error"):
@@ -42,7 +44,7 @@ def check_record(rec):
     if rec.get("status") in ("unstable", "error") and not rec.get("message"):
         problems.append("an unstable or error record needs a message")
     if isinstance(rec.get("kernel_seconds"), dict):
-        missing = [k for k in KERNELS if k not in rec["kernel_seconds"]]
+        missing = [k for k in kernels or [] if k not in rec["kernel_seconds"]]
         if missing:
             problems.append(f"kernel_seconds lacks {missing}")
         if rec.get("status") == "ok" and sum(rec["kernel_seconds"].values()) > rec["wall_seconds"] * 1.001:
@@ -64,12 +66,14 @@ def check_context(ctx):
         problems.append("context build lacks cxx_flags")
     if "openmp" in ctx and "observed_affinity" not in ctx["openmp"]:
         problems.append("context openmp lacks observed_affinity")
+    if "catalogue" in ctx and not ctx["catalogue"].get("kernels"):
+        problems.append("context catalogue lists no kernel")
     if "likwid" in ctx and not ctx["likwid"].get("counters_usable") and not ctx["likwid"].get("reason"):
         problems.append("context likwid: counters unusable but no reason given")
     return problems
 
 
-def check_kernels(doc):
+def check_kernels(doc, kernels):
     """Google Benchmark JSON: names kernel/variant/tuning/threads:N with the rate counters."""
     problems = []
     benches = doc.get("benchmarks", [])
@@ -77,7 +81,7 @@ def check_kernels(doc):
         return ["kernels.json holds no benchmark"]
     for b in benches:
         parts = b.get("name", "").split("/")
-        if len(parts) < 4 or parts[0] not in KERNELS or not parts[3].startswith("threads:"):
+        if len(parts) < 4 or (kernels and parts[0] not in kernels) or not parts[3].startswith("threads:"):
             problems.append(f"kernels.json: unexpected name {b.get('name')!r}")
         for c in ("particles_per_second", "pairs_per_second", "candidates_per_second", "real_time"):
             if not _typed(b.get(c), float):
@@ -91,6 +95,9 @@ def check_directory(directory):
     runs = directory / "runs.jsonl"
     if not runs.exists():
         return [f"{runs} missing"]
+    ctx_file = directory / "context.json"
+    ctx = json.loads(ctx_file.read_text()) if ctx_file.exists() else {}
+    kernels = [k["name"] for k in ctx.get("catalogue", {}).get("kernels", [])] or None
     records = []
     for n, line in enumerate(runs.read_text().splitlines(), 1):
         try:
@@ -99,21 +106,20 @@ def check_directory(directory):
             problems.append(f"runs.jsonl line {n}: not JSON ({e})")
             continue
         records.append(rec)
-        problems += [f"runs.jsonl line {n}: {p}" for p in check_record(rec)]
+        problems += [f"runs.jsonl line {n}: {p}" for p in check_record(rec, kernels)]
     if not records:
         problems.append("runs.jsonl holds no record")
     keys = [(r.get("scene"), r.get("variant"), r.get("tuning"), r.get("threads"), r.get("steps"),
              r.get("repeat")) for r in records]
     if len(set(keys)) != len(keys):
         problems.append("duplicate records")
-    kernels = directory / "kernels.json"
-    if kernels.exists():
-        problems += check_kernels(json.loads(kernels.read_text()))
-    ctx_file = directory / "context.json"
+    kernels_file = directory / "kernels.json"
+    if kernels_file.exists():
+        problems += check_kernels(json.loads(kernels_file.read_text()), kernels)
     if not ctx_file.exists():
         problems.append("context.json missing")
     else:
-        problems += check_context(json.loads(ctx_file.read_text()))
+        problems += check_context(ctx)
     return problems
 
 

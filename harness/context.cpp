@@ -17,6 +17,9 @@
 
 #include "harness/choice.hpp"
 #include "harness/scene_info.hpp"
+#include "kernels/kernel_table.hpp"
+#include "variants/registry.hpp"
+#include "variants/tuning.hpp"
 
 namespace mps {
 
@@ -126,6 +129,34 @@ CounterAccess likwid_counter_access() {
   return {true, ""};
 }
 
+nlohmann::json catalogue_json() {
+  nlohmann::json j;
+  for (const auto& k : kKernels)
+    j["kernels"].push_back({{"name", k.name},
+                            {"textbook_name", k.textbook_name},
+                            {"passes", k.cost.neighbour_passes},
+                            {"flops_per_candidate", k.cost.flops_per_candidate},
+                            {"flops_per_pair", k.cost.flops_per_pair},
+                            {"flops_per_particle", k.cost.flops_per_particle},
+                            {"bytes_per_candidate", k.cost.bytes_per_candidate},
+                            {"bytes_per_particle", k.cost.bytes_per_particle}});
+  for (const auto& v : variants()) {
+    const Availability a = v.availability();
+    nlohmann::json tunings = nlohmann::json::array();
+    for (const Tuning& t : tunings_of(v)) tunings.push_back(t.name());
+    nlohmann::json sharing = nlohmann::json::object();
+    for (const auto& k : kKernels) sharing[std::string(k.name)] = v.sharing[index(k.id)].empty() ? "own" : v.sharing[index(k.id)];
+    j["variants"].push_back({{"name", v.info.name}, {"layout", v.info.layout},
+                             {"parallelism", v.info.parallelism}, {"isa", v.info.isa},
+                             {"precision", v.info.precision}, {"description", v.info.description},
+                             {"available", a.available}, {"reason", a.reason},
+                             {"tunings", tunings}, {"default_tuning", v.info.tunable ? kDefaultTuning.name() : kSerialTuning.name()},
+                             {"kernels", sharing}});
+  }
+  for (const Tuning& t : kTunings) j["tunings"].push_back(t.name());
+  return j;
+}
+
 nlohmann::json machine_context(const std::vector<int>& thread_counts) {
   nlohmann::json c;
   utsname u{};
@@ -144,6 +175,7 @@ nlohmann::json machine_context(const std::vector<int>& thread_counts) {
   c["memory_bytes"] = mem_total_kib() * 1024.0;
   c["os"] = {{"name", os_name()}, {"kernel", std::string(u.release)}, {"host", std::string(u.nodename)}};
   c["build"] = build_json();
+  c["catalogue"] = catalogue_json();  // kernel, variant and tuning tables: results describe themselves
   const std::string src = MPS_SOURCE_DIR;
   c["git"] = {{"commit", command_output("git -C '" + src + "' rev-parse HEAD")},
               {"dirty", !command_output("git -C '" + src + "' status --porcelain").empty()}};

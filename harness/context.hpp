@@ -11,6 +11,10 @@ namespace mps {
 // settings and the CPU each thread actually ran on for the given thread counts, likwid, date.
 nlohmann::json machine_context(const std::vector<int>& thread_counts);
 
+// The kernel table (with cost models), the variants and the tunings, in table order: what
+// `mps list --json` prints and context.json carries, so analysis needs no list of its own.
+nlohmann::json catalogue_json();
+
 // Whether likwid-perfctr can count here; reason says why not (e.g. no MSR access in a VM).
 struct CounterAccess {
   bool usable = false;

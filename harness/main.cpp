@@ -14,6 +14,7 @@
 #include "harness/bench.hpp"
 #include "harness/check.hpp"
 #include "harness/choice.hpp"
+#include "harness/context.hpp"
 #include "harness/progress.hpp"
 #include "harness/scene_info.hpp"
 #include "harness/simulation.hpp"
@@ -188,27 +189,7 @@ int cmd_run(const RunArgs& a) {
 }
 
 int cmd_list(bool json) {
-  nlohmann::json j;
-  for (const auto& k : kKernels)
-    j["kernels"].push_back({{"name", k.name},
-                            {"textbook_name", k.textbook_name},
-                            {"passes", k.cost.neighbour_passes},
-                            {"flops_per_candidate", k.cost.flops_per_candidate},
-                            {"flops_per_pair", k.cost.flops_per_pair},
-                            {"bytes_per_candidate", k.cost.bytes_per_candidate}});
-  for (const auto& v : variants()) {
-    const Availability a = v.availability();
-    nlohmann::json tunings = nlohmann::json::array();
-    for (const Tuning& t : tunings_of(v)) tunings.push_back(t.name());
-    nlohmann::json sharing = nlohmann::json::object();
-    for (const auto& k : kKernels) sharing[std::string(k.name)] = v.sharing[index(k.id)].empty() ? "own" : v.sharing[index(k.id)];
-    j["variants"].push_back({{"name", v.info.name}, {"layout", v.info.layout},
-                             {"parallelism", v.info.parallelism}, {"isa", v.info.isa},
-                             {"precision", v.info.precision}, {"description", v.info.description},
-                             {"available", a.available}, {"reason", a.reason},
-                             {"tunings", tunings}, {"default_tuning", v.info.tunable ? kDefaultTuning.name() : kSerialTuning.name()},
-                             {"kernels", sharing}});
-  }
+  const nlohmann::json j = catalogue_json();
   if (json) {
     std::cout << j.dump(2) << "\n";
     return kOk;

@@ -1,0 +1,37 @@
+"""python -m analysis: report RESULTS_DIR | report --latest results/ | compare OLD NEW."""
+from __future__ import annotations
+
+import argparse
+import sys
+
+from analysis import compare, report
+from analysis.results import ResultsError, latest, load
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m analysis", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+    rep = sub.add_parser("report", help="figures/*.png and REPORT.md into a results directory")
+    rep.add_argument("directory", help="a results directory, or with --latest the folder holding them")
+    rep.add_argument("--latest", action="store_true", help="use the newest results directory under DIRECTORY")
+    cmp = sub.add_parser("compare", help="ratio of medians per matching configuration")
+    cmp.add_argument("old")
+    cmp.add_argument("new")
+    cmp.add_argument("--fail-on-change", action="store_true",
+                     help="exit 1 when a change exceeds the noise (for regression gates)")
+    args = parser.parse_args(argv)
+    try:
+        if args.command == "report":
+            directory = latest(args.directory) if args.latest else args.directory
+            path = report.report(load(directory))
+            print(f"wrote {path} and {path.parent / 'figures'}/*.png")
+            return 0
+        flagged = compare.run(load(args.old), load(args.new))
+        return 1 if flagged and args.fail_on_change else 0
+    except ResultsError as e:
+        print(f"python -m analysis: {e}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

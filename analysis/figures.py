@@ -1,0 +1,328 @@
+"""The report's figures: the paper's Figure 4 and what a performance engineer reads next."""
+from __future__ import annotations
+
+import pathlib
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator, ScalarFormatter  # noqa: E402
+
+from analysis import stats  # noqa: E402
+from analysis.results import BASELINE, ROOT, Results  # noqa: E402
+
+PAPER_FIG4 = ROOT / "scenes" / "data" / "paper_fig4.csv"
+PAPER_METHODS = {"loop_only_omp": "aos_omp", "aosoa_avx512_omp": "aosoa_avx512"}
+PAPER_LABELS = {"aos_omp": "loop parallel only (aos_omp)",
+                "aosoa_avx512": "AoSoA relocation + AVX-512 (aosoa_avx512)"}
+PAPER_MACHINE = "Xeon Platinum 8358, 32 cores"
+FIG4_SCENE = "dambreak_41352"
+
+
+def _colours(names):
+    cycle = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    return {n: cycle[i % len(cycle)] for i, n in enumerate(names)}
+
+
+def _finish(fig, results: Results, path: pathlib.Path, title: str, bottom=0.03):
+    fig.suptitle(title, fontsize=13, fontweight="bold")
+    fig.text(0.01, 0.005, results.footnote(), fontsize=7, color="0.35", ha="left", va="bottom")
+    fig.tight_layout(rect=(0, bottom, 1, 0.95))
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def _thread_axis(ax, threads):
+    ax.set_xscale("log", base=2)
+    ax.xaxis.set_major_locator(FixedLocator(sorted(threads)))
+    ax.xaxis.set_major_formatter(ScalarFormatter())
+    ax.xaxis.set_minor_locator(NullLocator())
+    ax.set_xlabel("OpenMP threads")
+    ax.grid(True, which="both", alpha=0.3)
+
+
+def _plain_log_y(ax):
+    """Log scale labelled 2, 5, 10, 20 rather than 2x10^0."""
+    ax.set_yscale("log")
+    ax.yaxis.set_major_formatter(FuncFormatter(lambda y, _: f"{y:g}"))
+    ax.yaxis.set_minor_formatter(FuncFormatter(lambda y, _: f"{y:g}" if f"{y:g}"[0] in "25" else ""))
+
+
+def _hide_unused(axes, thread_counts):
+    for ax in axes[len(set(thread_counts)):]:
+        ax.set_axis_off()
+
+
+def _no_data(ax, what):
+    ax.text(0.5, 0.5, f"no {what} in these results", ha="center", va="center", transform=ax.transAxes)
+    ax.set_axis_off()
+
+
+def paper_points() -> pd.DataFrame:
+    return pd.read_csv(PAPER_FIG4, comment="#")
+
+
+def figure_paper(results: Results, summary: pd.DataFrame, out: pathlib.Path):
+    """1. The paper's Figure 4: time and speed-up against threads, its points beside ours."""
+    fig, (ax_t, ax_s) = plt.subplots(1, 2, figsize=(12, 5.8))
+    ours = stats.default_tunings(results, summary)
+    ours = ours[(ours["scene"] == FIG4_SCENE) & ours["variant"].isin(PAPER_LABELS)]
+    paper = paper_points()
+    colours = _colours(list(PAPER_LABELS))
+    threads = set(paper["threads"]) | set(ours["threads"])
+    for variant, label in PAPER_LABELS.items():
+        mine = ours[ours["variant"] == variant].sort_values("threads")
+        c = colours[variant]
+        if not mine.empty:
+            ax_t.plot(mine["threads"], mine["median"], "o-", color=c, lw=2, label=f"{label}: this machine")
+            one = mine.loc[mine["threads"] == 1, "median"]
+            if not one.empty:
+                ax_s.plot(mine["threads"], one.iloc[0] / mine["median"], "o-", color=c, lw=2)
+            for _, p in mine.iterrows():
+                ax_t.annotate(f"{p['median']:.1f} s", (p["threads"], p["median"]), textcoords="offset points",
+                              xytext=(8, -11), fontsize=8, color=c)
+        theirs = paper[paper["method"].map(PAPER_METHODS) == variant].sort_values("threads")
+        # Only the end points are published: markers joined by a faint line, nothing between.
+        ax_t.plot(theirs["threads"], theirs["seconds"], "s:", color=c, mfc="white", mew=2, ms=8, lw=1,
+                  label=f"{label}: paper, {PAPER_MACHINE}")
+        t1 = theirs.loc[theirs["threads"] == 1, "seconds"].iloc[0]
+        ax_s.plot(theirs["threads"], t1 / theirs["seconds"], "s:", color=c, mfc="white", mew=2, ms=8, lw=1)
+        for _, p in theirs.iterrows():
+            first = p["threads"] == 1  # labels right of the 1-thread points, left of the others
+            ax_t.annotate(f"{p['seconds']:.1f} s" if first else f"{p['seconds']:.2f} s",
+                          (p["threads"], p["seconds"]), textcoords="offset points",
+                          xytext=(8, 5) if first else (-9, 6 if variant == "aosoa_avx512" else -13),
+                          ha="left" if first else "right", fontsize=8, color=c)
+            if not first:
+                ax_s.annotate(f"{t1 / p['seconds']:.1f}x", (p["threads"], t1 / p["seconds"]),
+                              textcoords="offset points", xytext=(-9, 6 if variant == "aosoa_avx512" else -12),
+                              ha="right", fontsize=8, color=c)
+    ideal = np.array(sorted(threads))
+    ax_s.plot(ideal, ideal, "--", color="0.6", lw=1, label="ideal (speed-up = threads)")
+    ax_t.set_yscale("log")
+    ax_t.set_ylim(8, 600)
+    ax_t.yaxis.set_major_locator(FixedLocator([5, 10, 20, 50, 100, 200, 500]))
+    ax_t.yaxis.set_major_formatter(ScalarFormatter())
+    ax_t.yaxis.set_minor_locator(NullLocator())
+    steps = f"{int(ours['steps'].max()):,}-step " if not ours.empty else ""
+    ax_t.set_ylabel(f"execution time of the {steps}run [s]")
+    ax_t.set_title(f"{FIG4_SCENE}: execution time (median)")
+    ax_s.set_ylabel("speed-up over the same method at 1 thread")
+    ax_s.set_yscale("log", base=2)
+    ax_s.yaxis.set_major_formatter(ScalarFormatter())
+    ax_s.set_title("speed-up (the paper's from its published times: its text states 24.1x and 24.7x)",
+                   fontsize=9)
+    for ax in (ax_t, ax_s):
+        _thread_axis(ax, threads | {4, 8, 16})
+        ax.set_xlim(0.8, 45)
+    handles, labels = ax_t.get_legend_handles_labels()
+    h2, l2 = ax_s.get_legend_handles_labels()
+    fig.legend(handles + h2, labels + l2, loc="lower center", ncol=3, fontsize=8, bbox_to_anchor=(0.5, 0.03))
+    return _finish(fig, results, out, "Paper Fig. 4 reproduced: loop parallelism vs AoSoA + AVX-512 "
+                   "(hollow: the paper's published points)", bottom=0.13)
+
+
+def figure_kernel_breakdown(results: Results, summary: pd.DataFrame, out: pathlib.Path):
+    """2. Seconds per step per kernel, stacked, every variant at 1 thread and at the most threads."""
+    rows = stats.default_tunings(results, summary)
+    top = rows["threads"].max() if not rows.empty else 1
+    rows = rows[rows["threads"].isin({1, top})]
+    kernels = [k for k in results.kernels if (rows.get(f"step_{k}", pd.Series(dtype=float)) > 0).any()]
+    fig, axes = plt.subplots(1, max(rows["scene"].nunique(), 1), figsize=(12, 5.5), squeeze=False)
+    colours = _colours(kernels + ["other (guard, bookkeeping)"])
+    for ax, (scene, group) in zip(axes[0], rows.groupby("scene", sort=False)):
+        order = [v for v in results.variants() if v in set(group["variant"])]
+        group = group.assign(o=group["variant"].map(order.index)).sort_values(["threads", "o"])
+        labels = [f"{r.variant}\n{r.threads} thr" for r in group.itertuples()]
+        x = np.arange(len(group))
+        bottom = np.zeros(len(group))
+        for k in kernels + ["other"]:
+            ms = 1e3 * group[f"step_{k}"].to_numpy()
+            name = k if k != "other" else "other (guard, bookkeeping)"
+            ax.bar(x, ms, bottom=bottom, color=colours[name], label=name, width=0.7)
+            bottom += ms
+        for xi, total in zip(x, bottom):
+            ax.text(xi, total, f"{total:.1f}", ha="center", va="bottom", fontsize=8)
+        ax.set_xticks(x, labels, fontsize=8)
+        ax.set_ylabel("milliseconds per time step (median over repeats)")
+        ax.set_title(f"{scene}: where a time step goes")
+        ax.grid(True, axis="y", alpha=0.3)
+        ax.legend(fontsize=8, title="kernel", loc="upper right")
+    return _finish(fig, results, out, "Kernel breakdown: each variant's default tuning, at 1 thread "
+                   f"and {top} threads")
+
+
+def figure_tunings(results: Results, out: pathlib.Path):
+    """3. Kernel time against OpenMP schedule and chunk, per kernel and variant."""
+    kb = results.kernel_benchmarks
+    if kb.empty:
+        fig, ax = plt.subplots(figsize=(8, 4))
+        _no_data(ax, "kernel benchmarks (kernels.json)")
+        return _finish(fig, results, out, "Schedule and chunk size")
+    multi = kb[kb["tuning"] != "none"].groupby("kernel")["tuning"].nunique()
+    kernels = [k for k in results.kernels if multi.get(k, 0) > 1]
+    cols = min(3, len(kernels) + 1)
+    rows_n = -(-(len(kernels) + 1) // cols)  # one cell more, for the legend
+    fig, axes = plt.subplots(rows_n, cols, figsize=(5.2 * cols, 4.2 * rows_n), squeeze=False)
+    variants = results.variants()
+    colours = _colours(variants)
+    top = kb["threads"].max()
+    for ax, k in zip(axes.flat, kernels):
+        mine = kb[kb["kernel"] == k]
+        tunings = stats.tuning_order(results, mine.loc[mine["tuning"] != "none", "tuning"])
+        x = {t: i for i, t in enumerate(tunings)}
+        for v in variants:
+            for threads, style in ((1, "o--"), (top, "o-")):
+                line = mine[(mine["variant"] == v) & (mine["threads"] == threads)]
+                if line.empty:
+                    continue
+                if set(line["tuning"]) == {"none"}:  # a serial variant: one level for reference
+                    ax.axhline(1e3 * line["seconds"].iloc[0], color=colours[v], ls=":",
+                               label=f"{v} (serial)")
+                    continue
+                line = line[line["tuning"].isin(x)].assign(at=lambda d: d["tuning"].map(x)).sort_values("at")
+                ax.plot(line["at"], 1e3 * line["seconds"], style, color=colours[v], ms=4,
+                        label=f"{v}, {threads} thr")
+        ax.set_xticks(range(len(tunings)), tunings, rotation=45, ha="right", fontsize=8)
+        _plain_log_y(ax)
+        ax.set_ylabel("milliseconds per kernel call")
+        ax.set_xlabel("OpenMP schedule (dynamic: chunk size)")
+        ax.set_title(k)
+        ax.grid(True, which="both", alpha=0.3)
+    for ax in list(axes.flat)[len(kernels):]:
+        ax.set_axis_off()
+    handles, labels = axes.flat[0].get_legend_handles_labels()
+    axes.flat[len(kernels)].legend(handles, labels, loc="center", fontsize=9, title="variant, threads")
+    return _finish(fig, results, out, "Schedule and chunk size: kernel time per OpenMP tuning "
+                   "(Google Benchmark, frozen dam-break state; dashed 1 thread, solid all cores)")
+
+
+def figure_scaling(results: Results, summary: pd.DataFrame, out: pathlib.Path):
+    """4. Strong scaling: speed-up and parallel efficiency against threads, ideal line."""
+    rows = stats.with_speedups(stats.default_tunings(results, summary))
+    rows = rows[rows["variant"] != BASELINE]
+    fig, (ax_s, ax_e) = plt.subplots(1, 2, figsize=(12, 5))
+    if rows.empty or rows["threads"].nunique() < 2:
+        _no_data(ax_s, "thread sweep")
+        _no_data(ax_e, "thread sweep")
+        return _finish(fig, results, out, "Strong scaling")
+    threads = sorted(rows["threads"].unique())
+    colours = _colours(results.variants())
+    for (scene, variant, tuning), line in rows.groupby(["scene", "variant", "tuning"], sort=False):
+        line = line.sort_values("threads")
+        label = f"{variant}/{tuning}" + (f" ({scene})" if rows["scene"].nunique() > 1 else "")
+        ax_s.plot(line["threads"], line["vs_one_thread"], "o-", color=colours[variant], label=label)
+        ax_e.plot(line["threads"], line["efficiency"], "o-", color=colours[variant], label=label)
+    ax_s.plot(threads, threads, ":", color="0.4", label="ideal")
+    ax_e.axhline(1.0, ls=":", color="0.4", label="ideal")
+    ax_s.set_ylabel("speed-up over the same variant at 1 thread")
+    ax_e.set_ylabel("parallel efficiency (speed-up / threads)")
+    ax_e.set_ylim(0, 1.1)
+    ax_s.set_title("speed-up")
+    ax_e.set_title("parallel efficiency")
+    for ax in (ax_s, ax_e):
+        _thread_axis(ax, threads)
+        ax.legend(fontsize=8)
+    return _finish(fig, results, out, "Strong scaling of the full run (fixed problem, more threads)")
+
+
+def _grouped_bars(ax, frame, groups, series, colours, value):
+    width = 0.8 / max(len(series), 1)
+    for i, s in enumerate(series):
+        values = [value(frame, g, s) for g in groups]
+        xs = np.arange(len(groups)) + (i - (len(series) - 1) / 2) * width
+        ax.bar(xs, values, width=width, color=colours[s], label=s)
+    ax.set_xticks(range(len(groups)), groups, fontsize=9)
+
+
+def figure_variant_speedups(results: Results, summary: pd.DataFrame, out: pathlib.Path):
+    """5. Speed-up over aos_serial per kernel and for the whole step, at 1 and most threads."""
+    speed = stats.kernel_speedups(results, stats.default_tunings(results, summary))
+    fig, axes = plt.subplots(1, 2, figsize=(13, 5), squeeze=False)
+    if speed.empty:
+        for ax in axes[0]:
+            _no_data(ax, f"{BASELINE} baseline")
+        return _finish(fig, results, out, f"Speed-up over {BASELINE}")
+    kernels = [k for k in results.kernels if speed[k].notna().any()] + ["step"]
+    top = speed["threads"].max()
+    colours = _colours(results.variants())
+    _hide_unused(axes[0], (1, top))
+    for ax, threads in zip(axes[0], sorted({1, top})):
+        rows = speed[(speed["threads"] == threads) & (speed["variant"] != BASELINE)]
+        variants = [v for v in results.variants() if v in set(rows["variant"])]
+        if not variants:
+            _no_data(ax, f"variant other than {BASELINE} at {threads} thread(s)")
+            continue
+        _grouped_bars(ax, rows, kernels, variants, colours,
+                      lambda f, g, s: f.loc[f["variant"] == s, g].median())
+        ax.axhline(1.0, color="k", lw=0.8)
+        ax.set_ylabel(f"speed-up over {BASELINE} at 1 thread")
+        ax.set_title(f"{threads} thread{'s' if threads > 1 else ''} ('step': the whole time step)")
+        ax.grid(True, axis="y", alpha=0.3)
+        ax.legend(fontsize=8)
+        ax.tick_params(axis="x", labelrotation=20)
+    return _finish(fig, results, out, f"Variant speed-up over {BASELINE}, per kernel and for the step")
+
+
+def figure_throughput(results: Results, summary: pd.DataFrame, out: pathlib.Path):
+    """6. In-range pair interactions per second per core, with the compute ceiling."""
+    rate = stats.pair_throughput(results, stats.default_tunings(results, summary))
+    fig, axes = plt.subplots(1, 2, figsize=(13, 5.6), squeeze=False)
+    if rate.empty:
+        for ax in axes[0]:
+            _no_data(ax, "in-range pair counts")
+        return _finish(fig, results, out, "Pair throughput")
+    kernels = [k for k in results.kernels if k in set(rate["kernel"])]
+    top = rate["threads"].max()
+    colours = _colours(results.variants())
+    peak = stats.compute_ceiling_per_core(results)
+    per_pair = stats.flops_per_pair(results)
+    _hide_unused(axes[0], (1, top))
+    for ax, threads in zip(axes[0], sorted({1, top})):
+        rows = rate[rate["threads"] == threads]
+        variants = [v for v in results.variants() if v in set(rows["variant"])]
+        _grouped_bars(ax, rows, kernels, variants, colours,
+                      lambda f, g, s: f.loc[(f["variant"] == s) & (f["kernel"] == g), "rate"].median())
+        if peak:
+            for i, k in enumerate(kernels):
+                if per_pair.get(k):
+                    label = "peak FMA rate / modelled flops per pair" if i == 0 else None
+                    ax.hlines(peak / per_pair[k], i - 0.45, i + 0.45, colors="k", lw=2, label=label)
+        ax.set_yscale("log")
+        ax.set_ylabel("in-range pair interactions per second per core")
+        ax.set_title(f"{threads} thread{'s' if threads > 1 else ''}")
+        ax.grid(True, axis="y", which="both", alpha=0.3)
+    handles, labels = {}, {}
+    for ax in axes[0]:  # one legend for both panels, every variant once
+        for h, l in zip(*ax.get_legend_handles_labels()):
+            handles.setdefault(l, h)
+    fig.legend(list(handles.values()), list(handles), loc="lower center", ncol=5, fontsize=8,
+               bbox_to_anchor=(0.5, 0.03))
+    c = results.context.get("ceilings", {})
+    note = (f"measured peak {c['peak_gflops_per_second']:.1f} GFLOP/s on {c.get('threads', '?')} cores "
+            f"(likwid-bench), {c.get('bandwidth_gbytes_per_second', float('nan')):.1f} GB/s copy" if peak else
+            "no measured ceilings in context.json")
+    return _finish(fig, results, out, f"Pair throughput per core; {note}", bottom=0.1)
+
+
+FIGURES = {
+    "fig1_paper_fig4.png": ("The paper's Figure 4 reproduced", figure_paper),
+    "fig2_kernel_breakdown.png": ("Kernel breakdown per time step", figure_kernel_breakdown),
+    "fig3_schedule_chunk.png": ("Schedule and chunk size per kernel", figure_tunings),
+    "fig4_strong_scaling.png": ("Strong scaling and parallel efficiency", figure_scaling),
+    "fig5_speedup_over_serial.png": ("Variant speed-up over aos_serial", figure_variant_speedups),
+    "fig6_pair_throughput.png": ("Pair throughput per core with ceilings", figure_throughput),
+}
+
+
+def write_all(results: Results, summary: pd.DataFrame, directory: pathlib.Path) -> dict[str, pathlib.Path]:
+    directory.mkdir(parents=True, exist_ok=True)
+    written = {}
+    for name, (_, draw) in FIGURES.items():
+        path = directory / name
+        written[name] = draw(results, path) if draw is figure_tunings else draw(results, summary, path)
+    return written

@@ -1,0 +1,192 @@
+"""REPORT.md: the context, the tables behind every figure, and links to the figures."""
+from __future__ import annotations
+
+import math
+import pathlib
+
+import pandas as pd
+
+from analysis import figures, stats
+from analysis.results import BASELINE, Results
+
+
+def _fmt(value, spec=".3f", suffix=""):
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return "-"
+    return f"{value:{spec}}{suffix}"
+
+
+def table(headers: list[str], rows: list[list]) -> str:
+    lines = ["| " + " | ".join(headers) + " |", "|" + "---|" * len(headers)]
+    lines += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
+    return "\n".join(lines)
+
+
+def context_section(results: Results) -> str:
+    c = results.context
+    cpu, build, git, omp = c.get("cpu", {}), c.get("build", {}), c.get("git", {}), c.get("openmp", {})
+    lik, ceil = c.get("likwid", {}), c.get("ceilings", {})
+    rows = [
+        ["host", c.get("os", {}).get("host", "?") + (" (virtual machine)" if cpu.get("hypervisor") else "")],
+        ["CPU", f"{cpu.get('model', '?')}: {cpu.get('physical_cores', '?')} cores, "
+                f"{cpu.get('logical_cpus', '?')} logical CPUs"],
+        ["ISA", " ".join(cpu.get("isa", []))],
+        ["caches", ", ".join(f"L{x['level']} {x.get('type', '')} {x['size']}" for x in cpu.get("caches", []))],
+        ["memory", _fmt(c.get("memory_bytes", float("nan")) / 2**30, ".1f", " GiB")],
+        ["OS", f"{c.get('os', {}).get('name', '?')}, kernel {c.get('os', {}).get('kernel', '?')}"],
+        ["compiler and flags", f"{build.get('compiler', '?')} {build.get('cxx_flags', '')} "
+                               f"({build.get('build_type', '?')})"],
+        ["commit", (git.get("commit") or "?") + (" with uncommitted changes" if git.get("dirty") else "")],
+        ["OpenMP", f"OMP_PROC_BIND={omp.get('OMP_PROC_BIND', '')} OMP_PLACES={omp.get('OMP_PLACES', '')}"
+                   + (" (set by the harness)" if omp.get("set_by_harness") else "")],
+        ["hardware counters", "usable" if lik.get("counters_usable") else f"not usable: {lik.get('reason', '?')}"],
+        ["measured ceilings", f"{ceil['peak_gflops_per_second']:.1f} GFLOP/s ({ceil.get('peak_flops_test')}), "
+                              f"{ceil.get('bandwidth_gbytes_per_second', float('nan')):.1f} GB/s "
+                              f"({ceil.get('bandwidth_test')}), {ceil.get('threads')} threads, likwid-bench"
+         if ceil.get("peak_gflops_per_second") else "not measured"],
+        ["date", c.get("date", "?")],
+    ]
+    return "## Machine and build\n\n" + table(["", ""], rows)
+
+
+def runs_section(summary: pd.DataFrame) -> str:
+    rows = []
+    speed = stats.with_speedups(summary)
+    for r in speed.sort_values(["scene", "threads", "median"]).itertuples():
+        rows.append([r.scene, r.variant, r.tuning, r.precision, r.threads, r.steps, r.n,
+                     _fmt(r.min), _fmt(r.median), _fmt(100 * r.cv, ".1f", " %"),
+                     _fmt(1e3 * r.seconds_per_step, ".2f"), _fmt(r.vs_baseline, ".2f", "x"),
+                     _fmt(r.vs_one_thread, ".2f", "x"), _fmt(r.efficiency, ".2f")])
+    text = table(["scene", "variant", "tuning", "precision", "threads", "steps", "runs", "min s",
+                  "median s", "CV", "ms/step", f"vs {BASELINE}", "vs 1 thread", "efficiency"], rows)
+    return ("## Full runs\n\nSeconds for the whole run (warm-up step included); min and median over "
+            "the repeats, CV = standard deviation / mean (\"-\" for a single run: noise unmeasured); "
+            "ms/step over the measured steps; speed-ups are ratios of medians.\n\n" + text)
+
+
+def paper_section(results: Results, summary: pd.DataFrame) -> str:
+    paper = figures.paper_points()
+    ours = stats.default_tunings(results, summary)
+    ours = ours[ours["scene"] == figures.FIG4_SCENE]
+    rows = []
+    for method, variant in figures.PAPER_METHODS.items():
+        mine = ours[ours["variant"] == variant].set_index("threads")["median"]
+        theirs = paper[paper["method"] == method].set_index("threads")["seconds"]
+        top = mine.index.max() if not mine.empty else None
+        one, most = mine.get(1, float("nan")), mine.get(top, float("nan"))
+        rows.append([figures.PAPER_LABELS[variant], _fmt(one, ".1f", " s"),
+                     f"{_fmt(most, '.1f', ' s')} ({top} threads)" if top else "-",
+                     _fmt(one / most, ".2f", "x"), _fmt(theirs.get(1), ".2f", " s"),
+                     _fmt(theirs.get(32), ".3f", " s"), _fmt(theirs.get(1) / theirs.get(32), ".1f", "x")])
+    return (f"## Against the paper ({figures.FIG4_SCENE})\n\nOurs: this machine, median; the paper's: "
+            f"{figures.PAPER_MACHINE} (its only published points). The paper's speed-ups here follow from "
+            "its published times; its text states 24.1x (loop only) and 24.7x (AoSoA), which equal "
+            "317.89/13.173 and 317.89/12.855: both over the SIMD method's 1-thread time, each beside the "
+            "other method's 32-thread time.\n\n"
+            + table(["method", "ours, 1 thread", "ours, most threads", "our speed-up",
+                     "paper, 1 thread", "paper, 32 threads", "paper speed-up"], rows))
+
+
+def failed_section(results: Results) -> str:
+    bad = results.runs[results.runs["status"] != "ok"]
+    if bad.empty:
+        return "## Runs that did not complete\n\nNone: every run completed."
+    rows = [[r.scene, r.variant, r.tuning, r.precision, r.threads, r.steps, r.repeat, r.status,
+             (r.message or "").replace("|", "/")] for r in bad.itertuples()]
+    return ("## Runs that did not complete\n\nLeft out of every time, median and figure.\n\n"
+            + table(["scene", "variant", "tuning", "precision", "threads", "steps", "repeat", "status",
+                     "message"], rows))
+
+
+def breakdown_section(results: Results, summary: pd.DataFrame) -> str:
+    rows_df = stats.default_tunings(results, summary)
+    kernels = [k for k in results.kernels if (rows_df[f"step_{k}"] > 0).any()]
+    rows = [[r["scene"], r["variant"], r["tuning"], r["threads"], _fmt(1e3 * r["seconds_per_step"], ".2f")]
+            + [_fmt(1e3 * r[f"step_{k}"], ".2f") for k in kernels] + [_fmt(1e3 * r["step_other"], ".2f")]
+            for _, r in rows_df.sort_values(["scene", "threads", "median"]).iterrows()]
+    return ("## Kernel breakdown (ms per time step, medians; default tunings)\n\n"
+            + table(["scene", "variant", "tuning", "threads", "step"] + kernels + ["other"], rows))
+
+
+def speedup_section(results: Results, summary: pd.DataFrame) -> str:
+    speed = stats.kernel_speedups(results, stats.default_tunings(results, summary))
+    if speed.empty:
+        return f"## Speed-up over {BASELINE}\n\nNo {BASELINE} run at 1 thread in these results."
+    kernels = [k for k in results.kernels if speed[k].notna().any()]
+    rows = [[r["scene"], r["variant"], r["tuning"], r["threads"], _fmt(r["step"], ".2f", "x")]
+            + [_fmt(r[k], ".2f", "x") for k in kernels]
+            for _, r in speed.sort_values(["scene", "threads", "step"]).iterrows()]
+    return (f"## Speed-up over {BASELINE} at 1 thread, per kernel (ratios of median seconds per step)\n\n"
+            + table(["scene", "variant", "tuning", "threads", "whole step"] + kernels, rows))
+
+
+def tuning_section(results: Results) -> str:
+    kb = results.kernel_benchmarks
+    if kb.empty:
+        return "## Schedule and chunk size\n\nNo kernel benchmarks (kernels.json) in these results."
+    rows = []
+    for (k, v, t), g in kb[kb["tuning"] != "none"].groupby(["kernel", "variant", "threads"], sort=False):
+        if g["tuning"].nunique() < 2:
+            continue
+        best, worst = g.loc[g["seconds"].idxmin()], g.loc[g["seconds"].idxmax()]
+        default = g.loc[g["tuning"] == results.default_tuning(v), "seconds"]
+        d = default.iloc[0] if not default.empty else float("nan")
+        rows.append([k, v, t, f"{best['tuning']} ({1e3 * best['seconds']:.3f})", _fmt(1e3 * d),
+                     f"{worst['tuning']} ({1e3 * worst['seconds']:.3f})", _fmt(d / best["seconds"], ".2f", "x")])
+    order = {k: i for i, k in enumerate(results.kernels)}
+    rows.sort(key=lambda r: (order.get(r[0], 99), r[1], r[2]))
+    return ("## Schedule and chunk size (kernel benchmarks, ms per call)\n\nOne Google Benchmark "
+            "measurement per tuning (real time, frozen dam-break state): differences of a few per cent "
+            "are within this machine's noise.\n\n"
+            + table(["kernel", "variant", "threads", "best tuning (ms)", "default (ms)", "worst tuning (ms)",
+                     "default / best"], rows))
+
+
+def throughput_section(results: Results, summary: pd.DataFrame) -> str:
+    rate = stats.pair_throughput(results, stats.default_tunings(results, summary))
+    if rate.empty:
+        return "## Pair throughput\n\nNo in-range pair counts in these records."
+    per_pair, peak = stats.flops_per_pair(results), stats.compute_ceiling_per_core(results)
+    order = {k: i for i, k in enumerate(results.kernels)}
+    rows = []
+    for r in rate.assign(o=rate["kernel"].map(order)).sort_values(["o", "threads", "rate"]).itertuples():
+        gflops = r.rate * per_pair[r.kernel] / 1e9 if r.kernel in per_pair else float("nan")
+        rows.append([r.kernel, r.variant, r.tuning, r.threads, f"{r.rate:.3e}", _fmt(per_pair.get(r.kernel), ".1f"),
+                     _fmt(gflops, ".2f"), _fmt(100 * gflops * 1e9 / peak if peak else None, ".1f", " %")])
+    return ("## Pair throughput per core (full runs, medians)\n\nIn-range pair interactions per second "
+            "per core; modelled flops per in-range pair (candidate tests included) from the kernel "
+            "benchmarks' cost model; the fraction is of the measured peak per core.\n\n"
+            + table(["kernel", "variant", "tuning", "threads", "pairs/s/core", "flops/pair", "GFLOP/s/core",
+                     "of peak"], rows))
+
+
+def write(results: Results, summary: pd.DataFrame, written: dict[str, pathlib.Path], path: pathlib.Path):
+    figs = "\n".join(f"- [{title}](figures/{name})" for name, (title, _) in figures.FIGURES.items()
+                     if name in written)
+    inline = "\n\n".join(f"### {title}\n\n![{title}](figures/{name})" for name, (title, _) in
+                         figures.FIGURES.items() if name in written)
+    n_ok = int((results.runs["status"] == "ok").sum())
+    parts = [
+        f"# Benchmark report: {results.directory.name}",
+        f"{n_ok} completed runs of {len(results.runs)} records, {len(summary)} configurations; "
+        f"{len(results.kernel_benchmarks)} kernel benchmarks. Written by `python -m analysis report`; "
+        "regenerate rather than edit.",
+        "Figures:\n\n" + figs,
+        context_section(results),
+        paper_section(results, summary),
+        runs_section(summary),
+        failed_section(results),
+        breakdown_section(results, summary),
+        speedup_section(results, summary),
+        tuning_section(results),
+        throughput_section(results, summary),
+        "## Figures\n\n" + inline,
+    ]
+    path.write_text("\n\n".join(parts) + "\n")
+    return path
+
+
+def report(results: Results) -> pathlib.Path:
+    summary = stats.summarize(results)
+    written = figures.write_all(results, summary, results.directory / "figures")
+    return write(results, summary, written, results.directory / "REPORT.md")

@@ -1,0 +1,123 @@
+"""Statistics behind the figures and tables: medians over repeats, speed-ups, efficiency."""
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from analysis.results import BASELINE, CONFIG, Results
+
+
+def summarize(results: Results) -> pd.DataFrame:
+    """One row per configuration over its completed repeats: n, min/median/max seconds, CV,
+    median seconds per step, and median seconds per step of every kernel."""
+    ok = results.runs[results.runs["status"] == "ok"]
+    if ok.empty:
+        return pd.DataFrame(columns=CONFIG + ["n", "min", "median", "max", "cv", "seconds_per_step"])
+    per_kernel = {f"step_{k}": (f"seconds_{k}", "median") for k in results.kernels}
+    groups = ok.assign(**{f"seconds_{k}": ok[f"seconds_{k}"] / ok["measured_steps"] for k in results.kernels})
+    summary = groups.groupby(CONFIG, as_index=False, sort=False).agg(
+        n=("seconds", "size"), min=("seconds", "min"), median=("seconds", "median"),
+        max=("seconds", "max"), mean=("seconds", "mean"), std=("seconds", "std"),
+        seconds_per_step=("seconds_per_step", "median"), particles=("particles", "first"),
+        ghosts=("ghosts", "median"), **per_kernel)
+    summary["cv"] = summary["std"] / summary["mean"]  # NaN for a single run: noise unmeasured
+    steps = summary[[f"step_{k}" for k in results.kernels]].sum(axis=1)
+    summary["step_other"] = (summary["seconds_per_step"] - steps).clip(lower=0)
+    return summary.drop(columns=["mean", "std"])
+
+
+def with_speedups(summary: pd.DataFrame) -> pd.DataFrame:
+    """Adds vs_baseline (aos_serial at 1 thread over this), vs_one_thread (the same variant and
+    tuning at 1 thread over this) and efficiency (vs_one_thread / threads), from medians."""
+    out = summary.copy()
+    same = ["scene", "precision", "steps"]
+    base = (out[(out["variant"] == BASELINE) & (out["threads"] == 1)]
+            .groupby(same)["median"].min().rename("baseline_median"))
+    out = out.join(base, on=same)
+    one = (out[out["threads"] == 1].set_index(same + ["variant", "tuning"])["median"]
+           .rename("one_thread_median"))
+    out = out.join(one, on=same + ["variant", "tuning"])
+    out["vs_baseline"] = out["baseline_median"] / out["median"]
+    out["vs_one_thread"] = out["one_thread_median"] / out["median"]
+    out["efficiency"] = out["vs_one_thread"] / out["threads"]
+    return out.drop(columns=["baseline_median", "one_thread_median"])
+
+
+def default_tunings(results: Results, frame: pd.DataFrame) -> pd.DataFrame:
+    """Rows of each variant's default tuning (the paper's dynamic,64 for OpenMP variants);
+    a variant measured only in other tunings keeps them all."""
+    if frame.empty:
+        return frame
+    def keep(row):
+        default = results.default_tuning(row["variant"])
+        tunings = set(frame.loc[frame["variant"] == row["variant"], "tuning"])
+        return default is None or default not in tunings or row["tuning"] == default
+    return frame[frame.apply(keep, axis=1)]
+
+
+def kernel_speedups(results: Results, summary: pd.DataFrame) -> pd.DataFrame:
+    """Per kernel and for the whole step: aos_serial's median seconds per step at 1 thread over
+    each configuration's. Kernels the baseline does not run (under 0.1 % of its step) are left
+    out, since a ratio over nothing means nothing."""
+    rows = []
+    for key, group in summary.groupby(["scene", "precision", "steps"], sort=False):
+        base = group[(group["variant"] == BASELINE) & (group["threads"] == 1)]
+        if base.empty:
+            continue
+        base = base.iloc[0]
+        for _, r in group.iterrows():
+            row = dict(zip(["scene", "precision", "steps"], key), variant=r["variant"], tuning=r["tuning"],
+                       threads=r["threads"], step=base["seconds_per_step"] / r["seconds_per_step"])
+            for k in results.kernels:
+                b, v = base[f"step_{k}"], r[f"step_{k}"]
+                row[k] = b / v if b > 1e-3 * base["seconds_per_step"] and v > 0 else np.nan
+            rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def pair_throughput(results: Results, summary: pd.DataFrame) -> pd.DataFrame:
+    """In-range pair interactions per second per core, per neighbour kernel, from full runs."""
+    ok = results.runs[results.runs["status"] == "ok"]
+    rows = []
+    for k in results.kernels:
+        pairs = ok[f"pairs_per_step_{k}"]
+        if not (pairs > 0).any():
+            continue
+        rate = pairs * ok["measured_steps"] / ok[f"seconds_{k}"] / ok["threads"]
+        frame = ok.assign(rate=rate).groupby(["scene", "precision", "steps", "variant", "tuning", "threads"],
+                                             as_index=False, sort=False)["rate"].median()
+        rows.append(frame.assign(kernel=k))
+    if not rows:
+        return pd.DataFrame(columns=["kernel", "variant", "tuning", "threads", "rate"])
+    out = pd.concat(rows, ignore_index=True)
+    return out.merge(summary[CONFIG], on=CONFIG)
+
+
+def flops_per_pair(results: Results) -> dict[str, float]:
+    """Modelled flops per in-range pair of each neighbour kernel (candidate tests included),
+    from the kernel benchmarks' cost-model counters on the frozen dam-break state."""
+    kb = results.kernel_benchmarks
+    if kb.empty:
+        return {}
+    ratio = (kb["flops_per_second"] / kb["pairs_per_second"]).where(kb["pairs_per_second"] > 0)
+    return kb.assign(ratio=ratio).dropna(subset=["ratio"]).groupby("kernel")["ratio"].median().to_dict()
+
+
+def compute_ceiling_per_core(results: Results) -> float | None:
+    """The measured peak (likwid-bench) in flop/s per core, or None when not measured."""
+    c = results.context.get("ceilings", {})
+    if not c.get("peak_gflops_per_second"):
+        return None
+    return c["peak_gflops_per_second"] * 1e9 / c.get("threads", 1)
+
+
+def tuning_order(results: Results, tunings) -> list[str]:
+    """Tunings in the catalogue's order (static, dynamic by chunk, guided), then any others."""
+    known = results.catalogue.get("tunings") or []
+    def key(t):
+        if t in known:
+            return (0, known.index(t), t)
+        head, _, chunk = t.partition(",")
+        return (1, {"none": -1, "static": 0, "dynamic": 1, "guided": 2}.get(head, 3),
+                int(chunk) if chunk.isdigit() else 0, t)
+    return sorted(set(tunings), key=key)
