@@ -65,19 +65,23 @@ validate: build
 	$(BUILD)/mps validate
 
 # The paper reproduction on dambreak_41352: aos_serial at 1 thread, every other variant at
-# 1, 2, 4, ... and all cores with its default tuning, 2,000 steps; then the kernel benchmarks
-# over all tunings (and the machine's ceilings). BENCH_PROFILE=quick: 200 steps and default
-# tunings only; BENCH_PROFILE=full: every tuning in the full runs too. VARIANTS=a,b
+# 1, 2, 4, ... and all cores with its default tuning, 2,000 steps, 3 repeats (medians and CVs);
+# then the kernel benchmarks over all tunings, 3 repetitions (and the machine's ceilings);
+# then figures and REPORT.md. BENCH_PROFILE=quick: 200 steps, one run, default tunings only;
+# BENCH_PROFILE=full: every tuning in the full runs too. VARIANTS=a,b
 # THREADS=1,2 STEPS=N REPEAT=R narrow or widen it; OUT=DIR names the results directory;
 # LIKWID=1 adds likwid-perfctr counters where the machine has them.
 BENCH_PROFILE ?= default
 ifeq ($(BENCH_PROFILE),quick)
 STEPS ?= 200
+REPEAT ?= 1
 KERNEL_MIN_TIME ?= 0.02
+KERNEL_REPETITIONS ?= 1
 KERNEL_FILTER ?= /(none|dynamic,64)/
 endif
 STEPS ?= 2000
-REPEAT ?= 1
+REPEAT ?= 3
+KERNEL_REPETITIONS ?= 3
 KERNEL_MIN_TIME ?= 0.2
 KERNEL_FILTER ?= .
 LIKWID ?= 0
@@ -87,7 +91,7 @@ BENCH_ARGS = --steps $(STEPS) --repeat $(REPEAT) $(if $(VARIANTS),--variants $(V
 bench: build venv
 	@case "$(BENCH_PROFILE)" in default|quick|full) ;; *) echo "BENCH_PROFILE must be default, quick or full"; exit 2;; esac
 	$(BUILD)/mps bench $(BENCH_ARGS) --out $(OUT)
-	BUILD=$(BUILD) VENV_PYTHON=$(VENV)/bin/python harness/kernel_benchmarks.sh $(OUT) $(KERNEL_MIN_TIME) $(LIKWID) '$(KERNEL_FILTER)'
+	BUILD=$(BUILD) VENV_PYTHON=$(VENV)/bin/python harness/kernel_benchmarks.sh $(OUT) $(KERNEL_MIN_TIME) $(LIKWID) '$(KERNEL_FILTER)' $(KERNEL_REPETITIONS)
 	$(VENV)/bin/python -m analysis.schema $(OUT)
 	$(VENV)/bin/python -m analysis report $(OUT)
 

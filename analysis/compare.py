@@ -54,7 +54,10 @@ def compare_kernels(old: Results, new: Results) -> pd.DataFrame:
         return pd.DataFrame()
     merged = old.kernel_benchmarks.merge(new.kernel_benchmarks, on=KERNEL_CONFIG, suffixes=("_old", "_new"))
     merged["ratio"] = merged["seconds_new"] / merged["seconds_old"]
-    merged["significant"] = (merged["ratio"] - 1).abs() > UNMEASURED_NOISE  # no repeats kept
+    limits = [threshold(a, b) for a, b in zip(merged["cv_old"], merged["cv_new"])]
+    merged["threshold"] = [t for t, _ in limits]
+    merged["noise_measured"] = [m for _, m in limits]
+    merged["significant"] = (merged["ratio"] - 1).abs() > merged["threshold"]
     return merged
 
 
@@ -81,10 +84,11 @@ def run(old: Results, new: Results, out=print) -> int:
     if not kernels.empty:
         changed = kernels[kernels["significant"]]
         gm = math.exp(kernels["ratio"].apply(math.log).mean())
-        out(f"kernel benchmarks: {len(kernels)} matching, geometric mean ratio {gm:.3f}; "
-            f"{len(changed)} beyond {UNMEASURED_NOISE:.0%} (single measurements)")
+        measured = int(kernels["noise_measured"].sum())
+        out(f"kernel benchmarks: {len(kernels)} matching, geometric mean ratio {gm:.3f}; {len(changed)} "
+            f"beyond the noise ({measured} with measured CVs, the others {UNMEASURED_NOISE:.0%} assumed)")
         for r in changed.itertuples():
             out(f"  {r.kernel}/{r.variant}/{r.tuning}/threads:{r.threads}: {1e3 * r.seconds_old:.3f} ms -> "
-                f"{1e3 * r.seconds_new:.3f} ms ({describe(r.ratio)})  CHANGED")
+                f"{1e3 * r.seconds_new:.3f} ms ({describe(r.ratio)}; noise {r.threshold:.1%})  CHANGED")
         flagged += len(changed)
     return flagged

@@ -135,9 +135,12 @@ def tuning_section(results: Results) -> str:
                      f"{worst['tuning']} ({1e3 * worst['seconds']:.3f})", _fmt(d / best["seconds"], ".2f", "x")])
     order = {k: i for i, k in enumerate(results.kernels)}
     rows.sort(key=lambda r: (order.get(r[0], 99), r[1], r[2]))
-    return ("## Schedule and chunk size (kernel benchmarks, ms per call)\n\nOne Google Benchmark "
-            "measurement per tuning (real time, frozen dam-break state): differences of a few per cent "
-            "are within this machine's noise.\n\n"
+    reps = int(kb["repetitions"].median())
+    cv = kb["cv"].median()
+    noise = (f"the median of {reps} repetitions per tuning, median CV {100 * cv:.1f} %" if reps > 1 else
+             "one measurement per tuning: differences of a few per cent are within this machine's noise")
+    return (f"## Schedule and chunk size (kernel benchmarks, ms per call)\n\nGoogle Benchmark, real time, "
+            f"frozen dam-break state; {noise}.\n\n"
             + table(["kernel", "variant", "threads", "best tuning (ms)", "default (ms)", "worst tuning (ms)",
                      "default / best"], rows))
 

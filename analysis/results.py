@@ -127,35 +127,34 @@ def _runs_frame(records: list[dict], kernels: list[str]) -> pd.DataFrame:
 
 
 def _kernel_frame(doc: dict) -> pd.DataFrame:
-    """Google Benchmark JSON, names kernel/variant/tuning/threads:N[/real_time]."""
-    rows = []
+    """Google Benchmark JSON, names kernel/variant/tuning/threads:N[/real_time]: one row per
+    benchmark, the median over its repetitions and their CV (NaN for a single measurement)."""
+    rows, cvs = [], {}
     for b in doc.get("benchmarks", []):
-        if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
-            continue
         if b.get("error_occurred"):
             continue
         parts = b["name"].split("/")
         if len(parts) < 4 or not parts[3].startswith("threads:"):
             raise ResultsError(f"kernels.json: unexpected benchmark name {b['name']!r}")
+        key = (parts[0], parts[1], parts[2], int(parts[3].split(":")[1]))
+        if b.get("run_type") == "aggregate":  # the iterations carry the same information
+            if b.get("aggregate_name") == "cv":
+                cvs[key] = b["real_time"]
+            continue
         unit = _TIME_UNITS[b.get("time_unit", "ns")]
-        rows.append({
-            "kernel": parts[0], "variant": parts[1], "tuning": parts[2],
-            "threads": int(parts[3].split(":")[1]),
-            "aggregate": b.get("run_type") == "aggregate",
-            "seconds": b["real_time"] * unit,
-            "iterations": b.get("iterations", np.nan),
-            **{c: b.get(c, np.nan) for c in ("particles_per_second", "pairs_per_second",
-                                              "candidates_per_second", "flops_per_second")},
-        })
+        rows.append({**dict(zip(KERNEL_CONFIG, key)), "seconds": b["real_time"] * unit,
+                     "iterations": b.get("iterations", np.nan),
+                     **{c: b.get(c, np.nan) for c in ("particles_per_second", "pairs_per_second",
+                                                      "candidates_per_second", "flops_per_second")}})
     frame = pd.DataFrame(rows)
     if frame.empty:
         return frame
-    # With repetitions, Google Benchmark's median aggregate stands for its configuration.
-    with_median = set(frame.loc[frame["aggregate"], KERNEL_CONFIG].itertuples(index=False, name=None))
-    keep = [row.aggregate or tuple(getattr(row, c) for c in KERNEL_CONFIG) not in with_median
-            for row in frame.itertuples()]
-    frame = frame[keep]
-    return frame.drop(columns="aggregate").groupby(KERNEL_CONFIG, as_index=False, sort=False).median()
+    groups = frame.groupby(KERNEL_CONFIG, as_index=False, sort=False)
+    out = groups.median()
+    out["repetitions"] = groups.size()["size"].to_numpy()
+    spread = groups["seconds"].agg(lambda x: x.std() / x.mean() if len(x) > 1 else np.nan)["seconds"]
+    out["cv"] = [cvs.get(tuple(k), s) for k, s in zip(out[KERNEL_CONFIG].itertuples(index=False), spread)]
+    return out
 
 
 def load(directory) -> Results:

@@ -80,6 +80,8 @@ def check_kernels(doc, kernels):
     if not benches:
         return ["kernels.json holds no benchmark"]
     for b in benches:
+        if b.get("run_type") == "aggregate":  # mean/median/stddev/cv of repetitions: derived
+            continue
         parts = b.get("name", "").split("/")
         if len(parts) < 4 or (kernels and parts[0] not in kernels) or not parts[3].startswith("threads:"):
             problems.append(f"kernels.json: unexpected name {b.get('name')!r}")

@@ -2,9 +2,10 @@
 # Kernel benchmarks (build/mps_kernels) into a results directory: the machine's ceilings from
 # likwid-bench into its context.json, then Google Benchmark, under likwid-perfctr with the
 # FLOPS_DP and MEM groups when LIKWID=1 and counters are usable (said why not, otherwise).
-# usage: kernel_benchmarks.sh RESULTS_DIR MIN_TIME LIKWID(0|1) [BENCHMARK_FILTER]
+# usage: kernel_benchmarks.sh RESULTS_DIR MIN_TIME LIKWID(0|1) [BENCHMARK_FILTER [REPETITIONS]]
+# With REPETITIONS > 1 each benchmark repeats; its median and CV aggregates stand for it.
 set -euo pipefail
-out=$1 min_time=$2 likwid=${3:-0} filter=${4:-.}
+out=$1 min_time=$2 likwid=${3:-0} filter=${4:-.} repetitions=${5:-1}
 build=${BUILD:-build}
 python=${VENV_PYTHON:-.venv/bin/python}
 [ -f "$out/context.json" ] || { echo "kernel_benchmarks.sh: $out/context.json missing (run mps bench first)"; exit 2; }
@@ -30,7 +31,8 @@ else
   echo "ceilings: likwid-bench is not installed; context.json gets no ceilings"
 fi
 
-args=(--benchmark_min_time="$min_time" --benchmark_filter="$filter" --benchmark_out_format=json)
+args=(--benchmark_min_time="$min_time" --benchmark_filter="$filter" --benchmark_out_format=json
+      --benchmark_repetitions="$repetitions")
 if [ "$likwid" = 1 ]; then
   probe=$(likwid-perfctr -g FLOPS_DP -C 0 true 2>&1 || true)
   if echo "$probe" | grep -qiE "cannot|error|not supported"; then

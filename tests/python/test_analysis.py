@@ -140,9 +140,13 @@ def test_report_tables_match_the_raw_records(results_dir):
     assert "f1x7f1x7f1x7" in text and "likwid-perfctr cannot count here" in text
 
 
-def planted(results_dir, tmp_path, factors, commit=None):
+def planted(results_dir, tmp_path, factors, commit=None, kernel_factors=None):
     """A copy of the fixture with each matching configuration's times scaled."""
     new = pathlib_copy(results_dir, tmp_path / "new")
+    doc = json.loads((new / "kernels.json").read_text())
+    for b in doc["benchmarks"]:
+        b["real_time"] *= (kernel_factors or {}).get(b["name"], 1.0)
+    (new / "kernels.json").write_text(json.dumps(doc))
     lines = []
     for rec in raw_records(new):
         f = factors.get((rec["variant"], rec["tuning"], rec["threads"]), 1.0)
@@ -159,7 +163,9 @@ def planted(results_dir, tmp_path, factors, commit=None):
 
 
 def test_compare_flags_a_planted_2x_change_and_not_a_1_percent_one(results_dir, tmp_path):
-    new = planted(results_dir, tmp_path, {("aos_omp", "dynamic,64", 2): 2.0, ("aos_serial", "none", 1): 1.01})
+    slower = "pressure/aos_omp/dynamic,64/threads:2/real_time"
+    new = planted(results_dir, tmp_path, {("aos_omp", "dynamic,64", 2): 2.0, ("aos_serial", "none", 1): 1.01},
+                  kernel_factors={slower: 2.0, "pressure/aos_omp/static/threads:2/real_time": 1.01})
     table = compare.compare_runs(load(results_dir), load(new)).set_index(["variant", "tuning", "threads"])
     assert table.loc[("aos_omp", "dynamic,64", 2), "ratio"] == pytest.approx(2.0)
     assert table.loc[("aos_omp", "dynamic,64", 2), "significant"]
@@ -167,9 +173,10 @@ def test_compare_flags_a_planted_2x_change_and_not_a_1_percent_one(results_dir, 
     assert not table.loc[("aos_serial", "none", 1), "significant"]
     assert table["significant"].sum() == 1
     lines = []
-    assert compare.run(load(results_dir), load(new), out=lines.append) == 1
+    assert compare.run(load(results_dir), load(new), out=lines.append) == 2
     changed = [line for line in lines if "CHANGED" in line]
-    assert len(changed) == 1 and "aos_omp/dynamic,64/2" in changed[0] and "2.00x slower" in changed[0]
+    assert len(changed) == 2 and "aos_omp/dynamic,64/2" in changed[0] and "2.00x slower" in changed[0]
+    assert "pressure/aos_omp/dynamic,64/threads:2" in changed[1] and "2.00x slower" in changed[1]
     assert not any("WARNING" in line for line in lines)
 
 
