@@ -31,6 +31,8 @@ def main(argv=None) -> int:
     except ResultsError as e:
         print(f"python -m analysis: {e}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # output piped into head and the like
+        return 0
 
 
 if __name__ == "__main__":

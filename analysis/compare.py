@@ -15,6 +15,7 @@ from analysis.results import CONFIG, KERNEL_CONFIG, Results
 SIGMAS = 3.0
 MIN_CHANGE = 0.02
 UNMEASURED_NOISE = 0.10
+SHOW_KERNELS = 20  # kernel benchmark changes listed, largest first
 CONTEXT_KEYS = [("cpu", "model"), ("cpu", "physical_cores"), ("build", "compiler"), ("build", "cxx_flags"),
                 ("build", "build_type"), ("git", "commit"), ("git", "dirty"), ("os", "host")]
 
@@ -87,8 +88,12 @@ def run(old: Results, new: Results, out=print) -> int:
         measured = int(kernels["noise_measured"].sum())
         out(f"kernel benchmarks: {len(kernels)} matching, geometric mean ratio {gm:.3f}; {len(changed)} "
             f"beyond the noise ({measured} with measured CVs, the others {UNMEASURED_NOISE:.0%} assumed)")
-        for r in changed.itertuples():
+        # The largest changes first; a long tail of them says more as a count than as lines.
+        changed = changed.assign(size=changed["ratio"].apply(lambda x: abs(math.log(x))))
+        for r in changed.sort_values("size", ascending=False).head(SHOW_KERNELS).itertuples():
             out(f"  {r.kernel}/{r.variant}/{r.tuning}/threads:{r.threads}: {1e3 * r.seconds_old:.3f} ms -> "
                 f"{1e3 * r.seconds_new:.3f} ms ({describe(r.ratio)}; noise {r.threshold:.1%})  CHANGED")
+        if len(changed) > SHOW_KERNELS:
+            out(f"  ... and {len(changed) - SHOW_KERNELS} more (the {SHOW_KERNELS} largest shown)")
         flagged += len(changed)
     return flagged

@@ -178,7 +178,9 @@ nlohmann::json machine_context(const std::vector<int>& thread_counts) {
   c["catalogue"] = catalogue_json();  // kernel, variant and tuning tables: results describe themselves
   const std::string src = MPS_SOURCE_DIR;
   c["git"] = {{"commit", command_output("git -C '" + src + "' rev-parse HEAD")},
-              {"dirty", !command_output("git -C '" + src + "' status --porcelain").empty()}};
+              // results/ is data, and the directory being written is already there: only
+              // changes to the code count.
+              {"dirty", !command_output("git -C '" + src + "' status --porcelain -- . ':(exclude)results'").empty()}};
   c["openmp"] = {{"OMP_PROC_BIND", env_or_empty("OMP_PROC_BIND")},
                  {"OMP_PLACES", env_or_empty("OMP_PLACES")},
                  {"OMP_NUM_THREADS", env_or_empty("OMP_NUM_THREADS")},
