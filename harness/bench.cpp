@@ -311,7 +311,7 @@ int run_bench(const BenchConfig& cfg) {
       rec["status"] = unstable ? "unstable" : "ok";
       if (unstable) {
         const Instability& bad = w.instability ? *w.instability : *r.instability;
-        rec["message"] = "step " + std::to_string(w.instability ? 1 : r.unstable_step + 1) + ": particle " +
+        rec["message"] = "step " + std::to_string(w.instability ? w.unstable_step : r.unstable_step + 1) + ": particle " +
                          std::to_string(bad.particle) + ": " + bad.reason;
       }
       rec["warmup_seconds"] = w.wall_seconds;

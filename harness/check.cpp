@@ -53,8 +53,9 @@ ParticleSet run_steps(const SolverChoice& c, const Params& params, const Particl
   o.bucket_capacity = bucket_capacity;
   auto solver = c.variant->make(params, o);
   solver->load(initial);
+  const std::vector<Kernel> kernels = step_kernels(params);
   for (long s = 0; s < steps; ++s)
-    for (Kernel k : kStepKernels) solver->run(k);
+    for (Kernel k : kernels) solver->run(k);
   if (counters) *counters = solver->counters();
   return solver->canonical();
 }

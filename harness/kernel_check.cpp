@@ -91,7 +91,7 @@ std::vector<KernelDifference> compare_steps_with_reference(const VariantEntry& v
   const double margin = cloud.params.bucket_edge - cloud.params.re;
   for (int step = 1; step <= steps; ++step) {
     const ParticleSet before = want;
-    for (Kernel k : kStepKernels) {
+    for (Kernel k : step_kernels(cloud.params)) {
       solver->run(k);
       if (k == Kernel::bucket || k == Kernel::relocate) continue;
       reference_of(k)(want, cloud.params);

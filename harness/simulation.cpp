@@ -30,11 +30,31 @@ RunResult run_simulation(Solver& solver, const Params& params, const RunSettings
     series->write(solver.canonical(), 0, 0.0);
     r.pvd = series->pvd_path();
   }
+  // An unstable state is written beside the output (or here) for a look in ParaView.
+  auto stop_unstable = [&](long step, double time) {
+    r.unstable_step = step;
+    std::filesystem::path dir = cfg.output_dir.empty() ? "." : cfg.output_dir;
+    std::filesystem::create_directories(dir);
+    char name[96];
+    std::snprintf(name, sizeof name, "%s_unstable_step%06ld.vtu", cfg.output_stem.c_str(), step);
+    r.unstable_file = dir / name;
+    write_vtu(r.unstable_file, solver.canonical(), time);
+  };
+  // The initial state too: a particle started faster than sound would leave the domain within
+  // the first step and turn into a ghost at rest before the guard could see its speed.
+  r.instability = solver.check_stability();
+  if (r.instability) {
+    stop_unstable(0, 0.0);
+    r.ghosts = solver.ghost_count();
+    r.checksum = checksum(solver.canonical());
+    return r;
+  }
   ProgressBar bar(cfg.steps, cfg.progress);
   std::size_t ghosts = solver.ghost_count();
   const auto start = std::chrono::steady_clock::now();
+  const std::vector<Kernel> kernels = step_kernels(params);
   for (long step = 1; step <= cfg.steps; ++step) {
-    for (Kernel k : kStepKernels) timed_run(solver, k, r.kernels);
+    for (Kernel k : kernels) timed_run(solver, k, r.kernels);
     const bool output_step = cfg.output_every > 0 && step % cfg.output_every == 0;
     const double time = step * params.dt;
 
@@ -54,13 +74,7 @@ RunResult run_simulation(Solver& solver, const Params& params, const RunSettings
                                       "loses a handful): the fluid exploded"};
     r.guard_seconds += seconds_since(t0);
     if (r.instability) {
-      r.unstable_step = step;
-      std::filesystem::path dir = cfg.output_dir.empty() ? "." : cfg.output_dir;
-      std::filesystem::create_directories(dir);
-      char name[96];
-      std::snprintf(name, sizeof name, "%s_unstable_step%06ld.vtu", cfg.output_stem.c_str(), step);
-      r.unstable_file = dir / name;
-      write_vtu(r.unstable_file, solver.canonical(), time);
+      stop_unstable(step, time);
       break;
     }
     r.steps_done = step;

@@ -21,7 +21,7 @@ struct CostModel {
   Targets targets;
   Radius radius;
   int neighbour_passes;        // sweeps over the 27-bucket candidates per target particle
-  double flops_per_candidate;  // distance test: 3 sub, 3 mul, 2 add
+  double flops_per_candidate;  // distance test: 3 sub, 3 mul, 2 add, the separation floor's max
   double flops_per_pair;       // work for a pair inside the radius
   double flops_per_particle;   // per target particle outside the neighbour loop
   double bytes_per_candidate;  // data read per candidate (no cache reuse assumed)
@@ -36,13 +36,13 @@ struct CostModel {
 #define MPS_KERNELS(X)                                                                        \
   X(bucket, "MkBkt", non_ghost, none, 0, 0, 0, 9, 0, 52)                                     \
   X(relocate, "paper Fig. 3", non_ghost, none, 0, 0, 0, 0, 0, 104)                            \
-  X(viscosity, "VscTrm", fluid, effective, 1, 8, 12, 6, 52, 72)                              \
+  X(viscosity, "VscTrm", fluid, effective, 1, 9, 12, 6, 52, 72)                              \
   X(update1, "UpPcl1", fluid, none, 0, 0, 0, 12, 0, 124)                                     \
-  X(collision, "ChkCol", fluid, collision, 1, 8, 20, 0, 52, 72)                              \
-  X(pressure, "MkPrs", non_ghost, effective, 1, 8, 3, 4, 28, 36)                             \
-  X(pressure_gradient, "PrsGrdTrm", fluid, effective, 2, 16, 12, 6, 72, 64)                  \
+  X(collision, "ChkCol", fluid, collision, 1, 9, 20, 0, 52, 72)                              \
+  X(pressure, "MkPrs", non_ghost, effective, 1, 9, 3, 4, 28, 36)                             \
+  X(pressure_gradient, "PrsGrdTrm", fluid, effective, 2, 18, 12, 6, 72, 64)                  \
   X(update2, "UpPcl2", fluid, none, 0, 0, 0, 15, 0, 124)                                     \
-  X(pressure_output, "MkPrs", non_ghost, effective, 1, 8, 3, 4, 28, 36)
+  X(pressure_output, "MkPrs", non_ghost, effective, 1, 9, 3, 4, 28, 36)
 
 enum class Kernel : int {
 #define MPS_KERNEL_ENUM(id, ...) id,

@@ -8,6 +8,19 @@ namespace mps {
 // Particle types, as the textbook's Typ[] values.
 enum ParticleType : int { kGhost = -1, kFluid = 0, kWall = 1 };
 
+// The weight is singular at r = 0, so every pair's squared distance is floored at
+// (kMinSeparation l0)^2 before a weight or a 1/r^2 uses it: coincident particles get a large,
+// finite weight and no force along their undefined direction (d = 0), never Inf or NaN. A
+// stable flow never brings two particles within 0.01 l0 (collisions act at 0.9 l0), so this
+// changes no result of an ordinary run. NaN distances stay NaN.
+inline constexpr double kMinSeparation = 0.01;  // in l0
+
+template <class T>
+inline T separation2(T dx, T dy, T dz, T floor2) {
+  const T d2 = dx * dx + dy * dy + dz * dz;
+  return d2 < floor2 ? floor2 : d2;
+}
+
 // Kernel weight w(r) = re / r - 1, for 0 < r < re (the caller masks the cutoff).
 template <class T>
 inline T weight(T dist, T re) {

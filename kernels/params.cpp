@@ -34,6 +34,7 @@ Params make_params(const Physics& ph, double l0, double dt, std::array<double, 3
   p.re2 = p.re * p.re;
   p.rlim = ph.collision_ratio * l0;
   p.rlim2 = p.rlim * p.rlim;
+  p.min_dist2 = (kMinSeparation * l0) * (kMinSeparation * l0);
   p.dt = dt;
   p.sound_speed = ph.sound_speed;
   p.kinematic_viscosity = ph.kinematic_viscosity;
@@ -56,7 +57,17 @@ Params make_params(const Physics& ph, double l0, double dt, std::array<double, 3
   p.nbz = static_cast<int>((hi[2] - lo[2]) * p.bucket_edge_inv) + 3;
   p.nbxy = p.nbx * p.nby;
   p.buckets = p.nbxy * p.nbz;
+  p.viscosity_term = ph.viscosity_term;
+  p.collision_term = ph.collision_term;
   return p;
+}
+
+std::vector<Kernel> step_kernels(const Params& p) {
+  std::vector<Kernel> out;
+  for (Kernel k : kStepKernels)
+    if ((k != Kernel::viscosity || p.viscosity_term) && (k != Kernel::collision || p.collision_term))
+      out.push_back(k);
+  return out;
 }
 
 Params make_params(const Scene& s) {

@@ -2,7 +2,9 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
+#include "kernels/kernel_table.hpp"
 #include "kernels/scene.hpp"
 
 namespace mps {
@@ -19,6 +21,7 @@ LatticeConstants lattice_constants(double l0, double re);
 struct Params {
   static constexpr int dim = 3;
   double l0, re, re2, rlim, rlim2;
+  double min_dist2;  // (kMinSeparation l0)^2: the floor of every pair's squared distance
   double dt, sound_speed, kinematic_viscosity, density;
   std::array<double, 3> gravity;
   double restitution, collision_coefficient;  // COL = 1 + e
@@ -28,7 +31,12 @@ struct Params {
   // Buckets: cubes of edge bucket_edge with one spare layer on every side.
   double bucket_edge, bucket_edge_inv;
   int nbx, nby, nbz, nbxy, buckets;
+  bool viscosity_term, collision_term;  // the scene's switchable terms (Physics)
 };
+
+// The kernels of one time step for these parameters, in table order: a term the scene
+// switches off is absent, so it costs nothing rather than being multiplied by zero.
+std::vector<Kernel> step_kernels(const Params& p);
 
 Params make_params(const Scene& scene);
 

@@ -15,6 +15,8 @@ Eigen::Map<const Vec> at(const std::vector<double>& v, int i) {
 }
 int size(const ParticleSet& s) { return static_cast<int>(s.size()); }
 double w(double r, double re) { return re / r - 1.0; }
+// The separation floor of kernels/pair_interactions.hpp: |d|^2, never below min_dist2.
+double r2_of(const Vec& d, const Params& p) { return std::max(d.squaredNorm(), p.min_dist2); }
 
 void ghost_if_outside(ParticleSet& s, const Params& p, int i) {
   Vec x = at(s.pos, i);
@@ -37,20 +39,20 @@ std::vector<int> neighbours(const ParticleSet& s, int i, double radius2) {
 }
 
 void viscosity(ParticleSet& s, const Params& p) {
-  const Vec g(p.gravity[0], p.gravity[1], p.gravity[2]);
   for (int i = 0; i < size(s); ++i) {
     if (s.type[i] != kFluid) continue;
     Vec sum = Vec::Zero();
     for (int j : neighbours(s, i, p.re2))
-      sum += (at(s.vel, j) - at(s.vel, i)) * w((at(s.pos, j) - at(s.pos, i)).norm(), p.re);
-    at(s.acc, i) = p.A1 * sum + g;
+      sum += (at(s.vel, j) - at(s.vel, i)) * w(std::sqrt(r2_of(at(s.pos, j) - at(s.pos, i), p)), p.re);
+    at(s.acc, i) = p.A1 * sum;
   }
 }
 
 void update1(ParticleSet& s, const Params& p) {
+  const Vec g(p.gravity[0], p.gravity[1], p.gravity[2]);
   for (int i = 0; i < size(s); ++i) {
     if (s.type[i] != kFluid) continue;
-    at(s.vel, i) += at(s.acc, i) * p.dt;
+    at(s.vel, i) += (at(s.acc, i) + g) * p.dt;
     at(s.pos, i) += at(s.vel, i) * p.dt;
     at(s.acc, i).setZero();
     ghost_if_outside(s, p, i);
@@ -66,7 +68,7 @@ void collision(ParticleSet& s, const Params& p) {
     for (int j : neighbours(s, i, p.rlim2)) {
       Vec d = at(s.pos, j) - at(s.pos, i);
       double f = (at(s.vel, i) - at(s.vel, j)).dot(d);
-      if (f > 0) u -= d * (f * (1.0 + p.restitution) * mj / ((mi + mj) * d.squaredNorm()));
+      if (f > 0) u -= d * (f * (1.0 + p.restitution) * mj / ((mi + mj) * r2_of(d, p)));
     }
     at(updated, i) = u;
   }
@@ -78,7 +80,7 @@ void pressure(ParticleSet& s, const Params& p) {
   for (int i = 0; i < size(s); ++i) {
     if (s.type[i] == kGhost) continue;
     double n = 0.0;
-    for (int j : neighbours(s, i, p.re2)) n += w((at(s.pos, j) - at(s.pos, i)).norm(), p.re);
+    for (int j : neighbours(s, i, p.re2)) n += w(std::sqrt(r2_of(at(s.pos, j) - at(s.pos, i), p)), p.re);
     s.prs[i] = n > p.n0 ? p.density * p.A2 * (n - p.n0) : 0.0;
   }
 }
@@ -92,7 +94,7 @@ void pressure_gradient(ParticleSet& s, const Params& p) {
     Vec sum = Vec::Zero();
     for (int j : nb) {
       Vec d = at(s.pos, j) - at(s.pos, i);
-      double r2 = d.squaredNorm();
+      double r2 = r2_of(d, p);
       sum += d * ((s.prs[j] - pmin) * w(std::sqrt(r2), p.re) / r2);
     }
     at(s.acc, i) = (p.A3 / p.density) * sum;

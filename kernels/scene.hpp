@@ -30,6 +30,10 @@ struct Physics {  // textbook values unless the scene overrides them
   double collision_ratio = 0.9;          // rlim / l0
   double restitution = 0.2;              // e; the textbook's COL is 1 + e
   double bucket_margin = 0.1;            // bucket edge = re (1 + margin)
+  // Terms a scene may switch off ("terms": {"viscosity": false}); an off term's kernel is not
+  // run at all. Gravity, pressure and the updates are the scheme itself and always on.
+  bool viscosity_term = true;
+  bool collision_term = true;
 };
 
 struct Scene {

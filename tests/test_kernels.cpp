@@ -1,6 +1,7 @@
 // Kernels of every registered variant against brute force, and analytic cases.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "harness/kernel_check.hpp"
@@ -40,6 +41,40 @@ TEST_P(KernelsAgainstBruteForce, EveryKernelOnEveryCloud) {
       EXPECT_GT(solver->canonical().count(kGhost), ghosts0) << name(k);
     }
   }
+}
+
+// Coincident particles (r = 0: two fluid, and a fluid on a wall particle) and a pair 1e-13 l0
+// apart: the separation floor (kernels/pair_interactions.hpp) keeps every kernel finite, and
+// every variant follows the brute force there as well.
+reference::Cloud coincident_cloud() {
+  reference::Cloud c = reference::make_cloud({.jitter = 0.2, .seed = 5});
+  std::vector<int> fluid, wall;
+  for (int i = 0; i < static_cast<int>(c.state.size()); ++i)
+    (c.state.type[i] == kFluid ? fluid : wall).push_back(i);
+  auto put = [&](int moved, int onto, double dx) {
+    for (int k = 0; k < 3; ++k) c.state.pos[3 * moved + k] = c.state.pos[3 * onto + k];
+    c.state.pos[3 * moved] += dx;
+  };
+  const int mid = static_cast<int>(fluid.size()) / 2;
+  put(fluid[mid + 1], fluid[mid], 0.0);
+  put(fluid[mid + 5], fluid[mid + 4], 1e-13 * c.params.l0);
+  put(fluid[1], wall[wall.size() - 1], 0.0);
+  return c;
+}
+
+TEST_P(KernelsAgainstBruteForce, CoincidentParticlesStayFinite) {
+  const VariantEntry* v = find_variant(GetParam());
+  if (!v->availability().available) GTEST_SKIP() << v->availability().reason;
+  const reference::Cloud cloud = coincident_cloud();
+  for (const KernelDifference& k : compare_with_reference(*v, cloud))
+    EXPECT_LT(k.max_relative, 1e-12) << name(k.kernel) << " (" << k.field << ")";
+  auto solver = v->make(cloud.params, {});
+  solver->load(cloud.state);
+  for (Kernel k : kStepKernels) solver->run(k);
+  const ParticleSet& s = solver->canonical();
+  for (const std::vector<double>* field : {&s.pos, &s.vel, &s.prs})
+    for (double x : *field) ASSERT_TRUE(std::isfinite(x));
+  EXPECT_GT(*std::max_element(s.prs.begin(), s.prs.end()), 0.0);
 }
 
 std::vector<std::string> variant_names() {
@@ -93,7 +128,8 @@ TEST(Analytic, HeadOnCollisionRestitution) {
   EXPECT_EQ(s.p.vel[3], v);
 }
 
-// A uniform velocity field has no viscous acceleration: a = g exactly.
+// A uniform velocity field has no viscous acceleration: a = 0 exactly, and update1 adds
+// only gravity: w = g dt.
 TEST(Analytic, UniformFlowFeelsOnlyGravity) {
   reference::Cloud cloud = reference::make_cloud({.jitter = 0.3, .seed = 4});
   ParticleSet p = cloud.state;
@@ -109,8 +145,13 @@ TEST(Analytic, UniformFlowFeelsOnlyGravity) {
   aos_serial::viscosity(s);
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.type[i] != kFluid) continue;
-    EXPECT_EQ(s.p.acc[3 * i], 0.0);
-    EXPECT_EQ(s.p.acc[3 * i + 2], -9.8);
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(s.p.acc[3 * i + k], 0.0);
+  }
+  aos_serial::update1(s);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (s.p.type[i] != kFluid) continue;
+    EXPECT_EQ(s.p.vel[3 * i], 0.3);
+    EXPECT_EQ(s.p.vel[3 * i + 2], -9.8 * cloud.params.dt);
   }
 }
 
@@ -148,7 +189,7 @@ TEST(Analytic, UpdatesAndGhosting) {
   aos_serial::update1(s);
   EXPECT_DOUBLE_EQ(s.p.vel[0], 1.0 + 10.0 * dt);
   EXPECT_DOUBLE_EQ(s.p.pos[0], 0.01 + (1.0 + 10.0 * dt) * dt);
-  EXPECT_DOUBLE_EQ(s.p.pos[2], 0.01 + (3.0 - 10.0 * dt) * dt);
+  EXPECT_DOUBLE_EQ(s.p.pos[2], 0.01 + (3.0 + (-10.0 + cloud.params.gravity[2]) * dt) * dt);  // + g
   EXPECT_EQ(s.p.acc[0], 0.0);
   EXPECT_EQ(s.p.pos[3], 0.02);  // the wall did not move
   EXPECT_EQ(s.p.acc[3], 5.0);   // nor was it touched

@@ -59,6 +59,19 @@ TEST(SceneParsing, RejectsUnknownKeyWithSuggestion) {
   expect_rejected(j, "colour", "unknown key");
 }
 
+TEST(SceneParsing, TermsSwitchOffOnlyWhatTheySay) {
+  json j = base_scene();
+  EXPECT_TRUE(parse_scene(j.dump(), "x.json").physics.viscosity_term);
+  j["physics"] = {{"terms", {{"viscosity", false}}}};
+  const Scene s = parse_scene(j.dump(), "x.json");
+  EXPECT_FALSE(s.physics.viscosity_term);
+  EXPECT_TRUE(s.physics.collision_term);
+  j["physics"] = {{"terms", {{"viscosity", "off"}}}};
+  expect_rejected(j, "physics.terms.viscosity", "true or false");
+  j["physics"] = {{"terms", {{"pressure", false}}}};
+  expect_rejected(j, "physics.terms.pressure", "unknown key");
+}
+
 TEST(SceneParsing, RejectsWrongTypes) {
   json j = base_scene();
   j["spacing"] = "0.02";

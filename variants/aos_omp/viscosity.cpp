@@ -1,4 +1,4 @@
-// aos_omp viscosity + gravity (textbook VscTrm), OpenMP over fluid particles, tuned schedule.
+// aos_omp viscosity (textbook VscTrm), OpenMP over fluid particles, tuned schedule.
 #include "variants/aos_omp/kernels.hpp"
 #include "variants/common/aos_kernels.hpp"
 

@@ -1,4 +1,4 @@
-// aos_serial viscosity + gravity (textbook VscTrm), a plain loop over fluid particles.
+// aos_serial viscosity (textbook VscTrm), a plain loop over fluid particles.
 #include "variants/aos_serial/kernels.hpp"
 #include "variants/common/aos_kernels.hpp"
 

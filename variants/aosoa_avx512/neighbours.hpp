@@ -26,6 +26,7 @@ inline void for_each_block(const AosoaState& s, int i, double xi, double yi, dou
   const int* index = s.slot_index.data();
   const int* used = s.used.data();
   const __m512d vx = _mm512_set1_pd(xi), vy = _mm512_set1_pd(yi), vz = _mm512_set1_pd(zi);
+  const __m512d floor2 = _mm512_set1_pd(p.min_dist2);
   for (int jz = iz - 1; jz <= iz + 1; ++jz)
     for (int jy = iy - 1; jy <= iy + 1; ++jy)
       for (int jx = ix - 1; jx <= ix + 1; ++jx) {
@@ -43,7 +44,7 @@ inline void for_each_block(const AosoaState& s, int i, double xi, double yi, dou
           blk.dx = _mm512_sub_pd(_mm512_load_pd(pos + blk.group), vx);
           blk.dy = _mm512_sub_pd(_mm512_load_pd(pos + blk.group + 8), vy);
           blk.dz = _mm512_sub_pd(_mm512_load_pd(pos + blk.group + 16), vz);
-          blk.dist2 = simd::norm2(blk.dx, blk.dy, blk.dz);
+          blk.dist2 = simd::separation2(blk.dx, blk.dy, blk.dz, floor2);
           f(blk);
         }
       }

@@ -1,4 +1,4 @@
-// aosoa_avx512 viscosity + gravity (VscTrm): 8 relocated candidates per aligned AVX-512 load.
+// aosoa_avx512 viscosity (VscTrm): 8 relocated candidates per aligned AVX-512 load.
 #include "variants/aosoa_avx512/kernels.hpp"
 #include "variants/aosoa_avx512/neighbours.hpp"
 
@@ -24,9 +24,9 @@ void viscosity(AosoaState& s) {
                            _mm512_sub_pd(_mm512_load_pd(vel + b.group + 16), w), sx, sy, sz);
     });
     double* a = &s.p.acc[3 * i];
-    a[0] = _mm512_reduce_add_pd(sx) * p.A1 + p.gravity[0];
-    a[1] = _mm512_reduce_add_pd(sy) * p.A1 + p.gravity[1];
-    a[2] = _mm512_reduce_add_pd(sz) * p.A1 + p.gravity[2];
+    a[0] = _mm512_reduce_add_pd(sx) * p.A1;
+    a[1] = _mm512_reduce_add_pd(sy) * p.A1;
+    a[2] = _mm512_reduce_add_pd(sz) * p.A1;
   }
 }
 

@@ -28,7 +28,9 @@ inline void build_buckets(AosState& s) {
   }
 }
 
-// Viscosity + gravity (VscTrm), fluid i: a_i = A1 sum (u_j - u_i) w + g.
+// Viscosity (VscTrm), fluid i: a_i = A1 sum (u_j - u_i) w. The textbook adds gravity here;
+// update1 adds it instead (the same arithmetic, (a + g) dt), so a scene without viscosity
+// skips this kernel entirely.
 inline void viscosity_of(AosState& s, int i) {
   const Params& p = s.params;
   const double* pos = s.p.pos.data();
@@ -39,24 +41,25 @@ inline void viscosity_of(AosState& s, int i) {
   double sx = 0.0, sy = 0.0, sz = 0.0;
   for_each_candidate(s, xi, yi, zi, [&](int j) {
     const double dx = pos[3 * j] - xi, dy = pos[3 * j + 1] - yi, dz = pos[3 * j + 2] - zi;
-    const double dist2 = dx * dx + dy * dy + dz * dz;
+    const double dist2 = separation2(dx, dy, dz, p.min_dist2);
     if (in_range(dist2, p.re2) && j != i && type[j] != kGhost)
       viscosity_pair(dist2, p.re, vel[3 * j] - uxi, vel[3 * j + 1] - uyi, vel[3 * j + 2] - uzi, sx,
                      sy, sz);
   });
   double* acc = s.p.acc.data();
-  acc[3 * i] = sx * p.A1 + p.gravity[0];
-  acc[3 * i + 1] = sy * p.A1 + p.gravity[1];
-  acc[3 * i + 2] = sz * p.A1 + p.gravity[2];
+  acc[3 * i] = sx * p.A1;
+  acc[3 * i + 1] = sy * p.A1;
+  acc[3 * i + 2] = sz * p.A1;
 }
 
-// Provisional update (UpPcl1), fluid i: u += a dt; x += u dt; a = 0; out-of-domain check.
+// Provisional update (UpPcl1), fluid i: u += (a + g) dt; x += u dt; a = 0; out-of-domain check.
 inline void update1_of(AosState& s, int i) {
   const double dt = s.params.dt;
+  const double* g = s.params.gravity.data();
   double* pos = s.p.pos.data();
   double* vel = s.p.vel.data();
   double* acc = s.p.acc.data();
-  for (int k = 0; k < 3; ++k) vel[3 * i + k] += acc[3 * i + k] * dt;
+  for (int k = 0; k < 3; ++k) vel[3 * i + k] += (acc[3 * i + k] + g[k]) * dt;
   for (int k = 0; k < 3; ++k) pos[3 * i + k] += vel[3 * i + k] * dt;
   for (int k = 0; k < 3; ++k) acc[3 * i + k] = 0.0;
   make_ghost_if_outside(s, i);
@@ -76,7 +79,7 @@ inline void collision_of(AosState& s, int i) {
   double vx = uxi, vy = uyi, vz = uzi;
   for_each_candidate(s, xi, yi, zi, [&](int j) {
     const double dx = pos[3 * j] - xi, dy = pos[3 * j + 1] - yi, dz = pos[3 * j + 2] - zi;
-    const double dist2 = dx * dx + dy * dy + dz * dz;
+    const double dist2 = separation2(dx, dy, dz, p.min_dist2);
     if (in_range(dist2, p.rlim2) && j != i && type[j] != kGhost)
       collision_pair(dx, dy, dz, dist2, uxi - vel[3 * j], uyi - vel[3 * j + 1],
                      uzi - vel[3 * j + 2], mass, vx, vy, vz);
@@ -100,7 +103,7 @@ inline void pressure_of(AosState& s, int i) {
   double ni = 0.0;
   for_each_candidate(s, xi, yi, zi, [&](int j) {
     const double dx = pos[3 * j] - xi, dy = pos[3 * j + 1] - yi, dz = pos[3 * j + 2] - zi;
-    const double dist2 = dx * dx + dy * dy + dz * dz;
+    const double dist2 = separation2(dx, dy, dz, p.min_dist2);
     if (in_range(dist2, p.re2) && j != i && type[j] != kGhost) ni += number_density_pair(dist2, p.re);
   });
   s.p.prs[i] = mps::pressure_of(ni, p.n0, p.A2, p.density);
@@ -118,13 +121,13 @@ inline void pressure_gradient_of(AosState& s, int i) {
   double pmin = prs[i];
   for_each_candidate(s, xi, yi, zi, [&](int j) {
     const double dx = pos[3 * j] - xi, dy = pos[3 * j + 1] - yi, dz = pos[3 * j + 2] - zi;
-    const double dist2 = dx * dx + dy * dy + dz * dz;
+    const double dist2 = separation2(dx, dy, dz, p.min_dist2);
     if (in_range(dist2, p.re2) && j != i && type[j] != kGhost && prs[j] < pmin) pmin = prs[j];
   });
   double sx = 0.0, sy = 0.0, sz = 0.0;
   for_each_candidate(s, xi, yi, zi, [&](int j) {
     const double dx = pos[3 * j] - xi, dy = pos[3 * j + 1] - yi, dz = pos[3 * j + 2] - zi;
-    const double dist2 = dx * dx + dy * dy + dz * dz;
+    const double dist2 = separation2(dx, dy, dz, p.min_dist2);
     if (in_range(dist2, p.re2) && j != i && type[j] != kGhost)
       pressure_gradient_pair(dx, dy, dz, dist2, p.re, prs[j] - pmin, sx, sy, sz);
   });

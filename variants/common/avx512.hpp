@@ -26,10 +26,12 @@ inline __mmask8 below(__mmask8 m, __m512d dist2, __m512d radius2) {
   return _mm512_mask_cmp_pd_mask(m, dist2, radius2, _CMP_LT_OQ);
 }
 
-// dx*dx + dy*dy + dz*dz, evaluated left to right as the scalar code does.
-inline __m512d norm2(__m512d dx, __m512d dy, __m512d dz) {
-  return _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)),
-                       _mm512_mul_pd(dz, dz));
+// dx*dx + dy*dy + dz*dz, evaluated left to right as the scalar code does, floored at floor2
+// (max returns its second operand when one is NaN, so a NaN distance stays NaN).
+inline __m512d separation2(__m512d dx, __m512d dy, __m512d dz, __m512d floor2) {
+  const __m512d d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)),
+                                   _mm512_mul_pd(dz, dz));
+  return _mm512_max_pd(floor2, d2);
 }
 
 // sum += a * b on the active lanes.

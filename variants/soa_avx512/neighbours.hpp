@@ -26,6 +26,7 @@ inline void for_each_block(const SoaState& s, int i, double xi, double yi, doubl
   const double *x = s.x.data(), *y = s.y.data(), *z = s.z.data();
   const int* type = s.type.data();
   const __m512d vx = _mm512_set1_pd(xi), vy = _mm512_set1_pd(yi), vz = _mm512_set1_pd(zi);
+  const __m512d floor2 = _mm512_set1_pd(p.min_dist2);
   const __m512i ghost = _mm512_set1_epi32(kGhost);
   for (int jz = iz - 1; jz <= iz + 1; ++jz)
     for (int jy = iy - 1; jy <= iy + 1; ++jy) {
@@ -44,7 +45,7 @@ inline void for_each_block(const SoaState& s, int i, double xi, double yi, doubl
         blk.dx = _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, tail, blk.idx, x, 8), vx);
         blk.dy = _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, tail, blk.idx, y, 8), vy);
         blk.dz = _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, tail, blk.idx, z, 8), vz);
-        blk.dist2 = simd::norm2(blk.dx, blk.dy, blk.dz);
+        blk.dist2 = simd::separation2(blk.dx, blk.dy, blk.dz, floor2);
         f(blk);
       }
     }

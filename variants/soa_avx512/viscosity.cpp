@@ -1,4 +1,4 @@
-// soa_avx512 viscosity + gravity (VscTrm): 8 gathered candidates per AVX-512 step, masked.
+// soa_avx512 viscosity (VscTrm): 8 gathered candidates per AVX-512 step, masked.
 #include "variants/soa_avx512/kernels.hpp"
 #include "variants/soa_avx512/neighbours.hpp"
 
@@ -20,9 +20,9 @@ void viscosity(SoaState& s) {
                            _mm512_sub_pd(gather(b, m, s.v.data()), vi),
                            _mm512_sub_pd(gather(b, m, s.w.data()), wi), sx, sy, sz);
     });
-    s.ax[i] = _mm512_reduce_add_pd(sx) * p.A1 + p.gravity[0];
-    s.ay[i] = _mm512_reduce_add_pd(sy) * p.A1 + p.gravity[1];
-    s.az[i] = _mm512_reduce_add_pd(sz) * p.A1 + p.gravity[2];
+    s.ax[i] = _mm512_reduce_add_pd(sx) * p.A1;
+    s.ay[i] = _mm512_reduce_add_pd(sy) * p.A1;
+    s.az[i] = _mm512_reduce_add_pd(sz) * p.A1;
   }
 }
 
