@@ -54,14 +54,6 @@ std::vector<json> read_records(const fs::path& file) {
   return out;
 }
 
-fs::path default_out_dir() {
-  const std::time_t now = std::time(nullptr);
-  char stamp[32];
-  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::gmtime(&now));
-  char host[64] = "host";
-  gethostname(host, sizeof host - 1);
-  return fs::path(MPS_SOURCE_DIR) / "results" / (std::string(stamp) + "-" + host);
-}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -165,9 +157,102 @@ json summarize_results(const fs::path& dir, bool print) {
   return {{"rows", out}, {"warnings", warnings}};
 }
 
+fs::path default_results_dir(const std::string& suffix) {
+  const std::time_t now = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::gmtime(&now));
+  char host[64] = "host";
+  gethostname(host, sizeof host - 1);
+  return fs::path(MPS_SOURCE_DIR) / "results" / (std::string(stamp) + "-" + host + suffix);
+}
+
+json measure_run(const MeasureRequest& q, bool& interrupted) {
+  interrupted = false;
+  const Params& params = *q.params;
+  const ParticleSet& initial = *q.initial;
+  json rec = {{"schema", 1},
+              {"scene", q.scene},
+              {"particles", initial.size()},
+              {"variant", std::string(q.choice.variant->info.name)},
+              {"tuning", q.choice.tuning.name()},
+              {"precision", q.choice.variant->info.precision},
+              {"threads", q.choice.threads},
+              {"steps", q.steps},
+              {"repeat", q.repeat}};
+  try {
+    auto solver = q.choice.variant->make(params, q.choice.options());
+    solver->load(initial);
+    RunSettings warm;
+    warm.steps = 1;
+    warm.stop = q.stop;
+    if (q.observe) warm.after_step = q.observe;
+    const RunResult w = run_simulation(*solver, params, warm);
+    // Work counts sampled on the state every 100 steps (untimed), averaged.
+    std::array<double, kKernelCount> pairs{}, cands{};
+    int samples = 0;
+    auto sample = [&](Solver& s) {
+      const auto counts = count_work(s.canonical(), params);
+      for (std::size_t k = 0; k < kKernelCount; ++k) pairs[k] += counts[k].pairs, cands[k] += counts[k].candidates;
+      ++samples;
+    };
+    sample(*solver);
+    RunSettings measured;
+    measured.steps = q.steps - 1;
+    measured.progress = q.progress;
+    measured.stop = q.stop;
+    measured.after_step = [&](long step, double time, Solver& s) {
+      if (step % 100 == 0) sample(s);
+      if (q.observe) q.observe(step + 1, time + params.dt, s);  // steps and time of the whole run
+    };
+    const RunResult r = q.steps > 1 && !w.instability ? run_simulation(*solver, params, measured) : RunResult{};
+    if ((q.stop && q.stop->load()) || w.interrupted || r.interrupted) {
+      interrupted = true;
+      return rec;
+    }
+    const long measured_steps = q.steps - 1;
+    double pairs_per_step = 0, cands_per_step = 0;
+    json kernel_seconds, kernel_pairs;
+    for (const auto& k : kKernels) {
+      const std::size_t i = index(k.id);
+      kernel_seconds[std::string(k.name)] = r.kernels.seconds[i];
+      const double calls_per_step = measured_steps > 0 ? static_cast<double>(r.kernels.calls[i]) / measured_steps : 0;
+      kernel_pairs[std::string(k.name)] = samples ? pairs[i] / samples * calls_per_step : 0;
+      pairs_per_step += samples ? pairs[i] / samples * calls_per_step : 0;
+      cands_per_step += samples ? cands[i] / samples * calls_per_step : 0;
+    }
+    const bool unstable = w.instability || r.instability;
+    rec["status"] = unstable ? "unstable" : "ok";
+    if (unstable) {
+      const Instability& bad = w.instability ? *w.instability : *r.instability;
+      const long step = w.instability ? w.unstable_step : r.unstable_step + 1;
+      rec["unstable_step"] = step;
+      rec["message"] = "step " + std::to_string(step) + ": particle " + std::to_string(bad.particle) + ": " + bad.reason;
+    }
+    rec["warmup_seconds"] = w.wall_seconds;
+    rec["measured_steps"] = measured_steps;
+    rec["wall_seconds"] = r.wall_seconds;
+    rec["kernel_seconds"] = kernel_seconds;
+    rec["in_range_pairs_per_step"] = kernel_pairs;
+    rec["particle_steps_per_second"] = r.wall_seconds > 0 ? initial.size() * r.steps_done / r.wall_seconds : 0.0;
+    rec["pairs_per_second"] = r.wall_seconds > 0 ? pairs_per_step * r.steps_done / r.wall_seconds : 0.0;
+    rec["candidates_per_second"] = r.wall_seconds > 0 ? cands_per_step * r.steps_done / r.wall_seconds : 0.0;
+    rec["ghosts"] = w.instability ? w.ghosts : r.ghosts;
+    rec["checksum"] = hex(w.instability ? w.checksum : r.checksum);
+    json counters = json::object();
+    for (const auto& [name, value] : solver->counters()) counters[name] = value;
+    rec["counters"] = counters;
+    std::printf("%.2f s (+%.3f s warm-up)%s\n", r.wall_seconds, w.wall_seconds, unstable ? " UNSTABLE" : "");
+  } catch (const std::exception& e) {
+    rec["status"] = "error";
+    rec["message"] = e.what();
+    std::printf("error: %s\n", e.what());
+  }
+  return rec;
+}
+
 int run_bench(const BenchConfig& cfg) {
   const bool resuming = !cfg.resume.empty();
-  const fs::path dir = resuming ? cfg.resume : (cfg.out.empty() ? default_out_dir() : cfg.out);
+  const fs::path dir = resuming ? cfg.resume : (cfg.out.empty() ? default_results_dir() : cfg.out);
   if (resuming && !fs::exists(dir / "runs.jsonl"))
     throw BadInput("--resume " + dir.string() + ": no runs.jsonl there");
   if (!resuming && fs::exists(dir))
@@ -259,79 +344,13 @@ int run_bench(const BenchConfig& cfg) {
     if (done.count(key)) continue;
     std::printf("[%d/%zu] %s repeat %d ... ", index_in_plan, plan.size(), it.choice.label().c_str(), it.repeat);
     std::fflush(stdout);
-    json rec = {{"schema", 1},
-                {"scene", scene.name},
-                {"particles", initial.size()},
-                {"variant", variant},
-                {"tuning", tuning},
-                {"precision", it.choice.variant->info.precision},
-                {"threads", it.choice.threads},
-                {"steps", cfg.steps},
-                {"repeat", it.repeat}};
-    try {
-      auto solver = it.choice.variant->make(params, it.choice.options());
-      solver->load(initial);
-      RunSettings warm;
-      warm.steps = 1;
-      warm.stop = cfg.stop;
-      const RunResult w = run_simulation(*solver, params, warm);
-      // Work counts sampled on the state every 100 steps (untimed), averaged.
-      std::array<double, kKernelCount> pairs{}, cands{};
-      int samples = 0;
-      auto sample = [&](Solver& s) {
-        const auto counts = count_work(s.canonical(), params);
-        for (std::size_t k = 0; k < kKernelCount; ++k) pairs[k] += counts[k].pairs, cands[k] += counts[k].candidates;
-        ++samples;
-      };
-      sample(*solver);
-      RunSettings measured;
-      measured.steps = cfg.steps - 1;
-      measured.progress = cfg.progress;
-      measured.stop = cfg.stop;
-      measured.after_step = [&](long step, double, Solver& s) {
-        if (step % 100 == 0) sample(s);
-      };
-      const RunResult r = cfg.steps > 1 ? run_simulation(*solver, params, measured) : RunResult{};
-      if ((cfg.stop && cfg.stop->load()) || w.interrupted || r.interrupted) {
-        std::printf("interrupted: record discarded\n");
-        return 130;
-      }
-      const long measured_steps = cfg.steps - 1;
-      double pairs_per_step = 0, cands_per_step = 0;
-      json kernel_seconds, kernel_pairs;
-      for (const auto& k : kKernels) {
-        const std::size_t i = index(k.id);
-        kernel_seconds[std::string(k.name)] = r.kernels.seconds[i];
-        const double calls_per_step = measured_steps > 0 ? static_cast<double>(r.kernels.calls[i]) / measured_steps : 0;
-        kernel_pairs[std::string(k.name)] = samples ? pairs[i] / samples * calls_per_step : 0;
-        pairs_per_step += samples ? pairs[i] / samples * calls_per_step : 0;
-        cands_per_step += samples ? cands[i] / samples * calls_per_step : 0;
-      }
-      const bool unstable = w.instability || r.instability;
-      rec["status"] = unstable ? "unstable" : "ok";
-      if (unstable) {
-        const Instability& bad = w.instability ? *w.instability : *r.instability;
-        rec["message"] = "step " + std::to_string(w.instability ? w.unstable_step : r.unstable_step + 1) + ": particle " +
-                         std::to_string(bad.particle) + ": " + bad.reason;
-      }
-      rec["warmup_seconds"] = w.wall_seconds;
-      rec["measured_steps"] = measured_steps;
-      rec["wall_seconds"] = r.wall_seconds;
-      rec["kernel_seconds"] = kernel_seconds;
-      rec["in_range_pairs_per_step"] = kernel_pairs;
-      rec["particle_steps_per_second"] = r.wall_seconds > 0 ? initial.size() * r.steps_done / r.wall_seconds : 0.0;
-      rec["pairs_per_second"] = r.wall_seconds > 0 ? pairs_per_step * r.steps_done / r.wall_seconds : 0.0;
-      rec["candidates_per_second"] = r.wall_seconds > 0 ? cands_per_step * r.steps_done / r.wall_seconds : 0.0;
-      rec["ghosts"] = r.ghosts;
-      rec["checksum"] = hex(r.checksum);
-      json counters = json::object();
-      for (const auto& [name, value] : solver->counters()) counters[name] = value;
-      rec["counters"] = counters;
-      std::printf("%.2f s (+%.3f s warm-up)%s\n", r.wall_seconds, w.wall_seconds, unstable ? " UNSTABLE" : "");
-    } catch (const std::exception& e) {
-      rec["status"] = "error";
-      rec["message"] = e.what();
-      std::printf("error: %s\n", e.what());
+    bool interrupted = false;
+    const json rec = measure_run({scene.name, &params, &initial, it.choice, cfg.steps, it.repeat, cfg.progress,
+                                  cfg.stop, {}},
+                                 interrupted);
+    if (interrupted) {
+      std::printf("interrupted: record discarded\n");
+      return 130;
     }
     records << rec.dump() << "\n";
     records.flush();

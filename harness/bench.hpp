@@ -4,9 +4,13 @@
 
 #include <atomic>
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include "harness/choice.hpp"
+#include "kernels/particles.hpp"
 
 namespace mps {
 
@@ -25,6 +29,25 @@ struct BenchConfig {
 
 // 1, 2, 4, ... below cores, then cores.
 std::vector<int> default_thread_list(int cores);
+
+// results/<date>-<time>-<host><suffix> in the source tree.
+std::filesystem::path default_results_dir(const std::string& suffix = "");
+
+// One measured full run as a results record: the first step (warm-up) timed apart, work counts
+// sampled every 100 steps, status ok/unstable (with unstable_step and message)/error. observe,
+// when set, is called after every step with the run's step and time, outside the timers.
+struct MeasureRequest {
+  std::string scene;
+  const Params* params;
+  const ParticleSet* initial;
+  SolverChoice choice;
+  long steps;
+  int repeat = 0;
+  bool progress = false;
+  const std::atomic<bool>* stop = nullptr;
+  std::function<void(long, double, Solver&)> observe;
+};
+nlohmann::json measure_run(const MeasureRequest& request, bool& interrupted);
 
 // Runs the plan; returns the exit code (0, 2 bad input, 130 interrupted).
 int run_bench(const BenchConfig& config);

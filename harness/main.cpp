@@ -18,6 +18,7 @@
 #include "harness/progress.hpp"
 #include "harness/scene_info.hpp"
 #include "harness/simulation.hpp"
+#include "harness/sweep.hpp"
 #include "harness/validate.hpp"
 #include "kernels/particles.hpp"
 #include "kernels/scene.hpp"
@@ -396,6 +397,16 @@ int main(int argc, char** argv) {
   bench->add_option("--resume", bench_cfg.resume, "continue this results directory, skipping records done");
   bench->add_option("--summarize", summarize_dir, "only print the summary of an existing results directory");
 
+  SweepConfig sweep_cfg;
+  auto* sweep = app.add_subcommand("sweep", "speed against accuracy: runs varying one setting, with surge-front errors");
+  sweep->add_option("--kind", sweep_cfg.kind, "what varies: dt (default)")->check(CLI::IsMember({"dt"}));
+  sweep->add_option("--scene", sweep_cfg.scene, "a dam-break scene (default textbook_19136)");
+  sweep->add_option("--variant", sweep_cfg.variant, "variant (default aosoa_avx512)");
+  sweep->add_option("--threads", sweep_cfg.threads, "threads (default all cores)")->check(kPositive);
+  sweep->add_option("--factors", sweep_cfg.factors, "dt factors, increasing (default 0.5,1,1.5,2,3,4,6,8,12,16)")
+      ->delimiter(',')->check(kPositive);
+  sweep->add_option("--out", sweep_cfg.out, "new results directory (default results/<date>-<time>-<host>-sweep-<kind>)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -406,6 +417,11 @@ int main(int argc, char** argv) {
     if (*info) return cmd_info(info_scene, info_json);
     if (*list) return cmd_list(list_json);
     if (*check) return cmd_check(check_args);
+    if (*sweep) {
+      sweep_cfg.progress = progress_wanted();
+      sweep_cfg.stop = &g_stop;
+      return run_sweep(sweep_cfg);
+    }
     if (*bench) {
       if (!summarize_dir.empty()) {
         if (!std::filesystem::exists(std::filesystem::path(summarize_dir) / "runs.jsonl"))

@@ -197,37 +197,17 @@ std::vector<CheckResult> check_dam_break(const ValidateOptions& o, const std::st
                                          bool full_run, std::size_t max_points) {
   LoadedScene l = load(o, scene);
   const Params& p = l.params;
-  const std::vector<ExperimentPoint> experiment =
-      read_experiment_csv(o.data_dir / "martin_moyce_1952_a2.25in.csv");
-  // Each particle stands for an l0 cube of water: the column's width is its number of
-  // particles across times l0, measured from the wall's face (half a spacing before the
-  // first fluid particle) to the front particle's face, so Z = 1 at T = 0 as in the
-  // experiment. The far wall's face is L from the near one.
-  const double x0 = min_fluid_x(l.particles) - 0.5 * p.l0;
-  const double width = surge_front(l.particles) + 0.5 * p.l0 - x0;
-  const double g = gravity_magnitude(l.scene);
-  const double far_wall_Z = l.scene.tank[0] / width;
-  const double time_scale = std::sqrt(2.0 * g / width);  // T = t * time_scale
-  // Run to the last experimental point in use, or the whole scene for the splash count.
-  double t_last = 0.0;
-  std::size_t used = 0;
-  for (const ExperimentPoint& e : experiment)
-    if (e.Z < far_wall_Z && used < max_points) t_last = e.T / time_scale, ++used;
-  const long steps = full_run ? l.scene.steps() : static_cast<long>(std::ceil(t_last / p.dt)) + 2;
-
-  auto front_of = [&](const ParticleSet& st) { return surge_front(st) + 0.5 * p.l0 - x0; };
-  std::vector<double> times{0.0}, fronts{front_of(l.particles)};
+  FrontTracker tracker(l.scene, l.particles, o.data_dir / "martin_moyce_1952_a2.25in.csv", max_points);
+  const double width = tracker.width;
+  const long steps = full_run ? l.scene.steps() : static_cast<long>(std::ceil(tracker.last_time() / p.dt)) + 2;
   auto solver = make_solver(o, p);
   solver->load(l.particles);
   RunSettings cfg;
   cfg.steps = steps;
   cfg.progress = o.progress;
-  cfg.after_step = [&](long, double t, Solver& s) {
-    times.push_back(t);
-    fronts.push_back(front_of(s.canonical()));
-  };
+  cfg.after_step = [&](long, double t, Solver& s) { tracker.observe(t, s.canonical()); };
   RunResult run = run_simulation(*solver, p, cfg);
-  FrontComparison c = compare_front(times, fronts, width, g, far_wall_Z, experiment, max_points);
+  FrontComparison c = tracker.compare();
 
   std::vector<CheckResult> out;
   CheckResult front;
@@ -347,6 +327,34 @@ std::vector<CheckResult> validate(const ValidateOptions& o) {
   if (wanted("dambreak_41352"))
     for (auto& r : check_dam_break(o, "dambreak_41352", false, o.quick ? 2 : 1000)) add(r);
   return all;
+}
+
+FrontTracker::FrontTracker(const Scene& scene, const ParticleSet& initial,
+                           const std::filesystem::path& experiment_csv, std::size_t max)
+    : l0(scene.spacing), max_points(max), experiment(read_experiment_csv(experiment_csv)) {
+  x0 = min_fluid_x(initial) - 0.5 * l0;
+  width = surge_front(initial) + 0.5 * l0 - x0;
+  gravity = gravity_magnitude(scene);
+  far_wall_Z = scene.tank[0] / width;  // the far wall's face is L from the near one
+  observe(0.0, initial);
+}
+
+double FrontTracker::last_time() const {
+  const double time_scale = std::sqrt(2.0 * gravity / width);  // T = t * time_scale
+  double t_last = 0.0;
+  std::size_t used = 0;
+  for (const ExperimentPoint& e : experiment)
+    if (e.Z < far_wall_Z && used < max_points) t_last = e.T / time_scale, ++used;
+  return t_last;
+}
+
+void FrontTracker::observe(double time, const ParticleSet& state) {
+  times.push_back(time);
+  fronts.push_back(surge_front(state) + 0.5 * l0 - x0);
+}
+
+FrontComparison FrontTracker::compare() const {
+  return compare_front(times, fronts, width, gravity, far_wall_Z, experiment, max_points);
 }
 
 }  // namespace mps

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "kernels/particles.hpp"
+#include "kernels/scene.hpp"
 
 namespace mps {
 
@@ -60,5 +61,21 @@ FrontComparison compare_front(const std::vector<double>& times, const std::vecto
                               double width, double gravity, double far_wall_Z,
                               const std::vector<ExperimentPoint>& experiment,
                               std::size_t max_points);
+
+// The surge front of a dam-break run against Martin & Moyce: front and width measured from the
+// wall's face (each particle stands for an l0 cube of water, so Z = 1 at T = 0); observe()
+// after every step, compare() at the end.
+struct FrontTracker {
+  double l0, x0, width, gravity, far_wall_Z;
+  std::size_t max_points;
+  std::vector<ExperimentPoint> experiment;
+  std::vector<double> times, fronts;
+
+  FrontTracker(const Scene& scene, const ParticleSet& initial, const std::filesystem::path& experiment_csv,
+               std::size_t max_points);
+  double last_time() const;  // of the experimental points in use, in seconds
+  void observe(double time, const ParticleSet& state);
+  FrontComparison compare() const;
+};
 
 }  // namespace mps

@@ -1,0 +1,37 @@
+"""mps sweep --kind dt: ordinary records with the front errors, stopping at the first unstable
+run, refusing bad input."""
+import json
+import sys
+
+from conftest import ROOT
+
+sys.path.insert(0, str(ROOT))
+from analysis.schema import check_directory  # noqa: E402
+
+
+def test_dt_sweep_records_front_errors_and_stops_when_unstable(run_mps, tmp_path):
+    out = tmp_path / "sweep"
+    r = run_mps("sweep", "--scene", "textbook_19136", "--factors", "1,8,16", "--threads", "2", "--out", out)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert check_directory(out) == []
+    recs = [json.loads(line) for line in (out / "runs.jsonl").read_text().splitlines()]
+    assert [rec["sweep"]["factor"] for rec in recs] == [1.0, 8.0]  # 16 is never run
+    first, second = recs
+    assert first["status"] == "ok" and first["sweep"]["dt"] == 0.0005
+    # the textbook dam break against Martin & Moyce, as mps validate measures it (10.6 %)
+    assert 0.05 < first["front"]["mean_error_experiment"] < 0.15 and first["front"]["points"] >= 3
+    assert first["front"]["mean_difference_reference"] == 0.0
+    assert second["status"] == "unstable" and 1 <= second["unstable_step"] <= 20
+    assert "exceeds the sound speed" in second["message"] or "left the domain" in second["message"]
+    assert second["steps"] < first["steps"]  # the same simulated time in fewer, longer steps
+    assert "stopped:" in r.stdout
+
+
+def test_sweep_refuses_bad_input(run_mps, tmp_path):
+    r = run_mps("sweep", "--factors", "2,1", "--out", tmp_path / "a")
+    assert r.returncode == 2 and "increase" in r.stderr
+    r = run_mps("sweep", "--kind", "spacing", "--out", tmp_path / "b")
+    assert r.returncode == 2
+    (tmp_path / "c").mkdir()
+    r = run_mps("sweep", "--factors", "1", "--out", tmp_path / "c")
+    assert r.returncode == 2 and "never overwritten" in r.stderr
