@@ -309,6 +309,60 @@ def figure_throughput(results: Results, summary: pd.DataFrame, out: pathlib.Path
     return _finish(fig, results, out, f"Pair throughput per core; {note}", bottom=0.1)
 
 
+def figure_sweep(results: Results, out: pathlib.Path):
+    """7. Speed against accuracy: front error against wall time (a Pareto view, every point
+    labelled), and the stability map (time step against spacing, stable or how it failed)."""
+    runs = stats.sweep_points(results)
+    fig, (ax_p, ax_m) = plt.subplots(1, 2, figsize=(13, 5.2))
+    ok = runs[runs["status"] == "ok"]
+    for column, marker, label in (("front_error_experiment", "o", "against Martin & Moyce (1952)"),
+                                  ("front_difference_reference", "s", "against the finest run of the sweep")):
+        pts = ok.dropna(subset=[column])
+        ax_p.plot(pts["seconds"], 100 * pts[column], marker, ls="none", ms=7, mfc="none" if marker == "s" else None,
+                  label=label)
+        for r in pts.itertuples():
+            ax_p.annotate(f"dt x{r.sweep_factor:g}", (r.seconds, 100 * getattr(r, column)), textcoords="offset points",
+                          xytext=(5, 4), fontsize=8)
+    ax_p.set_xscale("log")
+    ax_p.xaxis.set_major_formatter(FuncFormatter(lambda x, _: f"{x:g}"))
+    ax_p.xaxis.set_minor_formatter(FuncFormatter(lambda x, _: f"{x:g}" if f"{x:g}"[0] in "25" else ""))
+    ax_p.set_xlabel("wall time of the run [s]")
+    ax_p.set_ylabel("mean surge-front error [%]")
+    ax_p.set_title("error against cost (lower left is better)")
+    ax_p.grid(True, which="both", alpha=0.3)
+    ax_p.legend(fontsize=8)
+    for r in runs.itertuples():
+        stable = r.status == "ok"
+        ax_m.plot(r.spacing, r.dt, "o" if stable else "X", color="tab:green" if stable else "tab:red", ms=10)
+        what = "completed" if stable else f"stopped at step {r.unstable_step:g}: " + _short(r.message)
+        ax_m.annotate(what, (r.spacing, r.dt), textcoords="offset points", xytext=(9, -3), fontsize=8)
+    ax_m.set_yscale("log")
+    ax_m.yaxis.set_major_locator(FixedLocator(sorted(set(runs["dt"]))))  # each run's dt labelled
+    ax_m.yaxis.set_major_formatter(FuncFormatter(lambda y, _: f"{y:g}"))
+    ax_m.yaxis.set_minor_locator(NullLocator())
+    ax_m.set_xlabel("particle spacing l0 [m]")
+    ax_m.set_ylabel("time step dt [s]")
+    ax_m.set_title("stability map (green: completed, red X: stopped by the guard)")
+    ax_m.grid(True, which="both", alpha=0.3)
+    ax_m.margins(x=0.6)
+    scene = ", ".join(sorted(set(runs["scene"])))
+    variant = ", ".join(sorted(set(runs["variant"] + "/" + runs["threads"].astype(str) + " thr")))
+    return _finish(fig, results, out, f"Speed against accuracy: {scene} ({variant})")
+
+
+def _short(message: str) -> str:
+    """The guard's reason in a few words."""
+    m = message or ""
+    for key, short in (("exceeds the sound speed", "a particle outran sound"), ("left the domain", "fluid ejected"),
+                       ("not finite", "NaN or Inf")):
+        if key in m:
+            return short
+    reason = m.split(": ", 2)[-1]
+    return reason if len(reason) < 30 else reason[:27] + "..."
+
+
+SWEEP_FIGURE = ("fig7_sweep.png", "Speed against accuracy: Pareto view and stability map")
+
 FIGURES = {
     "fig1_paper_fig4.png": ("The paper's Figure 4 reproduced", figure_paper),
     "fig2_kernel_breakdown.png": ("Kernel breakdown per time step", figure_kernel_breakdown),
@@ -320,9 +374,14 @@ FIGURES = {
 
 
 def write_all(results: Results, summary: pd.DataFrame, directory: pathlib.Path) -> dict[str, pathlib.Path]:
+    """The benchmark figures when there are benchmark runs, the sweep figure when there are
+    sweep runs."""
     directory.mkdir(parents=True, exist_ok=True)
     written = {}
-    for name, (_, draw) in FIGURES.items():
-        path = directory / name
-        written[name] = draw(results, path) if draw is figure_tunings else draw(results, summary, path)
+    if not summary.empty or stats.sweep_points(results).empty:
+        for name, (_, draw) in FIGURES.items():
+            path = directory / name
+            written[name] = draw(results, path) if draw is figure_tunings else draw(results, summary, path)
+    if not stats.sweep_points(results).empty:
+        written[SWEEP_FIGURE[0]] = figure_sweep(results, directory / SWEEP_FIGURE[0])
     return written

@@ -163,11 +163,26 @@ def throughput_section(results: Results, summary: pd.DataFrame) -> str:
                      "of peak"], rows))
 
 
+def sweep_section(results: Results) -> str:
+    runs = stats.sweep_points(results)
+    rows = [[r.scene, r.variant, r.threads, r.sweep_kind, f"{r.sweep_factor:g}", f"{r.dt:g}", f"{r.spacing:g}", r.steps,
+             r.status, _fmt(r.seconds, ".2f"), _fmt(100 * r.front_error_experiment, ".1f", " %"),
+             _fmt(100 * r.front_difference_reference, ".1f", " %"),
+             "-" if r.status == "ok" else (r.message or "").replace("|", "/")] for r in runs.itertuples()]
+    return ("## Sweep: speed against accuracy\n\nMean surge-front error against Martin & Moyce (1952) "
+            "at the experiment's points before the far wall, and the mean difference from the sweep's "
+            "finest run at the times both reached; a run the guard stopped is reported with its step "
+            "and reason and has no error.\n\n"
+            + table(["scene", "variant", "threads", "kind", "factor", "dt s", "l0 m", "steps", "status",
+                     "seconds", "error vs experiment", "difference vs finest", "stopped because"], rows))
+
+
 def write(results: Results, summary: pd.DataFrame, written: dict[str, pathlib.Path], path: pathlib.Path):
-    figs = "\n".join(f"- [{title}](figures/{name})" for name, (title, _) in figures.FIGURES.items()
-                     if name in written)
-    inline = "\n\n".join(f"### {title}\n\n![{title}](figures/{name})" for name, (title, _) in
-                         figures.FIGURES.items() if name in written)
+    every = {**{name: title for name, (title, _) in figures.FIGURES.items()},
+             figures.SWEEP_FIGURE[0]: figures.SWEEP_FIGURE[1]}
+    figs = "\n".join(f"- [{title}](figures/{name})" for name, title in every.items() if name in written)
+    inline = "\n\n".join(f"### {title}\n\n![{title}](figures/{name})" for name, title in every.items()
+                         if name in written)
     n_ok = int((results.runs["status"] == "ok").sum())
     parts = [
         f"# Benchmark report: {results.directory.name}",
@@ -176,15 +191,14 @@ def write(results: Results, summary: pd.DataFrame, written: dict[str, pathlib.Pa
         "regenerate rather than edit.",
         "Figures:\n\n" + figs,
         context_section(results),
-        paper_section(results, summary),
-        runs_section(summary),
-        failed_section(results),
-        breakdown_section(results, summary),
-        speedup_section(results, summary),
-        tuning_section(results),
-        throughput_section(results, summary),
-        "## Figures\n\n" + inline,
     ]
+    if not summary.empty or stats.sweep_points(results).empty:
+        parts += [paper_section(results, summary), runs_section(summary), failed_section(results),
+                  breakdown_section(results, summary), speedup_section(results, summary),
+                  tuning_section(results), throughput_section(results, summary)]
+    if not stats.sweep_points(results).empty:
+        parts.append(sweep_section(results))
+    parts.append("## Figures\n\n" + inline)
     path.write_text("\n\n".join(parts) + "\n")
     return path
 

@@ -87,6 +87,10 @@ def _read_records(path: pathlib.Path) -> list[dict]:
     return records
 
 
+def _number(value) -> float:
+    return np.nan if value is None else float(value)
+
+
 def _runs_frame(records: list[dict], kernels: list[str]) -> pd.DataFrame:
     rows = []
     for rec in records:
@@ -113,6 +117,14 @@ def _runs_frame(records: list[dict], kernels: list[str]) -> pd.DataFrame:
             "candidates_per_second": rec.get("candidates_per_second", np.nan),
             "ghosts": rec.get("ghosts", np.nan),
             "checksum": rec.get("checksum", ""),
+            # mps sweep: what varied and the surge-front errors (absent from bench records)
+            "sweep_kind": rec.get("sweep", {}).get("kind", ""),
+            "sweep_factor": rec.get("sweep", {}).get("factor", np.nan),
+            "dt": rec.get("sweep", {}).get("dt", np.nan),
+            "spacing": rec.get("sweep", {}).get("spacing", np.nan),
+            "front_error_experiment": _number(rec.get("front", {}).get("mean_error_experiment")),
+            "front_difference_reference": _number(rec.get("front", {}).get("mean_difference_reference")),
+            "unstable_step": _number(rec.get("unstable_step")),
         }
         seconds = rec.get("kernel_seconds", {})
         pairs = rec.get("in_range_pairs_per_step", {})

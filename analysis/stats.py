@@ -10,7 +10,7 @@ from analysis.results import BASELINE, CONFIG, Results
 def summarize(results: Results) -> pd.DataFrame:
     """One row per configuration over its completed repeats: n, min/median/max seconds, CV,
     median seconds per step, and median seconds per step of every kernel."""
-    ok = results.runs[results.runs["status"] == "ok"]
+    ok = results.runs[(results.runs["status"] == "ok") & (results.runs["sweep_kind"] == "")]  # sweeps apart
     if ok.empty:
         return pd.DataFrame(columns=CONFIG + ["n", "min", "median", "max", "cv", "seconds_per_step"])
     per_kernel = {f"step_{k}": (f"seconds_{k}", "median") for k in results.kernels}
@@ -75,9 +75,14 @@ def kernel_speedups(results: Results, summary: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def sweep_points(results: Results) -> pd.DataFrame:
+    """The runs of mps sweep, every status, in the order they ran."""
+    return results.runs[results.runs["sweep_kind"] != ""]
+
+
 def pair_throughput(results: Results, summary: pd.DataFrame) -> pd.DataFrame:
     """In-range pair interactions per second per core, per neighbour kernel, from full runs."""
-    ok = results.runs[results.runs["status"] == "ok"]
+    ok = results.runs[(results.runs["status"] == "ok") & (results.runs["sweep_kind"] == "")]
     rows = []
     for k in results.kernels:
         pairs = ok[f"pairs_per_step_{k}"]

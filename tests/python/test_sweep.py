@@ -1,6 +1,7 @@
 """mps sweep --kind dt: ordinary records with the front errors, stopping at the first unstable
 run, refusing bad input."""
 import json
+import subprocess
 import sys
 
 from conftest import ROOT
@@ -25,6 +26,16 @@ def test_dt_sweep_records_front_errors_and_stops_when_unstable(run_mps, tmp_path
     assert "exceeds the sound speed" in second["message"] or "left the domain" in second["message"]
     assert second["steps"] < first["steps"]  # the same simulated time in fewer, longer steps
     assert "stopped:" in r.stdout
+    # the analysis draws the Pareto view and the stability map and tabulates every run
+    a = subprocess.run([sys.executable, "-m", "analysis", "report", str(out)], cwd=ROOT, capture_output=True, text=True)
+    assert a.returncode == 0, a.stderr
+    assert (out / "figures" / "fig7_sweep.png").stat().st_size > 20_000
+    assert not (out / "figures" / "fig1_paper_fig4.png").exists()  # no benchmark runs here
+    report = (out / "REPORT.md").read_text()
+    section = report.split("## Sweep", 1)[1].split("\n## ", 1)[0]
+    rows = [line for line in section.splitlines() if line.startswith("| textbook_19136")]
+    assert len(rows) == 2 and "| ok |" in rows[0] and "| unstable |" in rows[1]
+    assert f"{100 * first['front']['mean_error_experiment']:.1f} %" in rows[0]
 
 
 def test_sweep_refuses_bad_input(run_mps, tmp_path):
