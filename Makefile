@@ -54,7 +54,7 @@ SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -
 sanitize: deps
 	cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=$(SANITIZE_FLAGS)"
 	cmake --build $(ASAN_BUILD) -j $(JOBS) --target mps mps_tests
-	$(ASAN_BUILD)/tests/mps_tests --gtest_filter='AllVariants*:Check.*:Relocation.*:Buckets.*:StabilityGuard.*'
+	$(ASAN_BUILD)/tests/mps_tests --gtest_filter='AllVariants*:Check.*:Relocation.*:Buckets.*:StabilityGuard.*:Extremes.*'
 	MPS_NO_PROGRESS=1 $(ASAN_BUILD)/mps check --scene hydrostatic --steps 10 --threads 1,2 --tunings dynamic,64 static
 	MPS_NO_PROGRESS=1 $(ASAN_BUILD)/mps check --scene hydrostatic --steps 10 --threads 2 --tunings dynamic,8 --bucket-capacity 8
 	for v in soa_avx512 aosoa_avx512; do \

@@ -166,7 +166,7 @@ def throughput_section(results: Results, summary: pd.DataFrame) -> str:
 def sweep_section(results: Results) -> str:
     runs = stats.sweep_points(results)
     rows = [[r.scene, r.variant, r.threads, r.sweep_kind, f"{r.sweep_factor:g}", f"{r.dt:g}", f"{r.spacing:g}", r.steps,
-             r.status, _fmt(r.seconds, ".2f"), _fmt(100 * r.front_error_experiment, ".1f", " %"),
+             r.status, _fmt(r.seconds, ".2f"), _fmt(r.ghosts, ".0f"), _fmt(100 * r.front_error_experiment, ".1f", " %"),
              _fmt(100 * r.front_difference_reference, ".1f", " %"),
              "-" if r.status == "ok" else (r.message or "").replace("|", "/")] for r in runs.itertuples()]
     return ("## Sweep: speed against accuracy\n\nMean surge-front error against Martin & Moyce (1952) "
@@ -174,7 +174,8 @@ def sweep_section(results: Results) -> str:
             "finest run at the times both reached; a run the guard stopped is reported with its step "
             "and reason and has no error.\n\n"
             + table(["scene", "variant", "threads", "kind", "factor", "dt s", "l0 m", "steps", "status",
-                     "seconds", "error vs experiment", "difference vs finest", "stopped because"], rows))
+                     "seconds", "lost particles", "error vs experiment", "difference vs finest",
+                     "stopped because"], rows))
 
 
 def write(results: Results, summary: pd.DataFrame, written: dict[str, pathlib.Path], path: pathlib.Path):

@@ -405,6 +405,8 @@ int main(int argc, char** argv) {
   sweep->add_option("--threads", sweep_cfg.threads, "threads (default all cores)")->check(kPositive);
   sweep->add_option("--factors", sweep_cfg.factors, "dt factors, increasing (default 0.5,1,1.5,2,3,4,6,8,12,16)")
       ->delimiter(',')->check(kPositive);
+  sweep->add_flag("--until-front", sweep_cfg.until_front,
+                  "stop each run at the experiment's last point before the far wall (default: the scene's end)");
   sweep->add_option("--out", sweep_cfg.out, "new results directory (default results/<date>-<time>-<host>-sweep-<kind>)");
 
   try {

@@ -62,7 +62,10 @@ int run_sweep(const SweepConfig& cfg) {
     scene.dt = base.dt * factors[k];
     const Params params = make_params(scene);
     FrontTracker tracker(scene, initial, experiment, kFrontPoints);
-    const long steps = static_cast<long>(std::ceil(tracker.last_time() / scene.dt)) + 2;
+    // The whole scene by default: the surge's impact on the far wall is the hardest part for
+    // stability, after the experiment's last point.
+    const double until = cfg.until_front ? tracker.last_time() : base.end_time;
+    const long steps = static_cast<long>(std::ceil(until / scene.dt - 1e-9)) + (cfg.until_front ? 2 : 0);
     std::printf("[%zu/%zu] dt = %g s (x%g), %ld steps ... ", k + 1, factors.size(), scene.dt, factors[k], steps);
     std::fflush(stdout);
     bool interrupted = false;

@@ -15,6 +15,7 @@ struct SweepConfig {
   std::string variant = "aosoa_avx512";
   int threads = 0;             // 0: all physical cores
   std::vector<double> factors;  // of the scene's dt; empty: 0.5, 1, 1.5, 2, 3, 4, 6, 8, 12, 16
+  bool until_front = false;     // stop at the last experimental point (quick) instead of the scene's end
   std::filesystem::path out;   // a new directory (default results/<date>-<time>-<host>-sweep-<kind>)
   bool progress = false;
   const std::atomic<bool>* stop = nullptr;

@@ -12,7 +12,8 @@ from analysis.schema import check_directory  # noqa: E402
 
 def test_dt_sweep_records_front_errors_and_stops_when_unstable(run_mps, tmp_path):
     out = tmp_path / "sweep"
-    r = run_mps("sweep", "--scene", "textbook_19136", "--factors", "1,8,16", "--threads", "2", "--out", out)
+    r = run_mps("sweep", "--scene", "textbook_19136", "--factors", "1,8,16", "--threads", "2", "--until-front",
+                "--out", out)
     assert r.returncode == 0, r.stdout + r.stderr
     assert check_directory(out) == []
     recs = [json.loads(line) for line in (out / "runs.jsonl").read_text().splitlines()]
