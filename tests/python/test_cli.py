@@ -76,6 +76,28 @@ def test_absurd_time_step_exits_3_with_reason_and_last_state(run_mps, scene_file
     assert str(out) in j["instability"]["state_file"]
 
 
+def test_absurd_sound_speed_exits_3_early(run_mps, scene_file, tmp_path):
+    def absurd(d):
+        d["physics"]["sound_speed"] = 2200.0  # 100x: the pressure term explodes at once
+    r = run_mps("run", "--scene", scene_file(edit=absurd), "--output", tmp_path / "o", "--json", tmp_path / "r.json")
+    assert r.returncode == 3, r.stdout + r.stderr
+    j = json.loads((tmp_path / "r.json").read_text())
+    assert j["status"] == "unstable" and 1 <= j["instability"]["step"] <= 20, j["instability"]
+    assert "UNSTABLE at step %d" % j["instability"]["step"] in r.stderr and j["instability"]["reason"]
+
+
+def test_terms_switched_off_are_listed_and_not_run(run_mps, scene_file, tmp_path):
+    def dry(d):
+        d["physics"]["terms"] = {"viscosity": False, "collision": False}
+    path = scene_file(edit=dry)
+    r = run_mps("info", "--scene", path)
+    assert r.returncode == 0 and "viscosity off (not run), collision off (not run)" in r.stdout
+    r = run_mps("run", "--scene", path, "--steps", "4", "--json", tmp_path / "r.json")
+    assert r.returncode == 0, r.stderr
+    calls = json.loads((tmp_path / "r.json").read_text())["kernel_calls"]
+    assert calls["viscosity"] == 0 and calls["collision"] == 0 and calls["pressure"] == 4
+
+
 def test_failed_check_exits_1(run_mps, tmp_path, mps_bin):
     """A planted experiment (the surge twice as far) must make the front check fail."""
     from conftest import ROOT
