@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "kernels/kernel_table.hpp"
 
@@ -24,6 +25,12 @@ double max_diff(const std::vector<double>& a, const std::vector<double>& b) {
   return m;
 }
 }  // namespace
+
+double precision_scale(std::string_view precision) {
+  if (precision == "fp64") return 1.0;
+  if (precision == "fp32" || precision == "mixed") return 0x1p29;  // 2^-24 / 2^-53
+  throw std::invalid_argument("unknown precision " + std::string(precision));
+}
 
 StateDifference compare_states(const ParticleSet& ref, const ParticleSet& s, double l0) {
   StateDifference d;

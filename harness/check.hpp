@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "harness/choice.hpp"
@@ -25,12 +26,22 @@ struct StateDifference {
 // smallest term of the scheme: 3e-12 l0 and 9e-11 in velocity), which tests/test_check.cpp
 // injects together with a wrong neighbour and a missed particle, and must see flagged.
 // For runs longer than 20 steps the bounds grow in proportion (round-off accumulates).
+// Variants whose pair arithmetic is float (fp32, mixed) round 2^29 times more coarsely; their
+// bounds are the same bounds scaled by that ratio, which keeps the same margin over their
+// round-off (after 20 steps fp32 differs by 1.8e-5 l0, 5.7e-4, 7.1e-4; mixed by 1.1e-6 l0,
+// 3.9e-5, 1.1e-4) and still fails a dropped lane by orders of magnitude.
+double precision_scale(std::string_view precision);
+
+// Kernel against brute force (one kernel, or a few steps): 1e-12 of the field's scale in
+// fp64, scaled as above.
+inline double kernel_tolerance(std::string_view precision) { return 1e-12 * precision_scale(precision); }
+
 struct CheckTolerances {
   double position_l0 = 1e-12;
   double velocity = 1e-11;
   double pressure = 1e-10;
-  static CheckTolerances for_steps(long steps) {
-    const double f = steps > 20 ? steps / 20.0 : 1.0;
+  static CheckTolerances for_steps(long steps, std::string_view precision = "fp64") {
+    const double f = (steps > 20 ? steps / 20.0 : 1.0) * precision_scale(precision);
     CheckTolerances t;
     t.position_l0 *= f, t.velocity *= f, t.pressure *= f;
     return t;

@@ -199,7 +199,7 @@ int cmd_list(bool json) {
   for (const auto& k : kKernels) std::printf(" %s", std::string(k.name).c_str());
   std::printf("\n\n");
   for (const auto& v : j["variants"]) {
-    std::printf("%-14s %-6s %-7s %-9s %s  %s\n", v["name"].get<std::string>().c_str(),
+    std::printf("%-20s %-6s %-7s %-9s %-6s %s\n", v["name"].get<std::string>().c_str(),
                 v["layout"].get<std::string>().c_str(), v["parallelism"].get<std::string>().c_str(),
                 v["isa"].get<std::string>().c_str(), v["precision"].get<std::string>().c_str(),
                 v["available"].get<bool>() ? "available"
@@ -258,26 +258,27 @@ int cmd_check(const CheckArgs& a) {
   std::printf("mps check: %s, %ld steps from the same initial state, against aos_serial\n",
               s.name.c_str(), a.steps);
   std::printf("tolerances: position %.0e l0, velocity %.0e and pressure %.0e of the field's "
-              "largest value, identical ghost set\n\n",
-              tol.position_l0, tol.velocity, tol.pressure);
+              "largest value, identical ghost set (fp64; x%.3g for float pair arithmetic: fp32, "
+              "mixed)\n\n",
+              tol.position_l0, tol.velocity, tol.pressure, precision_scale("fp32"));
   const SolverChoice reference = resolve_choice("aos_serial", "", 1);
   const ParticleSet ref = run_steps(reference, params, initial, a.steps);
   if (a.steps > 60)
     std::printf("note: over %ld steps round-off grows and the bounds grow with it; beyond about 60 "
                 "steps they no longer resolve a single dropped lane in one step\n",
                 a.steps);
-  std::printf("%-36s %11s %11s %11s %7s %17s %s\n", "variant/tuning/threads", "pos/l0", "velocity",
+  std::printf("%-40s %11s %11s %11s %7s %17s %s\n", "variant/tuning/threads", "pos/l0", "velocity",
               "pressure", "ghosts", "checksum", "");
-  std::printf("%-36s %11s %11s %11s %7s %016llx %s\n", reference.label().c_str(), "-", "-", "-", "-",
+  std::printf("%-40s %11s %11s %11s %7s %016llx %s\n", reference.label().c_str(), "-", "-", "-", "-",
               static_cast<unsigned long long>(checksum(ref)), "reference");
   int failed = 0;
   for (const SolverChoice& c : runs) {
     std::vector<std::pair<std::string, double>> counters;
     const ParticleSet got = run_steps(c, params, initial, a.steps, a.bucket_capacity, &counters);
     const StateDifference d = compare_states(ref, got, params.l0);
-    const bool ok = within(d, tol);
+    const bool ok = within(d, CheckTolerances::for_steps(a.steps, c.variant->info.precision));
     failed += ok ? 0 : 1;
-    std::printf("%-36s %11.2e %11.2e %11.2e %7s %016llx %s", c.label().c_str(), d.position_l0,
+    std::printf("%-40s %11.2e %11.2e %11.2e %7s %016llx %s", c.label().c_str(), d.position_l0,
                 d.velocity, d.pressure, d.ghosts_equal ? "same" : "DIFFER",
                 static_cast<unsigned long long>(d.checksum), ok ? "PASS" : "FAIL");
     for (const auto& [k, v] : counters)
@@ -285,7 +286,7 @@ int cmd_check(const CheckArgs& a) {
     std::printf("\n");
     std::fflush(stdout);
   }
-  for (const auto& sk : skipped) std::printf("%-36s unavailable: %s\n", sk.substr(0, sk.find(':')).c_str(), sk.substr(sk.find(':') + 2).c_str());
+  for (const auto& sk : skipped) std::printf("%-40s unavailable: %s\n", sk.substr(0, sk.find(':')).c_str(), sk.substr(sk.find(':') + 2).c_str());
   std::printf("%zu passed, %d failed\n", runs.size() - failed, failed);
   return failed ? kFailedCheck : kOk;
 }

@@ -34,7 +34,7 @@ TEST(Check, EveryAvailableVariantAgreesAtOneAndTwoThreads) {
       for (const char* tuning : {"static", "dynamic,1", "guided"}) {
         const SolverChoice choice = resolve_choice(std::string(v.info.name), v.info.tunable ? tuning : "", threads);
         const StateDifference d = compare_states(ref, run_steps(choice, c.params, c.initial, 20), c.params.l0);
-        EXPECT_TRUE(within(d, CheckTolerances{})) << choice.label() << ": pos " << d.position_l0
+        EXPECT_TRUE(within(d, CheckTolerances::for_steps(20, v.info.precision))) << choice.label() << ": pos " << d.position_l0
                                                   << " vel " << d.velocity << " prs " << d.pressure;
         ++compared;
         if (!v.info.tunable) break;

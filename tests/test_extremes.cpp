@@ -56,7 +56,7 @@ void expect_all_variants_agree(const Case& c, long steps, const char* what) {
         const ParticleSet got = run_steps(choice, c.params, c.state, steps, capacity);
         EXPECT_TRUE(all_finite(got)) << what << ": " << choice.label();
         const StateDifference d = compare_states(ref, got, c.params.l0);
-        EXPECT_TRUE(within(d, CheckTolerances::for_steps(steps)))
+        EXPECT_TRUE(within(d, CheckTolerances::for_steps(steps, v.info.precision)))
             << what << ": " << choice.label() << " capacity " << capacity << ": pos " << d.position_l0
             << " vel " << d.velocity << " prs " << d.pressure << " ghosts equal " << d.ghosts_equal;
         ++compared;
@@ -77,10 +77,13 @@ TEST(Extremes, SingleParticleFallsAsSemiImplicitEuler) {
     const ParticleSet s = run_steps(resolve_choice(std::string(v.info.name), "", 1), c.params, c.state, steps);
     const double g = c.params.gravity[2], dt = c.params.dt;
     const double w = steps * g * dt, z = z0 + g * dt * dt * steps * (steps + 1) / 2.0;
-    EXPECT_NEAR(s.vel[2], w, 1e-13 * std::abs(w)) << v.info.name;
-    EXPECT_NEAR(s.pos[2], z, 1e-13 * z0) << v.info.name;
+    const double tol = 1e-13 * precision_scale(v.info.precision);
+    EXPECT_NEAR(s.vel[2], w, tol * std::abs(w)) << v.info.name;
+    EXPECT_NEAR(s.pos[2], z, tol * z0) << v.info.name;
     EXPECT_EQ(s.vel[0], 0.0);
-    EXPECT_EQ(s.pos[0], 5 * c.params.l0);
+    // Untouched: x stays as stored (fp32 stores it in float).
+    const double x0 = 5 * c.params.l0;
+    EXPECT_EQ(s.pos[0], v.info.precision == "fp32" ? static_cast<double>(static_cast<float>(x0)) : x0);
     EXPECT_EQ(s.prs[0], 0.0);
   }
 }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "harness/check.hpp"
 #include "harness/kernel_check.hpp"
 #include "kernels/reference.hpp"
 #include "variants/aos_serial/kernels.hpp"
@@ -26,7 +27,7 @@ TEST_P(KernelsAgainstBruteForce, EveryKernelOnEveryCloud) {
     if (!spec.random)  // random clouds put pairs 0.3 l0 apart: they explode in one step
       for (const KernelDifference& k : compare_steps_with_reference(*v, cloud, 3)) diffs.push_back(k);
     for (const KernelDifference& k : diffs) {
-      EXPECT_LT(k.max_relative, 1e-12) << name(k.kernel) << " step " << k.step << " (" << k.field << ")";
+      EXPECT_LT(k.max_relative, kernel_tolerance(v->info.precision)) << name(k.kernel) << " step " << k.step << " (" << k.field << ")";
       EXPECT_TRUE(k.types_equal) << name(k.kernel) << " step " << k.step;
     }
     // The clouds exercise ghosting in both updates.
@@ -67,7 +68,7 @@ TEST_P(KernelsAgainstBruteForce, CoincidentParticlesStayFinite) {
   if (!v->availability().available) GTEST_SKIP() << v->availability().reason;
   const reference::Cloud cloud = coincident_cloud();
   for (const KernelDifference& k : compare_with_reference(*v, cloud))
-    EXPECT_LT(k.max_relative, 1e-12) << name(k.kernel) << " (" << k.field << ")";
+    EXPECT_LT(k.max_relative, kernel_tolerance(v->info.precision)) << name(k.kernel) << " (" << k.field << ")";
   auto solver = v->make(cloud.params, {});
   solver->load(cloud.state);
   for (Kernel k : kStepKernels) solver->run(k);

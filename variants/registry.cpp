@@ -3,15 +3,17 @@
 
 namespace mps {
 
-// Each variants/<name>/variant.cpp defines <name>_entry().
-#define MPS_DECLARE_VARIANT(name) VariantEntry name##_entry();
+// Each variants/<name>/variant.cpp defines <name>_entries(): the variants that folder builds
+// (one, or one per precision mode of the same code).
+#define MPS_DECLARE_VARIANT(name) std::vector<VariantEntry> name##_entries();
 #include "variant_list.inc"
 #undef MPS_DECLARE_VARIANT
 
 const std::vector<VariantEntry>& variants() {
   static const std::vector<VariantEntry> all = [] {
     std::vector<VariantEntry> v;
-#define MPS_DECLARE_VARIANT(name) v.push_back(name##_entry());
+#define MPS_DECLARE_VARIANT(name) \
+  for (VariantEntry& e : name##_entries()) v.push_back(std::move(e));
 #include "variant_list.inc"
 #undef MPS_DECLARE_VARIANT
     return v;

@@ -70,13 +70,16 @@ def test_output_frames_agree_in_every_variant(run_mps, tmp_path):
         assert r.returncode == 0, r.stderr
         frames[v["name"]] = [meshio.read(out / f"hydrostatic_00000{k}.vtu").point_data["pressure"]
                              for k in (0, 2)]
+    precision = {v["name"]: v["precision"] for v in available_variants(run_mps)}
     ref = frames["aos_serial"]
     assert ref[1].max() > 1.0  # gravity has compressed the water by step 2
     # P = rho A2 (n - n0) cancels numbers of size n0: round-off scales with rho c^2.
+    # Float pair arithmetic (fp32, mixed) rounds 2^29 times more coarsely (harness/check.hpp).
     scale = 1000.0 * 22.0 ** 2
     for name, p in frames.items():
+        rounding = 1.0 if precision[name] == "fp64" else 2.0 ** 29
         for k in (0, 1):
-            np.testing.assert_allclose(p[k], ref[k], rtol=0, atol=1e-12 * scale, err_msg=name)
+            np.testing.assert_allclose(p[k], ref[k], rtol=0, atol=1e-12 * rounding * scale, err_msg=name)
 
 
 def test_unavailable_variant_is_reported_and_refused(mps_bin):

@@ -4,7 +4,7 @@
 
 namespace mps {
 
-VariantEntry aos_omp_entry() {
+std::vector<VariantEntry> aos_omp_entries() {
   VariantEntry e{};
   e.info = {"aos_omp", "AoS", "OpenMP", "scalar", "fp64",
             "The paper's loop-parallel-only method: the textbook AoS data and linked-list "
@@ -20,7 +20,7 @@ VariantEntry aos_omp_entry() {
   e.sharing[index(Kernel::bucket)] = "serial, as in the textbook: a serial fraction";
   e.sharing[index(Kernel::relocate)] = "none: the AoS layout walks the linked lists directly";
   e.sharing[index(Kernel::pressure_output)] = "same code as pressure";
-  return e;
+  return {e};
 }
 
 }  // namespace mps

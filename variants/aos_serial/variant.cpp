@@ -4,7 +4,7 @@
 
 namespace mps {
 
-VariantEntry aos_serial_entry() {
+std::vector<VariantEntry> aos_serial_entries() {
   VariantEntry e{};
   e.info = {"aos_serial", "AoS", "serial", "scalar", "fp64",
             "Reference: the textbook's EMPS code ported as it is; AoS Pos[3i+k], linked-list "
@@ -18,7 +18,7 @@ VariantEntry aos_serial_entry() {
   e.availability = [] { return Availability{}; };
   e.sharing[index(Kernel::relocate)] = "none: the AoS layout walks the linked lists directly";
   e.sharing[index(Kernel::pressure_output)] = "same code as pressure";
-  return e;
+  return {e};
 }
 
 }  // namespace mps

@@ -5,7 +5,7 @@
 
 namespace mps {
 
-VariantEntry aosoa_avx512_entry() {
+std::vector<VariantEntry> aosoa_avx512_entries() {
   VariantEntry e{};
   e.info = {"aosoa_avx512", "AoSoA", "OpenMP", "AVX-512F", "fp64",
             "The paper's method: AoS arrays for everything else and, every step after the bucket "
@@ -26,7 +26,7 @@ VariantEntry aosoa_avx512_entry() {
   e.sharing[index(Kernel::update1)] = "plain per-particle loop, mirrored into the slots";
   e.sharing[index(Kernel::update2)] = "plain per-particle loop, mirrored into the slots";
   e.sharing[index(Kernel::pressure_output)] = "same code as pressure";
-  return e;
+  return {e};
 }
 
 }  // namespace mps

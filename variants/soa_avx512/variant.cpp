@@ -4,7 +4,7 @@
 
 namespace mps {
 
-VariantEntry soa_avx512_entry() {
+std::vector<VariantEntry> soa_avx512_entries() {
   VariantEntry e{};
   e.info = {"soa_avx512", "SoA", "OpenMP", "AVX-512F", "fp64",
             "Structure of arrays (x[], y[], z[], u[], ...) with a counting-sort cell list; "
@@ -23,7 +23,7 @@ VariantEntry soa_avx512_entry() {
   e.sharing[index(Kernel::update1)] = "plain per-particle loop (no intrinsics needed)";
   e.sharing[index(Kernel::update2)] = "plain per-particle loop (no intrinsics needed)";
   e.sharing[index(Kernel::pressure_output)] = "same code as pressure";
-  return e;
+  return {e};
 }
 
 }  // namespace mps

@@ -1,0 +1,55 @@
+// aosoa_avx512_float state set-up (baseline code: runs before availability is known).
+#include "variants/aosoa_avx512_float/state.hpp"
+
+#include <algorithm>
+
+namespace mps {
+
+template <FloatMode M>
+AosoaFloatState<M>::AosoaFloatState(const Params& prm, const SolverOptions& o)
+    : params(prm), lane_mask(simd_lane_mask16()), requested_capacity_(o.bucket_capacity) {}
+
+template <FloatMode M>
+void AosoaFloatState<M>::allocate(int new_capacity) {
+  capacity = (std::max(new_capacity, 1) + kLanes - 1) / kLanes * kLanes;
+  const std::size_t slots = static_cast<std::size_t>(params.buckets) * capacity;
+  block_pos.assign(3 * slots, 0.0f);
+  block_vel.assign(3 * slots, 0.0f);
+  block_prs.assign(slots, 0.0f);
+  slot_index.assign(slots, kEmpty);
+  used.assign(params.buckets, 0);
+}
+
+template <FloatMode M>
+void AosoaFloatState<M>::load(const ParticleSet& s) {
+  p = s;
+  // fp32 stores the state in float from the start: round everything once.
+  if constexpr (M == FloatMode::fp32)
+    for (auto* v : {&p.pos, &p.vel, &p.acc, &p.prs})
+      for (double& x : *v) x = static_cast<float>(x);
+  const std::size_t n = s.size();
+  particle_bucket.assign(n, -1);
+  slot_of.assign(n, -1);
+  count.assign(params.buckets, 0);
+  fill.assign(params.buckets, 0);
+  overflows = 0;
+  int fullest = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (p.type[i] != kGhost)
+      fullest = std::max(fullest, ++count[bucket_of(params, p.pos[3 * i], p.pos[3 * i + 1], p.pos[3 * i + 2])]);
+  std::fill(count.begin(), count.end(), 0);
+  max_occupancy = fullest;
+  allocate(requested_capacity_ > 0 ? requested_capacity_ : fullest);
+}
+
+template <FloatMode M>
+std::vector<std::pair<std::string, double>> AosoaFloatState<M>::counters() const {
+  return {{"bucket_capacity", capacity},
+          {"bucket_overflows", static_cast<double>(overflows)},
+          {"max_bucket_occupancy", max_occupancy}};
+}
+
+template struct AosoaFloatState<FloatMode::fp32>;
+template struct AosoaFloatState<FloatMode::mixed>;
+
+}  // namespace mps
