@@ -77,6 +77,7 @@ Params make_params(const Scene& s) {
   std::array<double, 3> hi{s.tank[0] + margin, s.tank[1] + margin,
                            s.tank[2] + s.headroom_layers * l0};
   if (s.closed_top) hi[2] = std::max(hi[2], s.tank[2] + margin);
+  for (int a = 0; a < 3; ++a) lo[a] += s.origin[a], hi[a] += s.origin[a];
   return make_params(s.physics, l0, s.dt, lo, hi);
 }
 

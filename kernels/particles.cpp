@@ -61,9 +61,9 @@ ParticleSet generate_particles(const Scene& s) {
         }
         if (type == kGhost) continue;
         p.type.push_back(type);
-        p.pos.push_back(l0 * (ix - layers));
-        p.pos.push_back(l0 * (iy - layers));
-        p.pos.push_back(l0 * (iz - layers));
+        p.pos.push_back(s.origin[0] + l0 * (ix - layers));
+        p.pos.push_back(s.origin[1] + l0 * (iy - layers));
+        p.pos.push_back(s.origin[2] + l0 * (iz - layers));
       }
   const std::size_t count = p.type.size();
   p.vel.assign(3 * count, 0.0);

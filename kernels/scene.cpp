@@ -208,6 +208,12 @@ Scene parse_scene(const std::string& text, const std::string& file) {
     t.finish();
   }
 
+  if (r.has("origin")) {
+    s.origin = r.vec3("origin");
+    for (double v : s.origin)
+      if (!(std::abs(v) <= 1e7)) r.fail("origin", "must be finite and within 1e7 m of 0");
+  }
+
   s.wall_layers = static_cast<int>(r.integer("wall_layers", 1, "must be at least 1"));
   if (s.wall_layers > 10) r.fail("wall_layers", "must be at most 10 (got " + std::to_string(s.wall_layers) + ")");
   if (r.has("headroom_layers")) {

@@ -44,7 +44,10 @@ struct Scene {
   bool closed_top = false;       // a lid of wall layers on top of the tank
   int wall_layers = 0;
   int headroom_layers = 30;      // domain box extends this many l0 above the tank
-  std::vector<Box> columns;      // water, as boxes inside the tank
+  std::vector<Box> columns;      // water, as boxes inside the tank (tank coordinates)
+  // Where the tank's inner lower corner sits in space (default the origin): moves the whole
+  // scene, particles and domain box, to test that precision does not depend on position.
+  std::array<double, 3> origin{};
   double dt = 0.0, end_time = 0.0, output_interval = 0.0;
   Physics physics;
   std::optional<long> expect_fluid, expect_wall;  // counts the generator must reproduce

@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "kernels/params.hpp"
 #include "kernels/particles.hpp"
 #include "kernels/scene.hpp"
 #include "tests/test_helpers.hpp"
@@ -70,6 +71,25 @@ TEST(SceneParsing, TermsSwitchOffOnlyWhatTheySay) {
   expect_rejected(j, "physics.terms.viscosity", "true or false");
   j["physics"] = {{"terms", {{"pressure", false}}}};
   expect_rejected(j, "physics.terms.pressure", "unknown key");
+}
+
+TEST(SceneParsing, OriginMovesParticlesAndDomainTogether) {
+  json j = base_scene();
+  const Scene at_zero = parse_scene(j.dump(), "x.json");
+  j["origin"] = {1000.0, -20.0, 3.5};
+  const Scene moved = parse_scene(j.dump(), "x.json");
+  const ParticleSet a = generate_particles(at_zero), b = generate_particles(moved);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(b.pos[3 * i + k], a.pos[3 * i + k] + moved.origin[k]);
+  const Params pa = make_params(at_zero), pb = make_params(moved);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(pb.domain_min[k], pa.domain_min[k] + moved.origin[k]);
+    EXPECT_EQ(pb.domain_max[k], pa.domain_max[k] + moved.origin[k]);
+  }
+  EXPECT_EQ(pb.buckets, pa.buckets);
+  j["origin"] = {0.0, 1e9, 0.0};
+  expect_rejected(j, "origin", "within 1e7 m");
 }
 
 TEST(SceneParsing, RejectsWrongTypes) {

@@ -1,0 +1,60 @@
+// Precision against position: the whole dam break moved 1,000 m from the origin. Mixed
+// precision (bucket-relative float pairs) must agree with fp64 there as at the origin; pure
+// fp32 is reported, and must show why mixed exists.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "harness/check.hpp"
+#include "harness/choice.hpp"
+#include "kernels/params.hpp"
+#include "test_helpers.hpp"
+#include "variants/registry.hpp"
+
+namespace mps {
+namespace {
+
+struct Differences {
+  StateDifference mixed, fp32;
+};
+
+// 40 steps (0.02 s: the column has started to fall) at the given origin, against
+// aosoa_avx512 in fp64 at the same origin.
+Differences at_origin(double offset, long steps) {
+  Scene scene = test::reference_scene("dambreak_41352");
+  scene.origin = {offset, offset, offset};
+  const Params params = make_params(scene);
+  const ParticleSet initial = generate_particles(scene);
+  const ParticleSet ref = run_steps(resolve_choice("aosoa_avx512", "", 2), params, initial, steps);
+  return {compare_states(ref, run_steps(resolve_choice("aosoa_avx512_mixed", "", 2), params, initial, steps), params.l0),
+          compare_states(ref, run_steps(resolve_choice("aosoa_avx512_fp32", "", 2), params, initial, steps), params.l0)};
+}
+
+void print(const char* what, const StateDifference& d) {
+  std::printf("  %-22s position %.2e l0, velocity %.2e, pressure %.2e, same ghosts %s\n", what,
+              d.position_l0, d.velocity, d.pressure, d.ghosts_equal ? "yes" : "no");
+}
+
+TEST(Precision, MixedDoesNotDependOnWhereTheTankSits) {
+  if (!find_variant("aosoa_avx512_mixed")->availability().available) GTEST_SKIP() << "no AVX-512";
+  const long steps = 40;
+  const Differences near = at_origin(0.0, steps), far = at_origin(1000.0, steps);
+  std::printf("against fp64 after %ld steps of dambreak_41352:\n", steps);
+  print("mixed at the origin", near.mixed);
+  print("mixed at 1,000 m", far.mixed);
+  print("fp32 at the origin", near.fp32);
+  print("fp32 at 1,000 m", far.fp32);
+  const CheckTolerances tol = CheckTolerances::for_steps(steps, "mixed");
+  EXPECT_TRUE(within(near.mixed, tol));
+  EXPECT_TRUE(within(far.mixed, tol));
+  // Not merely within the bound: as close at 1,000 m as at the origin.
+  EXPECT_LT(far.mixed.position_l0, 2 * near.mixed.position_l0);
+  EXPECT_LT(far.mixed.velocity, 2 * near.mixed.velocity);
+  EXPECT_LT(far.mixed.pressure, 2 * near.mixed.pressure);
+  // fp32 passes at the origin, and at 1,000 m (float spacing 6e-5 m = 3e-3 l0) it does not.
+  EXPECT_TRUE(within(near.fp32, CheckTolerances::for_steps(steps, "fp32")));
+  EXPECT_FALSE(within(far.fp32, CheckTolerances::for_steps(steps, "fp32")));
+}
+
+}  // namespace
+}  // namespace mps
