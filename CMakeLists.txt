@@ -30,7 +30,8 @@ configure_file(harness/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/build_inf
 
 # Physics contract, scenes, particles, reference helpers.
 add_library(mps_core STATIC
-  kernels/scene.cpp kernels/params.cpp kernels/particles.cpp kernels/reference.cpp)
+  kernels/scene.cpp kernels/params.cpp kernels/particles.cpp kernels/reference.cpp
+  kernels/dry_walls.cpp)
 target_include_directories(mps_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(mps_core PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen)
 

@@ -8,8 +8,9 @@
 
 namespace mps {
 
-// Which particles a kernel's outer loop does work for.
-enum class Targets { all_particles, non_ghost, fluid };
+// Which particles a kernel's outer loop does work for. non_ghost_wet: non-ghost particles less
+// the dry walls when the scene skips them (kernels/dry_walls.hpp).
+enum class Targets { all_particles, non_ghost, non_ghost_wet, fluid };
 
 // Which radius bounds the neighbour loop (none for per-particle kernels).
 enum class Radius { none, effective, collision };
@@ -39,10 +40,10 @@ struct CostModel {
   X(viscosity, "VscTrm", fluid, effective, 1, 9, 12, 6, 52, 72)                              \
   X(update1, "UpPcl1", fluid, none, 0, 0, 0, 12, 0, 124)                                     \
   X(collision, "ChkCol", fluid, collision, 1, 9, 20, 0, 52, 72)                              \
-  X(pressure, "MkPrs", non_ghost, effective, 1, 9, 3, 4, 28, 36)                             \
+  X(pressure, "MkPrs", non_ghost_wet, effective, 1, 9, 3, 4, 28, 36)                         \
   X(pressure_gradient, "PrsGrdTrm", fluid, effective, 2, 18, 12, 6, 72, 64)                  \
   X(update2, "UpPcl2", fluid, none, 0, 0, 0, 15, 0, 124)                                     \
-  X(pressure_output, "MkPrs", non_ghost, effective, 1, 9, 3, 4, 28, 36)
+  X(pressure_output, "MkPrs", non_ghost_wet, effective, 1, 9, 3, 4, 28, 36)
 
 enum class Kernel : int {
 #define MPS_KERNEL_ENUM(id, ...) id,

@@ -59,6 +59,7 @@ Params make_params(const Physics& ph, double l0, double dt, std::array<double, 3
   p.buckets = p.nbxy * p.nbz;
   p.viscosity_term = ph.viscosity_term;
   p.collision_term = ph.collision_term;
+  p.skip_dry_walls = ph.skip_dry_walls;
   return p;
 }
 

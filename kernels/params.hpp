@@ -32,6 +32,7 @@ struct Params {
   double bucket_edge, bucket_edge_inv;
   int nbx, nby, nbz, nbxy, buckets;
   bool viscosity_term, collision_term;  // the scene's switchable terms (Physics)
+  bool skip_dry_walls;                  // pressure 0 for walls with no fluid near, not computed
 };
 
 // The kernels of one time step for these parameters, in table order: a term the scene

@@ -284,6 +284,7 @@ Scene parse_scene(const std::string& text, const std::string& file) {
     ph.bucket_margin = p.number_or("bucket_margin", ph.bucket_margin,
                                    [](double v) { return v > 0.0 && v <= 10.0; },
                                    "must be > 0 (particles move after the bucket build) and <= 10");
+    ph.skip_dry_walls = p.boolean_or("skip_dry_walls", ph.skip_dry_walls);
     if (p.has("terms")) {
       ObjectReader t = p.object("terms");
       ph.viscosity_term = t.boolean_or("viscosity", true);

@@ -34,6 +34,9 @@ struct Physics {  // textbook values unless the scene overrides them
   // run at all. Gravity, pressure and the updates are the scheme itself and always on.
   bool viscosity_term = true;
   bool collision_term = true;
+  // Walls with no fluid within re have pressure exactly 0 (kernels/dry_walls.hpp): with
+  // "skip_dry_walls": true the pressure kernel sets it without walking their neighbours.
+  bool skip_dry_walls = false;
 };
 
 struct Scene {

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "harness/check.hpp"
+#include "harness/cost_model.hpp"
 #include "harness/simulation.hpp"
 #include "tests/test_helpers.hpp"
 #include "variants/registry.hpp"
@@ -228,6 +229,34 @@ TEST(ModelOnlyWhatIsNeeded, EveryVariantAgreesWithTermsOff) {
   scene.physics.collision_term = false;
   const Params p2 = make_params(scene);
   expect_all_variants_agree({p2, generate_particles(scene)}, 10, "collision off");
+}
+
+// Skipping dry walls changes nothing: a wall with no fluid within re has pressure exactly 0
+// either way, so every variant's state is bitwise the same with and without the skip, after
+// steps in which the surge wets new walls; and the skip does skip most walls.
+TEST(ModelOnlyWhatIsNeeded, SkippingDryWallsChangesNothing) {
+  Scene scene = test::reference_scene("textbook_19136");
+  const Params full = make_params(scene);
+  scene.physics.skip_dry_walls = true;
+  const Params skip = make_params(scene);
+  const ParticleSet initial = generate_particles(scene);
+  const long steps = 30;
+  const auto work_full = count_work(initial, full), work_skip = count_work(initial, skip);
+  const double computed = work_skip[index(Kernel::pressure)].particles, all = work_full[index(Kernel::pressure)].particles;
+  EXPECT_LT(computed, 0.5 * all);                       // most walls are dry at the start
+  EXPECT_GT(computed, initial.count(kFluid) + 1000.0);  // walls touching the water are not
+  int compared = 0;
+  for (const auto& v : variants()) {
+    if (!v.availability().available) continue;
+    const SolverChoice choice = resolve_choice(std::string(v.info.name), "", v.info.tunable ? 2 : 1);
+    const ParticleSet a = run_steps(choice, full, initial, steps), b = run_steps(choice, skip, initial, steps);
+    EXPECT_EQ(checksum(a), checksum(b)) << choice.label();
+    const StateDifference d = compare_states(a, b, full.l0);
+    EXPECT_EQ(d.position_l0, 0.0) << choice.label();
+    EXPECT_EQ(d.pressure, 0.0) << choice.label();
+    ++compared;
+  }
+  EXPECT_GE(compared, 2);
 }
 
 }  // namespace
