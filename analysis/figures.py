@@ -316,13 +316,13 @@ def figure_sweep(results: Results, out: pathlib.Path):
     fig, (ax_p, ax_m) = plt.subplots(1, 2, figsize=(13, 5.2))
     ok = runs[runs["status"] == "ok"]
     for column, marker, label in (("front_error_experiment", "o", "against Martin & Moyce (1952)"),
-                                  ("front_difference_reference", "s", "against the finest run of the sweep")):
+                                  ("front_difference_reference", "s", "against the sweep's reference run")):
         pts = ok.dropna(subset=[column])
         ax_p.plot(pts["seconds"], 100 * pts[column], marker, ls="none", ms=7, mfc="none" if marker == "s" else None,
                   label=label)
         for r in pts.itertuples():
-            ax_p.annotate(f"dt x{r.sweep_factor:g}", (r.seconds, 100 * getattr(r, column)), textcoords="offset points",
-                          xytext=(5, 4), fontsize=8)
+            ax_p.annotate(r.sweep_label, (r.seconds, 100 * getattr(r, column)), textcoords="offset points",
+                          xytext=(5, 4), fontsize=7)
     ax_p.set_xscale("log")
     ax_p.xaxis.set_major_formatter(FuncFormatter(lambda x, _: f"{x:g}"))
     ax_p.xaxis.set_minor_formatter(FuncFormatter(lambda x, _: f"{x:g}" if f"{x:g}"[0] in "25" else ""))
@@ -331,7 +331,7 @@ def figure_sweep(results: Results, out: pathlib.Path):
     ax_p.set_title("error against cost (lower left is better)")
     ax_p.grid(True, which="both", alpha=0.3)
     ax_p.legend(fontsize=8)
-    for r in runs.itertuples():
+    for r in runs.drop_duplicates(subset=["spacing", "dt", "status"]).itertuples():
         stable = r.status == "ok"
         ax_m.plot(r.spacing, r.dt, "o" if stable else "X", color="tab:green" if stable else "tab:red", ms=10)
         what = "completed" if stable else f"stopped at step {r.unstable_step:g}: " + _short(r.message)
@@ -361,7 +361,85 @@ def _short(message: str) -> str:
     return reason if len(reason) < 30 else reason[:27] + "..."
 
 
+def _bars(ax, labels, values, fmt, color):
+    y = np.arange(len(labels))
+    ax.barh(y, values, color=color)
+    ax.set_yticks(y, labels, fontsize=8)
+    ax.invert_yaxis()
+    for k, v in enumerate(values):
+        if np.isfinite(v):
+            ax.annotate(fmt.format(v), (v, k), textcoords="offset points", xytext=(3, -3), fontsize=8)
+    ax.grid(True, axis="x", alpha=0.3)
+
+
+def figure_sweep_kind(results: Results, kind: str, out: pathlib.Path):
+    """8. What one kind of sweep shows beyond the Pareto view: precision (pressure field error
+    over time, speed-up), spacing (cost growth with N, error against l0), terms (speed gain and
+    accuracy cost of each option)."""
+    runs = stats.sweep_points(results)
+    runs = runs[runs["sweep_kind"] == kind]
+    ok = runs[runs["status"] == "ok"]
+    fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(13, 5.2))
+    if kind == "spacing":
+        b = stats.cost_growth(ok)
+        ax_a.loglog(ok["particles"], 1e3 * ok["seconds_per_step"], "o-", label="measured")
+        for r in ok.itertuples():
+            ax_a.annotate(f"l0 {r.spacing:g} m", (r.particles, 1e3 * r.seconds_per_step), textcoords="offset points",
+                          xytext=(5, -10), fontsize=8)
+        if np.isfinite(b):
+            n = ok["particles"].astype(float)
+            ref = ok.iloc[int(np.argmin(n))]
+            line = 1e3 * ref["seconds_per_step"] * (np.sort(n) / ref["particles"])
+            ax_a.loglog(np.sort(n), line, "--", color="grey", label="linear in N from the coarsest")
+        ax_a.set_xlabel("particles N")
+        ax_a.set_ylabel("wall time per step [ms]")
+        ax_a.set_title(f"cost growth with N: time ~ N^{b:.2f}" if np.isfinite(b) else "cost growth with N")
+        ax_a.legend(fontsize=8)
+        ax_a.grid(True, which="both", alpha=0.3)
+        for column, marker, label in (("front_error_experiment", "o-", "against Martin & Moyce (1952)"),
+                                      ("front_difference_reference", "s--", "against the finest run")):
+            ax_b.plot(ok["spacing"], 100 * ok[column], marker, label=label)
+        ax_b.set_xlabel("particle spacing l0 [m]")
+        ax_b.set_ylabel("mean surge-front error [%]")
+        ax_b.set_title("accuracy against resolution")
+        ax_b.legend(fontsize=8)
+        ax_b.grid(True, alpha=0.3)
+    elif kind == "precision":
+        for r in runs.itertuples():
+            if r.pressure_l2:
+                t, e = zip(*r.pressure_l2)
+                ax_a.semilogy(t, e, "o-", label=r.sweep_label)
+        ax_a.set_xlabel("simulated time [s]")
+        ax_a.set_ylabel("pressure field, relative L2 difference from fp64")
+        ax_a.set_title("pressure against the fp64 reference run (same origin), particle by particle")
+        ax_a.legend(fontsize=7)
+        ax_a.grid(True, which="both", alpha=0.3)
+        labels = [f"{r.sweep_label} ({r.precision})\nfront {100 * r.front_difference_reference:.2f} % from fp64, "
+                  f"{r.ghosts:.0f} lost" for r in ok.itertuples()]
+        _bars(ax_b, labels, ok["speedup_vs_reference"].to_numpy(), "{:.2f}x", "tab:blue")
+        ax_b.axvline(1.0, color="k", lw=0.8)
+        ax_b.set_xlabel("speed-up over the fp64 reference run at the same origin (wall time ratio)")
+        ax_b.set_title("speed and surge-front difference")
+    elif kind == "terms":
+        labels = list(ok["sweep_label"])
+        _bars(ax_a, labels, ok["speedup_vs_reference"].to_numpy(), "{:.2f}x", "tab:blue")
+        ax_a.axvline(1.0, color="k", lw=0.8)
+        ax_a.set_xlabel("speed-up over the full model (wall time ratio)")
+        ax_a.set_title("what each option saves")
+        _bars(ax_b, labels, 100 * ok["front_difference_reference"].to_numpy(), "{:.2f} %", "tab:orange")
+        ax_b.set_xlabel("mean surge-front difference from the full model [%]")
+        ax_b.set_title("what each option costs in accuracy")
+    else:
+        raise ValueError(f"no detail figure for sweep kind {kind}")
+    variant = ", ".join(sorted(set(runs["variant"] + "/" + runs["threads"].astype(str) + " thr")))
+    scene = ", ".join(sorted(set(runs["scene"])))
+    return _finish(fig, results, out, f"Sweep of {kind}: {scene} ({variant})")
+
+
 SWEEP_FIGURE = ("fig7_sweep.png", "Speed against accuracy: Pareto view and stability map")
+SWEEP_KIND_FIGURES = {"spacing": ("fig8_spacing.png", "Resolution: cost growth with N and error against l0"),
+                      "precision": ("fig8_precision.png", "Precision: pressure-field error over time and speed-up"),
+                      "terms": ("fig8_terms.png", "Model options: speed gain and accuracy cost")}
 
 FIGURES = {
     "fig1_paper_fig4.png": ("The paper's Figure 4 reproduced", figure_paper),
@@ -382,6 +460,10 @@ def write_all(results: Results, summary: pd.DataFrame, directory: pathlib.Path) 
         for name, (_, draw) in FIGURES.items():
             path = directory / name
             written[name] = draw(results, path) if draw is figure_tunings else draw(results, summary, path)
-    if not stats.sweep_points(results).empty:
+    points = stats.sweep_points(results)
+    if not points.empty:
         written[SWEEP_FIGURE[0]] = figure_sweep(results, directory / SWEEP_FIGURE[0])
+        for kind, (name, _) in SWEEP_KIND_FIGURES.items():
+            if (points["sweep_kind"] == kind).any():
+                written[name] = figure_sweep_kind(results, kind, directory / name)
     return written

@@ -165,22 +165,36 @@ def throughput_section(results: Results, summary: pd.DataFrame) -> str:
 
 def sweep_section(results: Results) -> str:
     runs = stats.sweep_points(results)
-    rows = [[r.scene, r.variant, r.threads, r.sweep_kind, f"{r.sweep_factor:g}", f"{r.dt:g}", f"{r.spacing:g}", r.steps,
-             r.status, _fmt(r.seconds, ".2f"), _fmt(r.ghosts, ".0f"), _fmt(100 * r.front_error_experiment, ".1f", " %"),
-             _fmt(100 * r.front_difference_reference, ".1f", " %"),
+    rows = [[r.scene, r.sweep_label, r.variant, r.precision, r.threads, r.sweep_kind, f"{r.dt:g}", f"{r.spacing:g}",
+             f"{r.particles:.0f}", r.steps, r.status, _fmt(r.seconds, ".2f"), _fmt(r.speedup_vs_reference, ".2f", "x"),
+             _fmt(r.ghosts, ".0f"), _fmt(100 * r.front_error_experiment, ".1f", " %"),
+             _fmt(100 * r.front_difference_reference, ".2f", " %"), _fmt(r.front_max_difference_l0, ".2f"),
+             _fmt(r.pressure_l2_final, ".2e"),
              "-" if r.status == "ok" else (r.message or "").replace("|", "/")] for r in runs.itertuples()]
-    return ("## Sweep: speed against accuracy\n\nMean surge-front error against Martin & Moyce (1952) "
-            "at the experiment's points before the far wall, and the mean difference from the sweep's "
-            "finest run at the times both reached; a run the guard stopped is reported with its step "
-            "and reason and has no error.\n\n"
-            + table(["scene", "variant", "threads", "kind", "factor", "dt s", "l0 m", "steps", "status",
-                     "seconds", "lost particles", "error vs experiment", "difference vs finest",
+    notes = []
+    for kind in runs["sweep_kind"].unique():
+        if kind == "spacing":
+            b = stats.cost_growth(runs[runs["sweep_kind"] == kind])
+            notes.append(f"Cost growth with resolution: seconds per step ~ N^{b:.2f} "
+                         "(least squares in log-log over the completed runs; 1 is linear).")
+    return ("## Sweep: speed against accuracy\n\nEach group's first run is its reference (the smallest dt, "
+            "the finest l0, the full model, fp64 at the same origin). Speed-up: the reference's wall time "
+            "over the run's. Surge front: mean error against Martin & Moyce (1952) at the experiment's "
+            "points before the far wall; mean difference from the reference at the times both reached; "
+            "largest difference from the reference at any step (in l0, when both step alike). Pressure: "
+            "relative L2 difference from the reference particle by particle at the run's end (fixed "
+            "fractions of the run in runs.jsonl). A run the guard stopped is reported with its step and "
+            "reason and has no error.\n\n" + "".join(n + "\n\n" for n in notes)
+            + table(["scene", "run", "variant", "precision", "threads", "kind", "dt s", "l0 m", "particles", "steps",
+                     "status", "seconds", "speed-up vs reference", "lost particles", "front error vs experiment",
+                     "front vs reference", "max front vs reference [l0]", "pressure L2 vs reference",
                      "stopped because"], rows))
 
 
 def write(results: Results, summary: pd.DataFrame, written: dict[str, pathlib.Path], path: pathlib.Path):
     every = {**{name: title for name, (title, _) in figures.FIGURES.items()},
-             figures.SWEEP_FIGURE[0]: figures.SWEEP_FIGURE[1]}
+             figures.SWEEP_FIGURE[0]: figures.SWEEP_FIGURE[1],
+             **{name: title for name, title in figures.SWEEP_KIND_FIGURES.values()}}
     figs = "\n".join(f"- [{title}](figures/{name})" for name, title in every.items() if name in written)
     inline = "\n\n".join(f"### {title}\n\n![{title}](figures/{name})" for name, title in every.items()
                          if name in written)

@@ -87,6 +87,27 @@ def _read_records(path: pathlib.Path) -> list[dict]:
     return records
 
 
+def _sweep_details(rec: dict) -> dict:
+    """The label, group and options of a sweep point (older dt sweeps lack most: defaults)."""
+    sweep = rec.get("sweep", {})
+    factor = sweep.get("factor")
+    label = sweep.get("label") or (f"dt x{factor:g}" if factor is not None else "")
+    terms = sweep.get("terms", {})
+    l2 = rec.get("pressure_l2_reference", [])
+    return {
+        "sweep_label": label,
+        "sweep_group": sweep.get("group", 0),
+        "sweep_reference": sweep.get("reference"),
+        "origin_offset": max((abs(v) for v in sweep.get("origin", [0.0])), default=0.0),
+        "viscosity_term": terms.get("viscosity", True),
+        "collision_term": terms.get("collision", True),
+        "skip_dry_walls": sweep.get("skip_dry_walls", False),
+        # Pressure field against the group's reference: (time, relative L2) at fixed times.
+        "pressure_l2": [(p["time"], p["relative_l2"]) for p in l2],
+        "pressure_l2_final": l2[-1]["relative_l2"] if l2 else np.nan,
+    }
+
+
 def _number(value) -> float:
     return np.nan if value is None else float(value)
 
@@ -124,7 +145,9 @@ def _runs_frame(records: list[dict], kernels: list[str]) -> pd.DataFrame:
             "spacing": rec.get("sweep", {}).get("spacing", np.nan),
             "front_error_experiment": _number(rec.get("front", {}).get("mean_error_experiment")),
             "front_difference_reference": _number(rec.get("front", {}).get("mean_difference_reference")),
+            "front_max_difference_l0": _number(rec.get("front", {}).get("max_difference_reference_l0")),
             "unstable_step": _number(rec.get("unstable_step")),
+            **_sweep_details(rec),
         }
         seconds = rec.get("kernel_seconds", {})
         pairs = rec.get("in_range_pairs_per_step", {})

@@ -76,8 +76,22 @@ def kernel_speedups(results: Results, summary: pd.DataFrame) -> pd.DataFrame:
 
 
 def sweep_points(results: Results) -> pd.DataFrame:
-    """The runs of mps sweep, every status, in the order they ran."""
-    return results.runs[results.runs["sweep_kind"] != ""]
+    """The runs of mps sweep, every status, in the order they ran, with the wall-time ratio
+    to their group's reference (the group's first run): > 1 means faster than the reference."""
+    runs = results.runs[results.runs["sweep_kind"] != ""].copy()
+    if runs.empty:
+        return runs.assign(speedup_vs_reference=pd.Series(dtype=float))
+    first = runs.groupby(["sweep_kind", "sweep_group"], sort=False)["seconds"].transform("first")
+    return runs.assign(speedup_vs_reference=first / runs["seconds"])
+
+
+def cost_growth(points: pd.DataFrame) -> float:
+    """Exponent b of seconds per step ~ particles^b, least squares in log-log over the
+    completed runs with distinct particle counts (NaN when fewer than two)."""
+    ok = points[(points["status"] == "ok") & (points["seconds_per_step"] > 0)]
+    if ok["particles"].nunique() < 2:
+        return float("nan")
+    return float(np.polyfit(np.log(ok["particles"].astype(float)), np.log(ok["seconds_per_step"]), 1)[0])
 
 
 def pair_throughput(results: Results, summary: pd.DataFrame) -> pd.DataFrame:

@@ -400,11 +400,24 @@ int main(int argc, char** argv) {
 
   SweepConfig sweep_cfg;
   auto* sweep = app.add_subcommand("sweep", "speed against accuracy: runs varying one setting, with surge-front errors");
-  sweep->add_option("--kind", sweep_cfg.kind, "what varies: dt (default)")->check(CLI::IsMember({"dt"}));
+  sweep->add_option("--kind", sweep_cfg.kind,
+                    "what varies: dt (default; factors of dt until unstable), spacing (factors of l0, dt "
+                    "scaled alike), terms (each model option), precision (the variants at the origin and "
+                    "--offset away), stability (a dt sweep at each --spacings factor)")
+      ->check(CLI::IsMember(sweep_kinds()));
   sweep->add_option("--scene", sweep_cfg.scene, "a dam-break scene (default textbook_19136)");
   sweep->add_option("--variant", sweep_cfg.variant, "variant (default aosoa_avx512)");
+  sweep->add_option("--variants", sweep_cfg.variants,
+                    "precision: variants, fp64 first (default aosoa_avx512,soa_avx512,aosoa_avx512_mixed,aosoa_avx512_fp32)")
+      ->delimiter(',');
+  sweep->add_option("--spacings", sweep_cfg.spacings, "stability: factors of l0, increasing (default 1,1.25,2.5)")
+      ->delimiter(',')->check(kPositive);
+  sweep->add_option("--offset", sweep_cfg.offset,
+                    "precision: also run with the tank moved this far along x, y and z, m (default 1000; 0: no)");
   sweep->add_option("--threads", sweep_cfg.threads, "threads (default all cores)")->check(kPositive);
-  sweep->add_option("--factors", sweep_cfg.factors, "dt factors, increasing (default 0.5,1,1.5,2,3,4,6,8,12,16)")
+  sweep->add_option("--factors", sweep_cfg.factors,
+                    "increasing, the first is the reference: dt factors (default 0.5,1,1.5,2,3,4,6,8,12,16) or, "
+                    "for spacing, l0 factors (default 0.5,0.625,1,1.25,2.5)")
       ->delimiter(',')->check(kPositive);
   sweep->add_flag("--until-front", sweep_cfg.until_front,
                   "stop each run at the experiment's last point before the far wall (default: the scene's end)");
@@ -423,6 +436,8 @@ int main(int argc, char** argv) {
     if (*sweep) {
       sweep_cfg.progress = progress_wanted();
       sweep_cfg.stop = &g_stop;
+      std::signal(SIGINT, on_signal);
+      std::signal(SIGTERM, on_signal);
       return run_sweep(sweep_cfg);
     }
     if (*bench) {

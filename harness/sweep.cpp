@@ -1,11 +1,12 @@
 // The speed-against-accuracy sweeps: each point a measured run (ordinary record) plus its
-// surge-front errors; the finest run of the sweep is the reference for the others.
+// errors against the experiment and against its group's reference run (the group's first).
 #include "harness/sweep.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "harness/bench.hpp"
 #include "harness/choice.hpp"
@@ -13,6 +14,7 @@
 #include "harness/validate.hpp"
 #include "kernels/params.hpp"
 #include "kernels/scene.hpp"
+#include "variants/registry.hpp"
 
 namespace mps {
 
@@ -22,6 +24,26 @@ using nlohmann::json;
 namespace {
 
 constexpr std::size_t kFrontPoints = 6;  // experimental points used (those before the far wall)
+// Pressure fields compared at these fractions of the run.
+constexpr double kPressureFractions[] = {0.25, 0.5, 0.75, 1.0};
+
+struct Point {
+  std::string label;
+  Scene scene;
+  std::string variant;
+  double factor = std::nan("");  // what was multiplied (dt or l0), where that applies
+  int group = 0;                 // the first point of a group is its reference
+};
+
+// What a group's reference run leaves for the others.
+struct Reference {
+  FrontComparison front;
+  std::vector<double> front_series;  // per step
+  double dt = 0;
+  std::size_t particles = 0;
+  std::vector<std::vector<double>> pressure;  // at the snapshot steps
+  std::vector<long> snapshot_steps;
+};
 
 // Mean relative difference of Z at the experiment's times both runs reached.
 double front_difference(const FrontComparison& run, const FrontComparison& reference) {
@@ -33,65 +55,208 @@ double front_difference(const FrontComparison& run, const FrontComparison& refer
   return n ? sum / n : std::nan("");
 }
 
+double relative_l2(const std::vector<double>& a, const std::vector<double>& ref) {
+  double diff = 0, norm = 0;
+  for (std::size_t i = 0; i < ref.size(); ++i) diff += (a[i] - ref[i]) * (a[i] - ref[i]), norm += ref[i] * ref[i];
+  return norm > 0 ? std::sqrt(diff / norm) : std::sqrt(diff);
+}
+
+bool whole_multiple(double length, double spacing) {
+  const double k = length / spacing;
+  return std::abs(k - std::round(k)) < 1e-9 * std::max(1.0, k) && std::round(k) >= 1;
+}
+
+// The scene at spacing l0 * f, same geometry, dt * f (the same Courant numbers).
+Scene at_spacing(const Scene& base, double f) {
+  Scene s = base;
+  s.spacing = base.spacing * f;
+  s.dt = base.dt * f;
+  s.headroom_layers = static_cast<int>(std::lround(base.headroom_layers / f));
+  s.expect_fluid.reset();
+  s.expect_wall.reset();
+  for (int a = 0; a < 3; ++a)
+    if (!whole_multiple(s.tank[a], s.spacing))
+      throw BadInput("spacing factor " + json(f).dump() + ": l0 = " + json(s.spacing).dump() +
+                     " m does not divide the tank (" + json(s.tank[a]).dump() + " m)");
+  return s;
+}
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+std::vector<double> increasing(std::vector<double> v, const std::vector<double>& fallback, const char* what) {
+  if (v.empty()) v = fallback;
+  for (std::size_t k = 1; k < v.size(); ++k)
+    if (!(v[k] > v[k - 1])) throw BadInput(std::string(what) + " must increase (the first is the reference)");
+  return v;
+}
+
+std::vector<Point> plan(const SweepConfig& cfg, const Scene& base) {
+  std::vector<Point> points;
+  if (cfg.kind == "dt" || cfg.kind == "stability") {
+    const auto factors = increasing(cfg.factors, {0.5, 1, 1.5, 2, 3, 4, 6, 8, 12, 16}, "--factors");
+    const auto spacings = cfg.kind == "dt" ? std::vector<double>{1.0}
+                                           : increasing(cfg.spacings, {1.0, 1.25, 2.5}, "--spacings");
+    for (std::size_t g = 0; g < spacings.size(); ++g) {
+      const Scene at = at_spacing(base, spacings[g]);
+      for (double f : factors) {
+        Point p{"", at, cfg.variant, f, static_cast<int>(g)};
+        p.scene.dt = at.dt * f;
+        p.label = "dt x" + fmt("%g", f) + (cfg.kind == "stability" ? ", l0 " + fmt("%g", at.spacing) + " m" : "");
+        points.push_back(p);
+      }
+    }
+  } else if (cfg.kind == "spacing") {
+    for (double f : increasing(cfg.factors, {0.5, 0.625, 1, 1.25, 2.5}, "--factors"))
+      points.push_back({"l0 " + fmt("%g", base.spacing * f) + " m", at_spacing(base, f), cfg.variant, f, 0});
+  } else if (cfg.kind == "terms") {
+    struct Option {
+      const char* label;
+      bool viscosity, collision, skip_dry_walls;
+    };
+    for (const Option& o : {Option{"full model", true, true, false}, Option{"viscosity off", false, true, false},
+                            Option{"collision off", true, false, false},
+                            Option{"dry walls skipped", true, true, true},
+                            Option{"viscosity off, dry walls skipped", false, true, true}}) {
+      Point p{o.label, base, cfg.variant};
+      p.scene.physics.viscosity_term = o.viscosity;
+      p.scene.physics.collision_term = o.collision;
+      p.scene.physics.skip_dry_walls = o.skip_dry_walls;
+      points.push_back(p);
+    }
+  } else if (cfg.kind == "precision") {
+    std::vector<std::string> names = cfg.variants;
+    // soa_avx512: a second fp64 run, differing only in summation order, is the floor that
+    // round-off alone reaches in this chaotic flow.
+    if (names.empty()) names = {"aosoa_avx512", "soa_avx512", "aosoa_avx512_mixed", "aosoa_avx512_fp32"};
+    const VariantEntry* first = find_variant(names[0]);
+    if (!first || first->info.precision != "fp64")
+      throw BadInput("--variants: the first (the reference) must be an fp64 variant");
+    std::vector<double> offsets = {0.0};
+    if (cfg.offset != 0) offsets.push_back(cfg.offset);
+    for (std::size_t g = 0; g < offsets.size(); ++g)
+      for (const std::string& v : names) {
+        Point p{v + (offsets[g] ? " at " + fmt("%g", offsets[g]) + " m" : ""), base, v};
+        p.scene.origin = {offsets[g], offsets[g], offsets[g]};
+        p.group = static_cast<int>(g);
+        points.push_back(p);
+      }
+  } else {
+    throw BadInput("--kind " + cfg.kind + ": not a sweep kind");
+  }
+  return points;
+}
+
 }  // namespace
 
+std::vector<std::string> sweep_kinds() { return {"dt", "spacing", "terms", "precision", "stability"}; }
+
 int run_sweep(const SweepConfig& cfg) {
-  if (cfg.kind != "dt") throw BadInput("--kind " + cfg.kind + ": only dt is implemented so far");
   const fs::path dir = cfg.out.empty() ? default_results_dir("-sweep-" + cfg.kind) : cfg.out;
   if (fs::exists(dir)) throw BadInput("output directory " + dir.string() + " exists; results are never overwritten");
   const Scene base = load_scene(cfg.scene, fs::path(MPS_SOURCE_DIR) / "scenes");
-  const SolverChoice choice = resolve_choice(cfg.variant, "", cfg.threads > 0 ? cfg.threads : physical_cores());
-  std::vector<double> factors = cfg.factors;
-  if (factors.empty()) factors = {0.5, 1, 1.5, 2, 3, 4, 6, 8, 12, 16};
-  for (std::size_t k = 1; k < factors.size(); ++k)
-    if (!(factors[k] > factors[k - 1])) throw BadInput("--factors must increase (the first is the reference)");
+  const int threads = cfg.threads > 0 ? cfg.threads : physical_cores();
+  const std::vector<Point> points = plan(cfg, base);
+  std::vector<SolverChoice> choices;
+  for (const Point& p : points) choices.push_back(resolve_choice(p.variant, "", threads));  // refuse early
   const fs::path experiment = fs::path(MPS_SOURCE_DIR) / "scenes" / "data" / "martin_moyce_1952_a2.25in.csv";
-  const ParticleSet initial = generate_particles(base);
+  const bool stop_when_unstable = cfg.kind == "dt" || cfg.kind == "stability";
 
   fs::create_directories(dir);
-  std::ofstream(dir / "context.json") << machine_context({choice.threads}).dump(2) << "\n";
+  std::ofstream(dir / "context.json") << machine_context({threads}).dump(2) << "\n";
   std::ofstream records(dir / "runs.jsonl");
-  std::printf("mps sweep: %s of %s (%zu particles) with %s, dt factors", cfg.kind.c_str(), base.name.c_str(),
-              initial.size(), choice.label().c_str());
-  for (double f : factors) std::printf(" %g", f);
-  std::printf(" (stops after the first unstable run) -> %s\n", dir.string().c_str());
+  std::printf("mps sweep --kind %s: %s, %zu runs, %d threads%s -> %s\n", cfg.kind.c_str(), base.name.c_str(),
+              points.size(), threads, stop_when_unstable ? " (each group stops after its first unstable run)" : "",
+              dir.string().c_str());
 
-  FrontComparison reference;
-  for (std::size_t k = 0; k < factors.size(); ++k) {
-    Scene scene = base;
-    scene.dt = base.dt * factors[k];
-    const Params params = make_params(scene);
-    FrontTracker tracker(scene, initial, experiment, kFrontPoints);
+  std::vector<Reference> references;
+  int skipped_group = -1;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Point& pt = points[k];
+    if (pt.group == skipped_group) continue;
+    const bool is_reference = static_cast<std::size_t>(pt.group) >= references.size();
+    const Params params = make_params(pt.scene);
+    const ParticleSet initial = generate_particles(pt.scene);
+    FrontTracker tracker(pt.scene, initial, experiment, kFrontPoints);
     // The whole scene by default: the surge's impact on the far wall is the hardest part for
     // stability, after the experiment's last point.
     const double until = cfg.until_front ? tracker.last_time() : base.end_time;
-    const long steps = static_cast<long>(std::ceil(until / scene.dt - 1e-9)) + (cfg.until_front ? 2 : 0);
-    std::printf("[%zu/%zu] dt = %g s (x%g), %ld steps ... ", k + 1, factors.size(), scene.dt, factors[k], steps);
+    const long steps = static_cast<long>(std::ceil(until / pt.scene.dt - 1e-9)) + (cfg.until_front ? 2 : 0);
+    Reference here;
+    here.dt = pt.scene.dt;
+    here.particles = initial.size();
+    for (double f : kPressureFractions) here.snapshot_steps.push_back(std::lround(f * until / pt.scene.dt));
+    const Reference* ref = is_reference ? nullptr : &references[pt.group];
+    std::vector<std::optional<double>> l2(here.snapshot_steps.size());
+    std::printf("[%zu/%zu] %s: %s, %zu particles, dt %g s, %ld steps ... ", k + 1, points.size(), pt.label.c_str(),
+                choices[k].label().c_str(), initial.size(), pt.scene.dt, steps);
     std::fflush(stdout);
     bool interrupted = false;
-    json rec = measure_run({base.name, &params, &initial, choice, steps, 0, cfg.progress, cfg.stop,
-                            [&](long, double t, Solver& s) { tracker.observe(t, s.canonical()); }},
+    auto observe = [&](long step, double t, Solver& s) {
+      const ParticleSet& state = s.canonical();
+      tracker.observe(t, state);
+      for (std::size_t q = 0; q < here.snapshot_steps.size(); ++q) {
+        if (step != here.snapshot_steps[q]) continue;
+        if (is_reference) here.pressure.push_back(state.prs);
+        // Same particles at the same time: compare particle by particle.
+        else if (ref->particles == state.size() && q < ref->pressure.size() &&
+                 std::abs(step * here.dt - ref->snapshot_steps[q] * ref->dt) < 0.5 * here.dt)
+          l2[q] = relative_l2(state.prs, ref->pressure[q]);
+      }
+    };
+    json rec = measure_run({base.name, &params, &initial, choices[k], steps, 0, cfg.progress, cfg.stop, observe},
                            interrupted);
     if (interrupted) {
-      std::printf("interrupted: record discarded\n");
+      std::printf("interrupted: record discarded; the %zu records before it are in %s\n", k, dir.string().c_str());
       return 130;
     }
     const FrontComparison c = tracker.compare();
-    if (k == 0) reference = c;
-    rec["sweep"] = {{"kind", cfg.kind}, {"factor", factors[k]}, {"dt", scene.dt}, {"spacing", scene.spacing}};
-    rec["front"] = {{"points", c.rows.size()},
-                    {"mean_error_experiment", c.rows.empty() ? json(nullptr) : json(c.mean_relative)},
-                    {"max_error_experiment", c.rows.empty() ? json(nullptr) : json(c.max_relative)},
-                    {"mean_difference_reference", k == 0 ? json(0.0) : json(front_difference(c, reference))}};
+    here.front = c;
+    here.front_series = tracker.fronts;
+    if (is_reference) references.push_back(here);
+    const Physics& ph = pt.scene.physics;
+    rec["sweep"] = {{"kind", cfg.kind},
+                    {"label", pt.label},
+                    {"group", pt.group},
+                    {"reference", is_reference},
+                    {"factor", std::isnan(pt.factor) ? json(nullptr) : json(pt.factor)},
+                    {"dt", pt.scene.dt},
+                    {"spacing", pt.scene.spacing},
+                    {"origin", pt.scene.origin},
+                    {"terms", {{"viscosity", ph.viscosity_term}, {"collision", ph.collision_term}}},
+                    {"skip_dry_walls", ph.skip_dry_walls}};
+    json front = {{"points", c.rows.size()},
+                  {"mean_error_experiment", c.rows.empty() ? json(nullptr) : json(c.mean_relative)},
+                  {"max_error_experiment", c.rows.empty() ? json(nullptr) : json(c.max_relative)},
+                  {"mean_difference_reference", is_reference ? json(0.0) : json(front_difference(c, ref->front))}};
+    // Front position over time against the reference, step by step, when both step alike.
+    if (!is_reference && ref->dt == here.dt) {
+      const std::size_t n = std::min(here.front_series.size(), ref->front_series.size());
+      double worst = 0;
+      for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, std::abs(here.front_series[i] - ref->front_series[i]));
+      front["max_difference_reference_l0"] = worst / pt.scene.spacing;
+    }
+    rec["front"] = front;
+    json pressure = json::array();
+    for (std::size_t q = 0; q < l2.size(); ++q)
+      if (l2[q]) pressure.push_back({{"time", here.snapshot_steps[q] * here.dt}, {"relative_l2", *l2[q]}});
+    rec["pressure_l2_reference"] = pressure;
     records << rec.dump() << "\n";
     records.flush();
-    if (c.rows.empty())
-      std::printf("    front: no experimental point reached\n");
-    else
-      std::printf("    front error %.1f %% vs experiment over %zu points\n", 100 * c.mean_relative, c.rows.size());
+    std::printf("    front error %s vs experiment", c.rows.empty() ? "-" : fmt("%.1f %%", 100 * c.mean_relative).c_str());
+    if (!is_reference) {
+      std::printf(", %s vs reference", fmt("%.2f %%", 100 * front_difference(c, ref->front)).c_str());
+      if (!pressure.empty())
+        std::printf(", pressure L2 %s at t = %g s", fmt("%.2e", pressure.back()["relative_l2"].get<double>()).c_str(),
+                    pressure.back()["time"].get<double>());
+    }
+    std::printf(", %ld particles lost\n", rec.value("ghosts", 0L));
     if (rec["status"] != "ok") {
-      std::printf("stopped: %s\n", rec.value("message", std::string("error")).c_str());
-      break;
+      std::printf("    stopped: %s\n", rec.value("message", std::string("error")).c_str());
+      if (stop_when_unstable) skipped_group = pt.group;
     }
   }
   std::printf("results in %s\n", dir.string().c_str());

@@ -1,5 +1,6 @@
 // mps sweep: speed against accuracy. Ordinary results records, one per run, with what was varied
-// and the surge-front error against Martin & Moyce and against the finest run of the sweep.
+// and its errors: the surge front against Martin & Moyce and against the sweep's reference run,
+// the pressure field (relative L2 at fixed times), particles lost to the domain box.
 #pragma once
 
 #include <atomic>
@@ -9,19 +10,32 @@
 
 namespace mps {
 
+// What a sweep varies; the first point of each group is that group's reference.
+//   dt         factors of the scene's dt, increasing from the first (the reference); stops
+//              after the first unstable run
+//   spacing    factors of l0, increasing (finest first, the reference), same geometry, dt
+//              scaled with l0 (constant Courant number)
+//   terms      the full model, then each "only what the scene requires" option
+//   precision  the variants (fp64 first) at the origin, then again 1,000 m away
+//   stability  a dt sweep (as dt) at each spacing factor: the stability map
 struct SweepConfig {
-  std::string kind = "dt";  // dt: the time step, from half the scene's upwards until unstable
+  std::string kind = "dt";
   std::string scene = "textbook_19136";
-  std::string variant = "aosoa_avx512";
-  int threads = 0;             // 0: all physical cores
-  std::vector<double> factors;  // of the scene's dt; empty: 0.5, 1, 1.5, 2, 3, 4, 6, 8, 12, 16
-  bool until_front = false;     // stop at the last experimental point (quick) instead of the scene's end
-  std::filesystem::path out;   // a new directory (default results/<date>-<time>-<host>-sweep-<kind>)
+  std::string variant = "aosoa_avx512";  // dt, spacing, terms, stability
+  std::vector<std::string> variants;     // precision (default aosoa_avx512, soa_avx512, _mixed, _fp32)
+  int threads = 0;                       // 0: all physical cores
+  std::vector<double> factors;           // dt, spacing, stability (dt factors)
+  std::vector<double> spacings;          // stability: factors of l0
+  double offset = 1000.0;                // precision: the far origin (x = y = z), m; 0: none
+  bool until_front = false;  // stop at the last experimental point (quick) instead of the scene's end
+  std::filesystem::path out;  // a new directory (default results/<date>-<time>-<host>-sweep-<kind>)
   bool progress = false;
   const std::atomic<bool>* stop = nullptr;
 };
 
-// Runs the sweep (stopping after the first unstable run); returns the exit code.
+std::vector<std::string> sweep_kinds();
+
+// Runs the sweep; returns the exit code (0, or 130 when interrupted).
 int run_sweep(const SweepConfig& config);
 
 }  // namespace mps

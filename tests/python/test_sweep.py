@@ -42,7 +42,11 @@ def test_dt_sweep_records_front_errors_and_stops_when_unstable(run_mps, tmp_path
 def test_sweep_refuses_bad_input(run_mps, tmp_path):
     r = run_mps("sweep", "--factors", "2,1", "--out", tmp_path / "a")
     assert r.returncode == 2 and "increase" in r.stderr
-    r = run_mps("sweep", "--kind", "spacing", "--out", tmp_path / "b")
+    r = run_mps("sweep", "--kind", "spacing", "--factors", "1,1.1", "--out", tmp_path / "b")
+    assert r.returncode == 2 and "does not divide the tank" in r.stderr
+    r = run_mps("sweep", "--kind", "precision", "--variants", "aosoa_avx512_fp32,aosoa_avx512", "--out", tmp_path / "d")
+    assert r.returncode == 2 and "must be an fp64 variant" in r.stderr
+    r = run_mps("sweep", "--kind", "resolution", "--out", tmp_path / "e")
     assert r.returncode == 2
     (tmp_path / "c").mkdir()
     r = run_mps("sweep", "--factors", "1", "--out", tmp_path / "c")
