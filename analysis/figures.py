@@ -381,7 +381,7 @@ def figure_sweep_kind(results: Results, kind: str, out: pathlib.Path):
     ok = runs[runs["status"] == "ok"]
     fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(13, 5.2))
     if kind == "spacing":
-        b = stats.cost_growth(ok)
+        b, w = stats.cost_growth(ok), stats.cost_growth(ok, "pairs_per_step")
         ax_a.loglog(ok["particles"], 1e3 * ok["seconds_per_step"], "o-", label="measured")
         for r in ok.itertuples():
             ax_a.annotate(f"l0 {r.spacing:g} m", (r.particles, 1e3 * r.seconds_per_step), textcoords="offset points",
@@ -393,7 +393,8 @@ def figure_sweep_kind(results: Results, kind: str, out: pathlib.Path):
             ax_a.loglog(np.sort(n), line, "--", color="grey", label="linear in N from the coarsest")
         ax_a.set_xlabel("particles N")
         ax_a.set_ylabel("wall time per step [ms]")
-        ax_a.set_title(f"cost growth with N: time ~ N^{b:.2f}" if np.isfinite(b) else "cost growth with N")
+        ax_a.set_title(f"cost growth: time ~ N^{b:.2f}, ~ (in-range pairs)^{w:.2f}" if np.isfinite(b)
+                       else "cost growth with N")
         ax_a.legend(fontsize=8)
         ax_a.grid(True, which="both", alpha=0.3)
         for column, marker, label in (("front_error_experiment", "o-", "against Martin & Moyce (1952)"),
@@ -405,13 +406,16 @@ def figure_sweep_kind(results: Results, kind: str, out: pathlib.Path):
         ax_b.legend(fontsize=8)
         ax_b.grid(True, alpha=0.3)
     elif kind == "precision":
-        for r in runs.itertuples():
+        for k, r in enumerate(runs.itertuples()):
             if r.pressure_l2:
+                color = f"C{k % 10}"
                 t, e = zip(*r.pressure_l2)
-                ax_a.semilogy(t, e, "o-", label=r.sweep_label)
+                ax_a.semilogy(t, e, "o-", color=color, label=f"{r.sweep_label}: per particle")
+                t, e = zip(*r.pressure_l2_cells)
+                ax_a.semilogy(t, e, "s--", color=color, mfc="none", label=f"{r.sweep_label}: cells of 4 l0")
         ax_a.set_xlabel("simulated time [s]")
-        ax_a.set_ylabel("pressure field, relative L2 difference from fp64")
-        ax_a.set_title("pressure against the fp64 reference run (same origin), particle by particle")
+        ax_a.set_ylabel("pressure, relative L2 difference from the fp64 run")
+        ax_a.set_title("pressure against fp64 at the same origin")
         ax_a.legend(fontsize=7)
         ax_a.grid(True, which="both", alpha=0.3)
         labels = [f"{r.sweep_label} ({r.precision})\nfront {100 * r.front_difference_reference:.2f} % from fp64, "

@@ -49,19 +49,22 @@ def context_section(results: Results) -> str:
     return "## Machine and build\n\n" + table(["", ""], rows)
 
 
-def runs_section(summary: pd.DataFrame) -> str:
+def runs_section(results: Results, summary: pd.DataFrame) -> str:
     rows = []
-    speed = stats.with_speedups(summary)
+    speed = stats.with_speedups(summary, stats.fp64_siblings(results))
     for r in speed.sort_values(["scene", "threads", "median"]).itertuples():
         rows.append([r.scene, r.variant, r.tuning, r.precision, r.threads, r.steps, r.n,
                      _fmt(r.min), _fmt(r.median), _fmt(100 * r.cv, ".1f", " %"),
                      _fmt(1e3 * r.seconds_per_step, ".2f"), _fmt(r.vs_baseline, ".2f", "x"),
-                     _fmt(r.vs_one_thread, ".2f", "x"), _fmt(r.efficiency, ".2f")])
+                     _fmt(r.vs_one_thread, ".2f", "x"), _fmt(r.efficiency, ".2f"), _fmt(r.vs_fp64, ".2f", "x")])
     text = table(["scene", "variant", "tuning", "precision", "threads", "steps", "runs", "min s",
-                  "median s", "CV", "ms/step", f"vs {BASELINE}", "vs 1 thread", "efficiency"], rows)
+                  "median s", "CV", "ms/step", f"vs {BASELINE}", "vs 1 thread", "efficiency",
+                  "vs same layout in fp64"], rows)
     return ("## Full runs\n\nSeconds for the whole run (warm-up step included); min and median over "
             "the repeats, CV = standard deviation / mean (\"-\" for a single run: noise unmeasured); "
-            "ms/step over the measured steps; speed-ups are ratios of medians.\n\n" + text)
+            "ms/step over the measured steps; speed-ups are ratios of medians (vs aos_serial whatever the "
+            "precision; fp32 and mixed also vs the same layout in fp64 at the same tuning and threads).\n\n"
+            + text)
 
 
 def paper_section(results: Results, summary: pd.DataFrame) -> str:
@@ -169,25 +172,31 @@ def sweep_section(results: Results) -> str:
              f"{r.particles:.0f}", r.steps, r.status, _fmt(r.seconds, ".2f"), _fmt(r.speedup_vs_reference, ".2f", "x"),
              _fmt(r.ghosts, ".0f"), _fmt(100 * r.front_error_experiment, ".1f", " %"),
              _fmt(100 * r.front_difference_reference, ".2f", " %"), _fmt(r.front_max_difference_l0, ".2f"),
-             _fmt(r.pressure_l2_final, ".2e"),
+             _fmt(r.pressure_l2_final, ".2e"), _fmt(r.pressure_l2_cells_final, ".2e"),
              "-" if r.status == "ok" else (r.message or "").replace("|", "/")] for r in runs.itertuples()]
     notes = []
     for kind in runs["sweep_kind"].unique():
         if kind == "spacing":
-            b = stats.cost_growth(runs[runs["sweep_kind"] == kind])
-            notes.append(f"Cost growth with resolution: seconds per step ~ N^{b:.2f} "
-                         "(least squares in log-log over the completed runs; 1 is linear).")
+            points = runs[runs["sweep_kind"] == kind]
+            b, w = stats.cost_growth(points), stats.cost_growth(points, "pairs_per_step")
+            ns = 1e9 * points["seconds_per_step"] / points["pairs_per_step"]
+            notes.append(f"Cost growth with resolution: seconds per step ~ N^{b:.2f} in particles, "
+                         f"~ W^{w:.2f} in the work W (in-range pairs per step, all kernels): "
+                         f"{ns.min():.1f}-{ns.max():.1f} ns per pair (least squares in log-log over the "
+                         "completed runs; 1 is linear). The fluid share grows as l0 shrinks (fluid ~ l0^-3, "
+                         "walls ~ l0^-2), and fluid particles carry more kernels than walls.")
     return ("## Sweep: speed against accuracy\n\nEach group's first run is its reference (the smallest dt, "
             "the finest l0, the full model, fp64 at the same origin). Speed-up: the reference's wall time "
             "over the run's. Surge front: mean error against Martin & Moyce (1952) at the experiment's "
             "points before the far wall; mean difference from the reference at the times both reached; "
             "largest difference from the reference at any step (in l0, when both step alike). Pressure: "
-            "relative L2 difference from the reference particle by particle at the run's end (fixed "
-            "fractions of the run in runs.jsonl). A run the guard stopped is reported with its step and "
+            "relative L2 difference from the reference at the run's end, particle by particle and "
+            "averaged over cubes of 4 l0 (earlier fixed times in runs.jsonl and the precision figure). A run the guard stopped is reported with its step and "
             "reason and has no error.\n\n" + "".join(n + "\n\n" for n in notes)
             + table(["scene", "run", "variant", "precision", "threads", "kind", "dt s", "l0 m", "particles", "steps",
                      "status", "seconds", "speed-up vs reference", "lost particles", "front error vs experiment",
                      "front vs reference", "max front vs reference [l0]", "pressure L2 vs reference",
+                     "pressure L2, 4 l0 cells",
                      "stopped because"], rows))
 
 
@@ -208,7 +217,7 @@ def write(results: Results, summary: pd.DataFrame, written: dict[str, pathlib.Pa
         context_section(results),
     ]
     if not summary.empty or stats.sweep_points(results).empty:
-        parts += [paper_section(results, summary), runs_section(summary), failed_section(results),
+        parts += [paper_section(results, summary), runs_section(results, summary), failed_section(results),
                   breakdown_section(results, summary), speedup_section(results, summary),
                   tuning_section(results), throughput_section(results, summary)]
     if not stats.sweep_points(results).empty:

@@ -102,9 +102,12 @@ def _sweep_details(rec: dict) -> dict:
         "viscosity_term": terms.get("viscosity", True),
         "collision_term": terms.get("collision", True),
         "skip_dry_walls": sweep.get("skip_dry_walls", False),
-        # Pressure field against the group's reference: (time, relative L2) at fixed times.
-        "pressure_l2": [(p["time"], p["relative_l2"]) for p in l2],
-        "pressure_l2_final": l2[-1]["relative_l2"] if l2 else np.nan,
+        # Pressure field against the group's reference at fixed times: (time, relative L2)
+        # particle by particle, and of the field averaged over cubes of 4 l0 ("cells").
+        "pressure_l2": [(p["time"], _number(p["relative_l2"])) for p in l2],
+        "pressure_l2_cells": [(p["time"], _number(p.get("relative_l2_cells"))) for p in l2],
+        "pressure_l2_final": _number(l2[-1]["relative_l2"]) if l2 else np.nan,
+        "pressure_l2_cells_final": _number(l2[-1].get("relative_l2_cells")) if l2 else np.nan,
     }
 
 
@@ -156,6 +159,7 @@ def _runs_frame(records: list[dict], kernels: list[str]) -> pd.DataFrame:
             row[f"pairs_per_step_{k}"] = pairs.get(k, np.nan)
         rows.append(row)
     frame = pd.DataFrame(rows)
+    frame["pairs_per_step"] = frame[[f"pairs_per_step_{k}" for k in kernels]].sum(axis=1, min_count=1)
     for col in ("threads", "steps", "repeat"):
         frame[col] = frame[col].astype(int)
     return frame

@@ -111,8 +111,9 @@ def check_directory(directory):
         problems += [f"runs.jsonl line {n}: {p}" for p in check_record(rec, kernels)]
     if not records:
         problems.append("runs.jsonl holds no record")
+    # A sweep's points may share every setting but the one it varies: its label tells them apart.
     keys = [(r.get("scene"), r.get("variant"), r.get("tuning"), r.get("threads"), r.get("steps"),
-             r.get("repeat")) for r in records]
+             r.get("repeat"), (r.get("sweep") or {}).get("label")) for r in records]
     if len(set(keys)) != len(keys):
         problems.append("duplicate records")
     kernels_file = directory / "kernels.json"

@@ -26,11 +26,21 @@ def summarize(results: Results) -> pd.DataFrame:
     return summary.drop(columns=["mean", "std"])
 
 
-def with_speedups(summary: pd.DataFrame) -> pd.DataFrame:
-    """Adds vs_baseline (aos_serial at 1 thread over this), vs_one_thread (the same variant and
-    tuning at 1 thread over this) and efficiency (vs_one_thread / threads), from medians."""
+def fp64_siblings(results: Results) -> dict[str, str]:
+    """For each fp32 or mixed variant, the fp64 variant of the same layout, parallelism and ISA."""
+    variants = results.catalogue.get("variants", [])
+    shape = lambda v: (v.get("layout"), v.get("parallelism"), v.get("isa"))  # noqa: E731
+    fp64 = {shape(v): v["name"] for v in variants if v.get("precision") == "fp64"}
+    return {v["name"]: fp64[shape(v)] for v in variants if v.get("precision") != "fp64" and shape(v) in fp64}
+
+
+def with_speedups(summary: pd.DataFrame, siblings: dict[str, str] | None = None) -> pd.DataFrame:
+    """Adds vs_baseline (aos_serial at 1 thread over this, whatever the precision), vs_one_thread
+    (the same variant and tuning at 1 thread over this), efficiency (vs_one_thread / threads)
+    and vs_fp64 (siblings[variant], the same layout in fp64, at the same tuning and threads,
+    over this), from medians."""
     out = summary.copy()
-    same = ["scene", "precision", "steps"]
+    same = ["scene", "steps"]
     base = (out[(out["variant"] == BASELINE) & (out["threads"] == 1)]
             .groupby(same)["median"].min().rename("baseline_median"))
     out = out.join(base, on=same)
@@ -40,6 +50,12 @@ def with_speedups(summary: pd.DataFrame) -> pd.DataFrame:
     out["vs_baseline"] = out["baseline_median"] / out["median"]
     out["vs_one_thread"] = out["one_thread_median"] / out["median"]
     out["efficiency"] = out["vs_one_thread"] / out["threads"]
+    key = same + ["variant", "tuning", "threads"]
+    medians = out.set_index(key)["median"]
+    sibling = out["variant"].map(siblings or {})
+    fp64 = [medians.get((r.scene, r.steps, s, r.tuning, r.threads), np.nan) if isinstance(s, str) else np.nan
+            for r, s in zip(out.itertuples(), sibling)]
+    out["vs_fp64"] = np.asarray(fp64, dtype=float) / out["median"]
     return out.drop(columns=["baseline_median", "one_thread_median"])
 
 
@@ -60,13 +76,13 @@ def kernel_speedups(results: Results, summary: pd.DataFrame) -> pd.DataFrame:
     each configuration's. Kernels the baseline does not run (under 0.1 % of its step) are left
     out, since a ratio over nothing means nothing."""
     rows = []
-    for key, group in summary.groupby(["scene", "precision", "steps"], sort=False):
+    for key, group in summary.groupby(["scene", "steps"], sort=False):
         base = group[(group["variant"] == BASELINE) & (group["threads"] == 1)]
         if base.empty:
             continue
         base = base.iloc[0]
         for _, r in group.iterrows():
-            row = dict(zip(["scene", "precision", "steps"], key), variant=r["variant"], tuning=r["tuning"],
+            row = dict(zip(["scene", "steps"], key), precision=r["precision"], variant=r["variant"], tuning=r["tuning"],
                        threads=r["threads"], step=base["seconds_per_step"] / r["seconds_per_step"])
             for k in results.kernels:
                 b, v = base[f"step_{k}"], r[f"step_{k}"]
@@ -85,13 +101,14 @@ def sweep_points(results: Results) -> pd.DataFrame:
     return runs.assign(speedup_vs_reference=first / runs["seconds"])
 
 
-def cost_growth(points: pd.DataFrame) -> float:
-    """Exponent b of seconds per step ~ particles^b, least squares in log-log over the
-    completed runs with distinct particle counts (NaN when fewer than two)."""
-    ok = points[(points["status"] == "ok") & (points["seconds_per_step"] > 0)]
-    if ok["particles"].nunique() < 2:
+def cost_growth(points: pd.DataFrame, by: str = "particles") -> float:
+    """Exponent b of seconds per step ~ x^b, x = particles or in-range pairs per step
+    ("pairs_per_step", the work), least squares in log-log over the completed runs with
+    distinct x (NaN when fewer than two)."""
+    ok = points[(points["status"] == "ok") & (points["seconds_per_step"] > 0) & (points[by] > 0)]
+    if ok[by].nunique() < 2:
         return float("nan")
-    return float(np.polyfit(np.log(ok["particles"].astype(float)), np.log(ok["seconds_per_step"]), 1)[0])
+    return float(np.polyfit(np.log(ok[by].astype(float)), np.log(ok["seconds_per_step"]), 1)[0])
 
 
 def pair_throughput(results: Results, summary: pd.DataFrame) -> pd.DataFrame:

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -25,7 +26,10 @@ namespace {
 
 constexpr std::size_t kFrontPoints = 6;  // experimental points used (those before the far wall)
 // Pressure fields compared at these fractions of the run.
-constexpr double kPressureFractions[] = {0.25, 0.5, 0.75, 1.0};
+constexpr double kPressureFractions[] = {0.05, 0.1, 0.25, 0.5, 0.75, 1.0};
+// Particle pressures are noisy and, in a splashing flow, decorrelate particle by particle
+// whatever the arithmetic; the field is also compared averaged over cubes of this edge (l0).
+constexpr double kPressureCell = 4.0;
 
 struct Point {
   std::string label;
@@ -41,9 +45,40 @@ struct Reference {
   std::vector<double> front_series;  // per step
   double dt = 0;
   std::size_t particles = 0;
-  std::vector<std::vector<double>> pressure;  // at the snapshot steps
+  std::vector<std::vector<double>> pressure;             // at the snapshot steps
+  std::vector<std::map<long, double>> pressure_binned;  // cell -> mean fluid pressure
   std::vector<long> snapshot_steps;
 };
+
+// Mean pressure of the fluid particles in each cube of edge kPressureCell l0 (a cell key from
+// its integer coordinates relative to the domain's corner). Cell faces sit half a spacing off
+// the lattice, so round-off cannot move a particle of the initial lattice between cells.
+std::map<long, double> binned_pressure(const ParticleSet& s, const Params& p) {
+  std::map<long, std::pair<double, int>> sums;
+  const double inv = 1.0 / (kPressureCell * p.l0);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.type[i] != kFluid) continue;
+    long key = 0;
+    for (int a = 2; a >= 0; --a)
+      key = key * 100000 + static_cast<long>((s.pos[3 * i + a] - p.domain_min[a] + 0.5 * p.l0) * inv);
+    auto& [sum, n] = sums[key];
+    sum += s.prs[i], ++n;
+  }
+  std::map<long, double> out;
+  for (const auto& [key, v] : sums) out[key] = v.first / v.second;
+  return out;
+}
+
+// Relative L2 over the reference's cells (a cell the run left empty counts as 0).
+double relative_l2(const std::map<long, double>& a, const std::map<long, double>& ref) {
+  double diff = 0, norm = 0;
+  for (const auto& [key, r] : ref) {
+    const auto it = a.find(key);
+    const double d = (it == a.end() ? 0.0 : it->second) - r;
+    diff += d * d, norm += r * r;
+  }
+  return norm > 0 ? std::sqrt(diff / norm) : std::sqrt(diff);
+}
 
 // Mean relative difference of Z at the experiment's times both runs reached.
 double front_difference(const FrontComparison& run, const FrontComparison& reference) {
@@ -190,7 +225,7 @@ int run_sweep(const SweepConfig& cfg) {
     here.particles = initial.size();
     for (double f : kPressureFractions) here.snapshot_steps.push_back(std::lround(f * until / pt.scene.dt));
     const Reference* ref = is_reference ? nullptr : &references[pt.group];
-    std::vector<std::optional<double>> l2(here.snapshot_steps.size());
+    std::vector<std::optional<double>> l2(here.snapshot_steps.size()), l2_binned(here.snapshot_steps.size());
     std::printf("[%zu/%zu] %s: %s, %zu particles, dt %g s, %ld steps ... ", k + 1, points.size(), pt.label.c_str(),
                 choices[k].label().c_str(), initial.size(), pt.scene.dt, steps);
     std::fflush(stdout);
@@ -200,11 +235,15 @@ int run_sweep(const SweepConfig& cfg) {
       tracker.observe(t, state);
       for (std::size_t q = 0; q < here.snapshot_steps.size(); ++q) {
         if (step != here.snapshot_steps[q]) continue;
-        if (is_reference) here.pressure.push_back(state.prs);
-        // Same particles at the same time: compare particle by particle.
-        else if (ref->particles == state.size() && q < ref->pressure.size() &&
-                 std::abs(step * here.dt - ref->snapshot_steps[q] * ref->dt) < 0.5 * here.dt)
-          l2[q] = relative_l2(state.prs, ref->pressure[q]);
+        if (is_reference) {
+          here.pressure.push_back(state.prs);
+          here.pressure_binned.push_back(binned_pressure(state, params));
+        } else if (q < ref->pressure.size() &&
+                   std::abs(step * here.dt - ref->snapshot_steps[q] * ref->dt) < 0.5 * here.dt) {
+          // The same time: the averaged field always, particle by particle when the same particles.
+          l2_binned[q] = relative_l2(binned_pressure(state, params), ref->pressure_binned[q]);
+          if (ref->particles == state.size()) l2[q] = relative_l2(state.prs, ref->pressure[q]);
+        }
       }
     };
     json rec = measure_run({base.name, &params, &initial, choices[k], steps, 0, cfg.progress, cfg.stop, observe},
@@ -242,7 +281,10 @@ int run_sweep(const SweepConfig& cfg) {
     rec["front"] = front;
     json pressure = json::array();
     for (std::size_t q = 0; q < l2.size(); ++q)
-      if (l2[q]) pressure.push_back({{"time", here.snapshot_steps[q] * here.dt}, {"relative_l2", *l2[q]}});
+      if (l2_binned[q])
+        pressure.push_back({{"time", here.snapshot_steps[q] * here.dt},
+                            {"relative_l2", l2[q] ? json(*l2[q]) : json(nullptr)},
+                            {"relative_l2_cells", *l2_binned[q]}});
     rec["pressure_l2_reference"] = pressure;
     records << rec.dump() << "\n";
     records.flush();
@@ -250,7 +292,9 @@ int run_sweep(const SweepConfig& cfg) {
     if (!is_reference) {
       std::printf(", %s vs reference", fmt("%.2f %%", 100 * front_difference(c, ref->front)).c_str());
       if (!pressure.empty())
-        std::printf(", pressure L2 %s at t = %g s", fmt("%.2e", pressure.back()["relative_l2"].get<double>()).c_str(),
+        std::printf(", pressure L2 %s (cells of %g l0: %s) at t = %g s",
+                    pressure.back()["relative_l2"].is_null() ? "-" : fmt("%.2e", pressure.back()["relative_l2"].get<double>()).c_str(),
+                    kPressureCell, fmt("%.2e", pressure.back()["relative_l2_cells"].get<double>()).c_str(),
                     pressure.back()["time"].get<double>());
     }
     std::printf(", %ld particles lost\n", rec.value("ghosts", 0L));

@@ -1,8 +1,10 @@
-"""mps sweep --kind dt: ordinary records with the front errors, stopping at the first unstable
-run, refusing bad input."""
+"""mps sweep: ordinary records with the front and pressure errors against each group's reference;
+dt stops at the first unstable run; terms, precision and spacing; bad input refused."""
 import json
 import subprocess
 import sys
+
+import pytest
 
 from conftest import ROOT
 
@@ -51,3 +53,72 @@ def test_sweep_refuses_bad_input(run_mps, tmp_path):
     (tmp_path / "c").mkdir()
     r = run_mps("sweep", "--factors", "1", "--out", tmp_path / "c")
     assert r.returncode == 2 and "never overwritten" in r.stderr
+
+
+def _records(out):
+    return [json.loads(line) for line in (out / "runs.jsonl").read_text().splitlines()]
+
+
+def _report(out):
+    a = subprocess.run([sys.executable, "-m", "analysis", "report", str(out)], cwd=ROOT, capture_output=True, text=True)
+    assert a.returncode == 0, a.stderr
+    return (out / "REPORT.md").read_text()
+
+
+def test_terms_sweep_measures_each_option_against_the_full_model(run_mps, tmp_path):
+    out = tmp_path / "terms"
+    r = run_mps("sweep", "--kind", "terms", "--scene", "textbook_19136", "--threads", "2", "--until-front",
+                "--out", out)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert check_directory(out) == []
+    recs = {rec["sweep"]["label"]: rec for rec in _records(out)}
+    full, no_visc, dry = recs["full model"], recs["viscosity off"], recs["dry walls skipped"]
+    assert full["sweep"]["reference"] and not dry["sweep"]["reference"]
+    assert no_visc["kernel_seconds"]["viscosity"] == 0 and full["kernel_seconds"]["viscosity"] > 0
+    assert recs["collision off"]["kernel_seconds"]["collision"] == 0
+    # Skipping dry walls changes nothing at all: the same final state, no front or pressure difference.
+    assert dry["checksum"] == full["checksum"]
+    assert dry["front"]["mean_difference_reference"] == 0 and dry["front"]["max_difference_reference_l0"] == 0
+    assert [p["relative_l2"] for p in dry["pressure_l2_reference"]] == [0.0] * 6
+    assert [p["relative_l2_cells"] for p in dry["pressure_l2_reference"]] == [0.0] * 6
+    # ... and computes fewer pressure pairs (the cost model counts what is computed).
+    assert dry["in_range_pairs_per_step"]["pressure"] < 0.9 * full["in_range_pairs_per_step"]["pressure"]
+    # Dropping viscosity does change the flow, if only a little over 0.3 s.
+    assert 0 < no_visc["front"]["max_difference_reference_l0"] < 5
+    assert 0 < no_visc["pressure_l2_reference"][0]["relative_l2"]
+    report = _report(out)
+    assert (out / "figures" / "fig8_terms.png").stat().st_size > 20_000
+    assert "| dry walls skipped |" in report
+
+
+def test_precision_and_spacing_sweeps(run_mps, tmp_path):
+    out = tmp_path / "precision"
+    r = run_mps("sweep", "--kind", "precision", "--scene", "textbook_19136", "--variants",
+                "aosoa_avx512,aosoa_avx512_mixed", "--threads", "2", "--until-front", "--out", out)
+    if r.returncode == 2 and "cannot run" in r.stderr:
+        pytest.skip("no AVX-512 here")
+    assert r.returncode == 0, r.stdout + r.stderr
+    recs = _records(out)
+    assert [(rec["sweep"]["label"], rec["precision"], rec["sweep"]["group"]) for rec in recs] == [
+        ("aosoa_avx512", "fp64", 0), ("aosoa_avx512_mixed", "mixed", 0),
+        ("aosoa_avx512 at 1000 m", "fp64", 1), ("aosoa_avx512_mixed at 1000 m", "mixed", 1)]
+    assert recs[2]["sweep"]["origin"] == [1000.0, 1000.0, 1000.0]
+    for mixed in (recs[1], recs[3]):
+        l2 = [p["relative_l2"] for p in mixed["pressure_l2_reference"]]
+        assert len(l2) == 6 and 0 < l2[0] < 1e-2  # round-off first, then the flow's chaos grows it
+        cells = [p["relative_l2_cells"] for p in mixed["pressure_l2_reference"]]
+        assert cells[0] < 1e-2 and cells[-1] < l2[-1]  # averaging removes the particles' noise
+        assert mixed["front"]["mean_difference_reference"] < 0.01
+    _report(out)
+    assert (out / "figures" / "fig8_precision.png").stat().st_size > 20_000
+
+    out = tmp_path / "spacing"
+    r = run_mps("sweep", "--kind", "spacing", "--scene", "textbook_19136", "--factors", "1,2.5", "--threads", "2",
+                "--until-front", "--out", out)
+    assert r.returncode == 0, r.stdout + r.stderr
+    fine, coarse = _records(out)
+    assert coarse["sweep"]["spacing"] == pytest.approx(0.05) and coarse["sweep"]["dt"] == pytest.approx(0.00125)  # dt ~ l0
+    assert fine["particles"] == 19136 and coarse["particles"] < fine["particles"] / 5
+    report = _report(out)
+    assert "Cost growth with resolution: seconds per step ~ N^" in report
+    assert (out / "figures" / "fig8_spacing.png").stat().st_size > 20_000
