@@ -10,7 +10,7 @@ APT_PACKAGES := cmake ninja-build g++ make pkg-config libgtest-dev libbenchmark-
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 STAMP := $(shell date -u +%Y%m%d-%H%M%S)-$(shell hostname -s)
 
-.PHONY: all setup deps venv configure build test sanitize bench bench-smoke figures validate clean
+.PHONY: all setup deps venv configure build test sanitize bench bench-smoke sweeps figures validate clean
 
 all: build
 
@@ -94,6 +94,23 @@ bench: build venv
 	BUILD=$(BUILD) VENV_PYTHON=$(VENV)/bin/python harness/kernel_benchmarks.sh $(OUT) $(KERNEL_MIN_TIME) $(LIKWID) '$(KERNEL_FILTER)' $(KERNEL_REPETITIONS)
 	$(VENV)/bin/python -m analysis.schema $(OUT)
 	$(VENV)/bin/python -m analysis report $(OUT)
+
+# Speed against accuracy, every sweep in one go (about 35 minutes on 2 cores), each into its
+# own directory under results/<date>-<time>-<host>-sweeps/ with its figures and REPORT.md:
+# time step (both dam breaks), precision, model options (dambreak_41352), resolution and
+# the stability map (textbook_19136). SWEEP_OUT=DIR names the directory.
+SWEEP_OUT ?= results/$(STAMP)-sweeps
+SWEEP_DT_FACTORS ?= 0.5,1,1.5,2,2.25,2.5,2.75,3,3.5,4
+sweeps: build venv
+	@test ! -e $(SWEEP_OUT) || { echo "$(SWEEP_OUT) exists; results are never overwritten"; exit 2; }
+	$(BUILD)/mps sweep --kind dt --scene textbook_19136 --factors $(SWEEP_DT_FACTORS) --out $(SWEEP_OUT)/dt-textbook_19136
+	$(BUILD)/mps sweep --kind dt --scene dambreak_41352 --factors $(SWEEP_DT_FACTORS) --out $(SWEEP_OUT)/dt-dambreak_41352
+	$(BUILD)/mps sweep --kind precision --scene dambreak_41352 --out $(SWEEP_OUT)/precision-dambreak_41352
+	$(BUILD)/mps sweep --kind terms --scene dambreak_41352 --out $(SWEEP_OUT)/terms-dambreak_41352
+	$(BUILD)/mps sweep --kind spacing --scene textbook_19136 --out $(SWEEP_OUT)/spacing-textbook_19136
+	$(BUILD)/mps sweep --kind stability --scene textbook_19136 --spacings 0.625,1,1.25,2.5 \
+	  --factors $(SWEEP_DT_FACTORS) --out $(SWEEP_OUT)/stability-textbook_19136
+	for d in $(SWEEP_OUT)/*/; do $(VENV)/bin/python -m analysis report $$d || exit 1; done
 
 # Figures and REPORT.md of the newest results directory (RESULTS=DIR for another one);
 # `python -m analysis compare OLD NEW` compares two.

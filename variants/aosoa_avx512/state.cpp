@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "variants/common/aosoa_blocks.hpp"
+
 namespace mps {
 
 namespace {
@@ -24,26 +26,11 @@ void AosoaState::allocate(int new_capacity) {
 
 void AosoaState::load(const ParticleSet& s) {
   p = s;
-  const std::size_t n = s.size();
-  particle_bucket.assign(n, -1);
-  slot_of.assign(n, -1);
-  count.assign(params.buckets, 0);
-  fill.assign(params.buckets, 0);
-  overflows = 0;
-  // Capacity from the scene's initial state: the fullest bucket, rounded up to whole groups.
-  int fullest = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (s.type[i] != kGhost)
-      fullest = std::max(fullest, ++count[bucket_of(params, s.pos[3 * i], s.pos[3 * i + 1], s.pos[3 * i + 2])]);
-  std::fill(count.begin(), count.end(), 0);
-  max_occupancy = fullest;
-  allocate(requested_capacity_ > 0 ? requested_capacity_ : fullest);
+  prepare_slots(*this, requested_capacity_);
 }
 
 std::vector<std::pair<std::string, double>> AosoaState::counters() const {
-  return {{"bucket_capacity", capacity},
-          {"bucket_overflows", static_cast<double>(overflows)},
-          {"max_bucket_occupancy", max_occupancy}};
+  return slot_counters(*this);
 }
 
 }  // namespace mps

@@ -1,6 +1,7 @@
 // aosoa_avx512: registry entry for the paper's proposed method (baseline code; the kernels
 // run only where AVX-512F is available).
 #include "variants/aosoa_avx512/kernels.hpp"
+#include "variants/common/aosoa_blocks.hpp"
 #include "variants/common/cpu_features.hpp"
 
 namespace mps {
@@ -21,11 +22,7 @@ std::vector<VariantEntry> aosoa_avx512_entries() {
 #undef MPS_FN
   };
   e.availability = avx512f_availability;
-  e.sharing[index(Kernel::bucket)] = "serial: bucket of each particle and counts";
-  e.sharing[index(Kernel::relocate)] = "serial, as the paper's Figure 3";
-  e.sharing[index(Kernel::update1)] = "plain per-particle loop, mirrored into the slots";
-  e.sharing[index(Kernel::update2)] = "plain per-particle loop, mirrored into the slots";
-  e.sharing[index(Kernel::pressure_output)] = "same code as pressure";
+  describe_aosoa_sharing(e);
   return {e};
 }
 

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "variants/common/aosoa_blocks.hpp"
+
 namespace mps {
 
 template <FloatMode M>
@@ -27,26 +29,12 @@ void AosoaFloatState<M>::load(const ParticleSet& s) {
   if constexpr (M == FloatMode::fp32)
     for (auto* v : {&p.pos, &p.vel, &p.acc, &p.prs})
       for (double& x : *v) x = static_cast<float>(x);
-  const std::size_t n = s.size();
-  particle_bucket.assign(n, -1);
-  slot_of.assign(n, -1);
-  count.assign(params.buckets, 0);
-  fill.assign(params.buckets, 0);
-  overflows = 0;
-  int fullest = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (p.type[i] != kGhost)
-      fullest = std::max(fullest, ++count[bucket_of(params, p.pos[3 * i], p.pos[3 * i + 1], p.pos[3 * i + 2])]);
-  std::fill(count.begin(), count.end(), 0);
-  max_occupancy = fullest;
-  allocate(requested_capacity_ > 0 ? requested_capacity_ : fullest);
+  prepare_slots(*this, requested_capacity_);
 }
 
 template <FloatMode M>
 std::vector<std::pair<std::string, double>> AosoaFloatState<M>::counters() const {
-  return {{"bucket_capacity", capacity},
-          {"bucket_overflows", static_cast<double>(overflows)},
-          {"max_bucket_occupancy", max_occupancy}};
+  return slot_counters(*this);
 }
 
 template struct AosoaFloatState<FloatMode::fp32>;

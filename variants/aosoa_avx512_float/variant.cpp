@@ -1,6 +1,7 @@
 // aosoa_avx512_float: registry entries aosoa_avx512_fp32 and aosoa_avx512_mixed, the paper's
 // layout with 16 float lanes (baseline code; the kernels run only where AVX-512F is available).
 #include "variants/aosoa_avx512_float/kernels.hpp"
+#include "variants/common/aosoa_blocks.hpp"
 #include "variants/common/cpu_features.hpp"
 
 namespace mps {
@@ -17,11 +18,7 @@ VariantEntry float_entry(std::string_view name, std::string_view precision, std:
 #undef MPS_FN
   };
   e.availability = avx512f_availability;
-  e.sharing[index(Kernel::bucket)] = "serial: bucket of each particle and counts";
-  e.sharing[index(Kernel::relocate)] = "serial, as the paper's Figure 3";
-  e.sharing[index(Kernel::update1)] = "plain per-particle loop, mirrored into the slots";
-  e.sharing[index(Kernel::update2)] = "plain per-particle loop, mirrored into the slots";
-  e.sharing[index(Kernel::pressure_output)] = "same code as pressure";
+  describe_aosoa_sharing(e);
   return e;
 }
 
