@@ -199,7 +199,7 @@ int cmd_list(bool json) {
   for (const auto& k : kKernels) std::printf(" %s", std::string(k.name).c_str());
   std::printf("\n\n");
   for (const auto& v : j["variants"]) {
-    std::printf("%-20s %-6s %-7s %-9s %-6s %s\n", v["name"].get<std::string>().c_str(),
+    std::printf("%-20s %-8s %-7s %-9s %-6s %s\n", v["name"].get<std::string>().c_str(),
                 v["layout"].get<std::string>().c_str(), v["parallelism"].get<std::string>().c_str(),
                 v["isa"].get<std::string>().c_str(), v["precision"].get<std::string>().c_str(),
                 v["available"].get<bool>() ? "available"

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <array>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -48,19 +49,22 @@ struct Reference {
   std::vector<std::vector<double>> pressure;             // at the snapshot steps
   std::vector<std::map<long, double>> pressure_binned;  // cell -> mean fluid pressure
   std::vector<long> snapshot_steps;
+  std::array<double, 3> grid_origin{};  // the cells of every run of the group: the reference's
+  double l0 = 0;
 };
 
-// Mean pressure of the fluid particles in each cube of edge kPressureCell l0 (a cell key from
-// its integer coordinates relative to the domain's corner). Cell faces sit half a spacing off
-// the lattice, so round-off cannot move a particle of the initial lattice between cells.
-std::map<long, double> binned_pressure(const ParticleSet& s, const Params& p) {
+// Mean pressure of the fluid particles in each cube of edge kPressureCell l0 of the group's
+// reference (a cell key from its integer coordinates relative to the reference's domain
+// corner), so runs at other spacings are binned on the same cells. Cell faces sit half a
+// spacing off the reference's lattice: round-off cannot move its particles between cells.
+std::map<long, double> binned_pressure(const ParticleSet& s, const std::array<double, 3>& origin, double l0) {
   std::map<long, std::pair<double, int>> sums;
-  const double inv = 1.0 / (kPressureCell * p.l0);
+  const double inv = 1.0 / (kPressureCell * l0);
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s.type[i] != kFluid) continue;
     long key = 0;
     for (int a = 2; a >= 0; --a)
-      key = key * 100000 + static_cast<long>((s.pos[3 * i + a] - p.domain_min[a] + 0.5 * p.l0) * inv);
+      key = key * 100000 + static_cast<long>((s.pos[3 * i + a] - origin[a] + 0.5 * l0) * inv);
     auto& [sum, n] = sums[key];
     sum += s.prs[i], ++n;
   }
@@ -223,6 +227,8 @@ int run_sweep(const SweepConfig& cfg) {
     Reference here;
     here.dt = pt.scene.dt;
     here.particles = initial.size();
+    here.grid_origin = params.domain_min;
+    here.l0 = params.l0;
     for (double f : kPressureFractions) here.snapshot_steps.push_back(std::lround(f * until / pt.scene.dt));
     const Reference* ref = is_reference ? nullptr : &references[pt.group];
     std::vector<std::optional<double>> l2(here.snapshot_steps.size()), l2_binned(here.snapshot_steps.size());
@@ -237,11 +243,11 @@ int run_sweep(const SweepConfig& cfg) {
         if (step != here.snapshot_steps[q]) continue;
         if (is_reference) {
           here.pressure.push_back(state.prs);
-          here.pressure_binned.push_back(binned_pressure(state, params));
+          here.pressure_binned.push_back(binned_pressure(state, here.grid_origin, here.l0));
         } else if (q < ref->pressure.size() &&
                    std::abs(step * here.dt - ref->snapshot_steps[q] * ref->dt) < 0.5 * here.dt) {
           // The same time: the averaged field always, particle by particle when the same particles.
-          l2_binned[q] = relative_l2(binned_pressure(state, params), ref->pressure_binned[q]);
+          l2_binned[q] = relative_l2(binned_pressure(state, ref->grid_origin, ref->l0), ref->pressure_binned[q]);
           if (ref->particles == state.size()) l2[q] = relative_l2(state.prs, ref->pressure[q]);
         }
       }

@@ -2,7 +2,8 @@
 include(GoogleTest)
 add_executable(mps_tests
   test_scene.cpp test_constants.cpp test_particles.cpp test_kernels.cpp test_simulation.cpp
-  test_check.cpp test_relocation.cpp test_bench.cpp test_extremes.cpp test_precision.cpp)
+  test_check.cpp test_relocation.cpp test_bench.cpp test_extremes.cpp test_precision.cpp
+  test_nlist.cpp)
 target_link_libraries(mps_tests PRIVATE mps_harness GTest::gtest_main)
 target_compile_definitions(mps_tests PRIVATE MPS_BINARY="$<TARGET_FILE:mps>")
 add_dependencies(mps_tests mps)

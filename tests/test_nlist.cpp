@@ -1,0 +1,87 @@
+// nlist_avx512's neighbour list: complete whenever the bucket walk would find a pair in range,
+// including steps in which particles move further than half the skin (the list is rebuilt
+// mid-step then) and with particles leaving the domain mid-step.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <vector>
+#include <string>
+
+#include "harness/check.hpp"
+#include "harness/kernel_check.hpp"
+#include "kernels/params.hpp"
+#include "kernels/reference.hpp"
+#include "variants/nlist_avx512/kernels.hpp"
+#include "variants/registry.hpp"
+
+namespace mps {
+namespace {
+
+double counter(const Solver& s, const std::string& name) {
+  for (const auto& [k, v] : s.counters())
+    if (k == name) return v;
+  return -1;
+}
+
+TEST(NeighbourList, FastParticlesForceARebuildAndStayExact) {
+  const VariantEntry* v = find_variant("nlist_avx512");
+  ASSERT_NE(v, nullptr);
+  if (!v->availability().available) GTEST_SKIP() << v->availability().reason;
+  // Up to 6.9 m/s with dt = 0.5 ms: up to 3.5 mm a step, beyond half the skin (2.1 mm), within
+  // the bucket margin (4.2 mm) that the bucket walk itself relies on.
+  const reference::Cloud cloud = reference::make_cloud({.jitter = 0.2, .speed = 4.0, .seed = 3});
+  for (const KernelDifference& k : compare_steps_with_reference(*v, cloud, 2)) {
+    EXPECT_LT(k.max_relative, kernel_tolerance("fp64")) << name(k.kernel) << " step " << k.step << " (" << k.field << ")";
+    EXPECT_TRUE(k.types_equal) << name(k.kernel) << " step " << k.step;
+  }
+  auto solver = v->make(cloud.params, {});
+  solver->load(cloud.state);
+  for (Kernel k : step_kernels(cloud.params)) solver->run(k);
+  EXPECT_GT(counter(*solver, "neighbour_list_rebuilds_mid_step"), 0);
+
+  // Slow particles never need one.
+  const reference::Cloud slow = reference::make_cloud({.jitter = 0.2, .speed = 0.5, .seed = 3});
+  auto calm = v->make(slow.params, {});
+  calm->load(slow.state);
+  for (Kernel k : step_kernels(slow.params)) calm->run(k);
+  EXPECT_EQ(counter(*calm, "neighbour_list_rebuilds_mid_step"), 0);
+  EXPECT_GT(counter(*calm, "neighbour_list_entries_per_particle"), 10);
+}
+
+// The invariant behind the rule: after the particles moved, every pair inside re is in the
+// list. Two particles approach head-on from just beyond the list radius (re + skin) and end
+// inside re after update1; ensure_list must rebuild before the next neighbour kernel.
+TEST(NeighbourList, EveryPairInsideReIsListedAfterTheParticlesMove) {
+  if (!find_variant("nlist_avx512")->availability().available) GTEST_SKIP() << "no AVX-512";
+  const double l0 = 0.02, dt = 5e-4, step = 0.12 * l0;
+  const Params params = make_params(Physics{}, l0, dt, {0.0, 0.0, 0.0}, {0.4, 0.4, 0.4});
+  const double gap = params.bucket_edge + 0.01 * l0;  // re + skin + 0.01 l0
+  ASSERT_LT(gap - 2 * step, params.re);
+  ParticleSet two;
+  two.resize(2);
+  for (int i = 0; i < 2; ++i) {
+    two.type[i] = kFluid;
+    two.pos[3 * i] = 0.1 + i * gap, two.pos[3 * i + 1] = two.pos[3 * i + 2] = 0.2;
+    two.vel[3 * i] = (i ? -step : step) / dt;
+  }
+  NlistState s(params, {});
+  s.load(two);
+  nlist_avx512::bucket(s);
+  nlist_avx512::relocate(s);
+  auto listed = [&](int k, int j) {
+    for (int e = s.list_start[k]; e < s.list_start[k + 1]; ++e)
+      if (s.list[e] == j) return true;
+    return false;
+  };
+  EXPECT_FALSE(listed(0, 1));  // beyond re + skin at the build
+  nlist_avx512::update1(s);
+  const double r = std::abs(s.x[1] - s.x[0]);
+  ASSERT_LT(r, params.re);  // now inside re
+  nlist_avx512::ensure_list(s);
+  EXPECT_TRUE(listed(0, 1) && listed(1, 0)) << "pair at " << r / l0 << " l0 missing from the list";
+  EXPECT_EQ(s.list_rebuilds, 1);
+}
+
+}  // namespace
+}  // namespace mps

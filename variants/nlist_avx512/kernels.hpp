@@ -1,0 +1,17 @@
+// nlist_avx512: one function per kernel of the table (compiled with -mavx512f).
+#pragma once
+
+#include "kernels/kernel_table.hpp"
+#include "variants/nlist_avx512/state.hpp"
+
+namespace mps::nlist_avx512 {
+
+#define MPS_DECLARE_KERNEL(id, ...) void id(NlistState& s);
+MPS_KERNELS(MPS_DECLARE_KERNEL)
+#undef MPS_DECLARE_KERNEL
+
+// Rebuilds the list when some particle has moved skin / 2 or more since it was built (the
+// neighbour kernels call it after the updates moved particles).
+void ensure_list(NlistState& s);
+
+}  // namespace mps::nlist_avx512

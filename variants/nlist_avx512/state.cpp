@@ -1,0 +1,68 @@
+// nlist_avx512 state conversions (baseline code: runs before availability is known).
+#include "variants/nlist_avx512/state.hpp"
+
+#include <algorithm>
+
+namespace mps {
+
+NlistState::NlistState(const Params& prm, const SolverOptions&)
+    : params(prm), skin(prm.bucket_edge - prm.re), lane_mask(simd_lane_mask()) {
+  list_radius2 = (prm.re + skin) * (prm.re + skin);
+}
+
+void NlistState::load(const ParticleSet& s) {
+  const std::size_t n = s.size();
+  for (auto* a : {&x, &y, &z, &u, &v, &w, &ax, &ay, &az, &p}) a->assign(n, 0.0);
+  type = s.type;
+  id.resize(n);
+  where.resize(n);
+  left_at.assign(n, {0.0, 0.0, 0.0});
+  for (std::size_t i = 0; i < n; ++i) {
+    id[i] = where[i] = static_cast<int>(i);
+    x[i] = s.pos[3 * i], y[i] = s.pos[3 * i + 1], z[i] = s.pos[3 * i + 2];
+    u[i] = s.vel[3 * i], v[i] = s.vel[3 * i + 1], w[i] = s.vel[3 * i + 2];
+    ax[i] = s.acc[3 * i], ay[i] = s.acc[3 * i + 1], az[i] = s.acc[3 * i + 2];
+    p[i] = s.prs[i];
+    if (type[i] == kGhost) {
+      left_at[i] = {x[i], y[i], z[i]};
+      x[i] = y[i] = z[i] = kFarAway;
+    }
+  }
+  // Until the first bucket build (which sorts), the ghosts are not yet at the end.
+  live = static_cast<int>(n);
+  bucket_start.assign(params.buckets + 1, 0);
+  list_start.assign(n + 1, 0);
+  list.clear();
+  x0.assign(n, 0.0), y0.assign(n, 0.0), z0.assign(n, 0.0);
+  moved = false;
+}
+
+ParticleView NlistState::view(std::size_t i) const {
+  const std::size_t k = static_cast<std::size_t>(where[i]);
+  if (type[k] == kGhost) return {kGhost, left_at[k][0], left_at[k][1], left_at[k][2], u[k], v[k], w[k]};
+  return {type[k], x[k], y[k], z[k], u[k], v[k], w[k]};
+}
+
+const ParticleSet& NlistState::canonical() const {
+  const std::size_t n = size();
+  cache.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = static_cast<std::size_t>(id[k]);
+    const ParticleView q = view(i);
+    cache.type[i] = type[k];
+    cache.pos[3 * i] = q.x, cache.pos[3 * i + 1] = q.y, cache.pos[3 * i + 2] = q.z;
+    cache.vel[3 * i] = u[k], cache.vel[3 * i + 1] = v[k], cache.vel[3 * i + 2] = w[k];
+    cache.acc[3 * i] = ax[k], cache.acc[3 * i + 1] = ay[k], cache.acc[3 * i + 2] = az[k];
+    cache.prs[i] = p[k];
+  }
+  return cache;
+}
+
+std::vector<std::pair<std::string, double>> NlistState::counters() const {
+  const double entries = static_cast<double>(list.size());
+  return {{"neighbour_list_builds", static_cast<double>(list_builds)},
+          {"neighbour_list_rebuilds_mid_step", static_cast<double>(list_rebuilds)},
+          {"neighbour_list_entries_per_particle", live ? entries / live : 0.0}};
+}
+
+}  // namespace mps

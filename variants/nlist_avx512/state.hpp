@@ -1,0 +1,54 @@
+// nlist_avx512 state: structure of arrays kept sorted by bucket (a counting sort every step),
+// so each row of 3 neighbouring buckets is one contiguous range, and one neighbour list per
+// step shared by every neighbour kernel. Ghosts sit at the end, outside every bucket.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "kernels/params.hpp"
+#include "kernels/particles.hpp"
+#include "variants/common/aligned.hpp"
+#include "variants/common/fault.hpp"
+#include "variants/common/table_solver.hpp"
+
+namespace mps {
+
+struct NlistState {
+  // Where a ghost's coordinates point in x[], y[], z[]: any distance to it is +inf, so no
+  // neighbour loop needs a type test (the position where it left is kept in left_at).
+  static constexpr double kFarAway = 1e300;
+
+  Params params;
+  // Sorted order: index k holds particle id[k]. Fluid and walls in bucket order, ghosts last.
+  AlignedVector<double> x, y, z, u, v, w, ax, ay, az, p;
+  std::vector<int> type, id, where;  // where[id[k]] = k
+  std::vector<std::array<double, 3>> left_at;  // a ghost's last position (others unused)
+  std::vector<int> bucket_start;               // bucket b holds sorted [start[b], start[b + 1])
+  int live = 0;                                // particles before the ghosts
+  // The neighbour list: for each sorted k, list[list_start[k] .. list_start[k + 1]) are the
+  // sorted indices within list_radius of k when it was built (the 27 buckets' candidates, in
+  // the walk order), and x0/y0/z0 the positions then. Valid while every particle has moved
+  // less than skin / 2 since: a pair inside re now was inside re + skin then.
+  std::vector<int> list_start, list;
+  AlignedVector<double> x0, y0, z0;
+  double skin = 0, list_radius2 = 0;
+  bool moved = false;  // positions changed since the list was last checked
+  std::vector<unsigned char> dry;  // per sorted index: a wall whose pressure is 0 (no list)
+  std::vector<int> key, order;     // the sort's scratch
+  AlignedVector<double> scratch;
+  long list_builds = 0, list_rebuilds = 0;
+  unsigned char lane_mask;  // 0xFF; see variants/common/fault.hpp
+
+  mutable ParticleSet cache;
+
+  NlistState(const Params& prm, const SolverOptions& o);
+  void load(const ParticleSet& s);
+  const ParticleSet& canonical() const;
+  std::size_t size() const { return type.size(); }
+  std::size_t ghost_count() const { return size() - live; }
+  ParticleView view(std::size_t i) const;  // particle id i
+  std::vector<std::pair<std::string, double>> counters() const;
+};
+
+}  // namespace mps

@@ -1,0 +1,24 @@
+// nlist_avx512 provisional update (UpPcl1): u += (a + g) dt; x += u dt; a = 0; out-of-domain
+// check. Positions moved: the next neighbour kernel checks the list is still complete.
+#include "variants/nlist_avx512/kernels.hpp"
+#include "variants/nlist_avx512/neighbours.hpp"
+
+namespace mps::nlist_avx512 {
+
+void update1(NlistState& s) {
+  const Params& p = s.params;
+  const double dt = p.dt;
+  const double* g = p.gravity.data();
+  const int n = s.live;
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < n; ++k) {
+    if (s.type[k] != kFluid) continue;
+    s.u[k] += (s.ax[k] + g[0]) * dt, s.v[k] += (s.ay[k] + g[1]) * dt, s.w[k] += (s.az[k] + g[2]) * dt;
+    s.x[k] += s.u[k] * dt, s.y[k] += s.v[k] * dt, s.z[k] += s.w[k] * dt;
+    s.ax[k] = s.ay[k] = s.az[k] = 0.0;
+    if (outside_domain(p, s.x[k], s.y[k], s.z[k])) leave(s, k);
+  }
+  s.moved = true;
+}
+
+}  // namespace mps::nlist_avx512
