@@ -313,16 +313,33 @@ def figure_sweep(results: Results, out: pathlib.Path):
     """7. Speed against accuracy: front error against wall time (a Pareto view, every point
     labelled), and the stability map (time step against spacing, stable or how it failed)."""
     runs = stats.sweep_points(results)
-    fig, (ax_p, ax_m) = plt.subplots(1, 2, figsize=(13, 5.2))
+    fig, (ax_p, ax_m) = plt.subplots(1, 2, figsize=(14, 5.6))
     ok = runs[runs["status"] == "ok"]
-    for column, marker, label in (("front_error_experiment", "o", "against Martin & Moyce (1952)"),
-                                  ("front_difference_reference", "s", "against the sweep's reference run")):
+    # Several groups (a stability sweep: one per spacing) get a colour each, labelled by what
+    # varies within the group; one group is labelled in full.
+    groups = list(dict.fromkeys(runs["sweep_group"]))
+    many = len(groups) > 1
+    colour = {g: f"C{k % 10}" for k, g in enumerate(groups)}
+    def label(r):
+        return f"x{r.sweep_factor:g}" if many and np.isfinite(r.sweep_factor) else r.sweep_label
+    def group_name(mine):  # what tells the groups apart
+        first = mine.iloc[0]
+        if runs["spacing"].nunique() > 1:
+            return f"l0 {first['spacing']:g} m"
+        if runs["origin_offset"].nunique() > 1:
+            return f"{first['origin_offset']:g} m from the origin"
+        return f"group {first['sweep_group']}"
+    for column, marker, what in (("front_error_experiment", "o", "against Martin & Moyce (1952)"),
+                                 ("front_difference_reference", "s", "against the group's reference run")):
         pts = ok.dropna(subset=[column])
-        ax_p.plot(pts["seconds"], 100 * pts[column], marker, ls="none", ms=7, mfc="none" if marker == "s" else None,
-                  label=label)
+        for g in groups:
+            mine = pts[pts["sweep_group"] == g]
+            name = f"{what}, {group_name(mine)}" if many and not mine.empty else what
+            ax_p.plot(mine["seconds"], 100 * mine[column], marker, ls="none", ms=6, color=colour[g] if many else None,
+                      mfc="none" if marker == "s" else None, label=name)
         for r in pts.itertuples():
-            ax_p.annotate(r.sweep_label, (r.seconds, 100 * getattr(r, column)), textcoords="offset points",
-                          xytext=(5, 4), fontsize=7)
+            ax_p.annotate(label(r), (r.seconds, 100 * getattr(r, column)), textcoords="offset points",
+                          xytext=(4, 3), fontsize=6 if many else 7)
     ax_p.set_xscale("log")
     ax_p.xaxis.set_major_formatter(FuncFormatter(lambda x, _: f"{x:g}"))
     ax_p.xaxis.set_minor_formatter(FuncFormatter(lambda x, _: f"{x:g}" if f"{x:g}"[0] in "25" else ""))
@@ -330,21 +347,32 @@ def figure_sweep(results: Results, out: pathlib.Path):
     ax_p.set_ylabel("mean surge-front error [%]")
     ax_p.set_title("error against cost (lower left is better)")
     ax_p.grid(True, which="both", alpha=0.3)
-    ax_p.legend(fontsize=8)
-    for r in runs.drop_duplicates(subset=["spacing", "dt", "status"]).itertuples():
-        stable = r.status == "ok"
-        ax_m.plot(r.spacing, r.dt, "o" if stable else "X", color="tab:green" if stable else "tab:red", ms=10)
-        what = "completed" if stable else f"stopped at step {r.unstable_step:g}: " + _short(r.message)
-        ax_m.annotate(what, (r.spacing, r.dt), textcoords="offset points", xytext=(9, -3), fontsize=8)
+    ax_p.legend(fontsize=7)
+    # The map: every (spacing, dt) once; the failures say when and why.
+    points = runs.drop_duplicates(subset=["spacing", "dt", "status"])
+    for stable, marker, colour_, name in ((True, "o", "tab:green", "completed"), (False, "X", "tab:red", "stopped by the guard")):
+        sel = points[(points["status"] == "ok") == stable]
+        ax_m.plot(sel["spacing"], sel["dt"] * 1e3, marker, color=colour_, ms=9, ls="none", label=name)
+    for r in points[points["status"] != "ok"].itertuples():
+        ax_m.annotate(f"step {r.unstable_step:g}: {_short(r.message)}", (r.spacing, r.dt * 1e3),
+                      textcoords="offset points", xytext=(8, -3), fontsize=7)
+    if not many:
+        for r in points[points["status"] == "ok"].itertuples():
+            ax_m.annotate(f"{r.dt * 1e3:g} ms", (r.spacing, r.dt * 1e3), textcoords="offset points", xytext=(8, -3),
+                          fontsize=7)
+    # Largest stable dt per spacing, joined: the stability limit.
+    limit = points[points["status"] == "ok"].groupby("spacing")["dt"].max()
+    if len(limit) > 1:
+        ax_m.plot(limit.index, limit.values * 1e3, "--", color="tab:green", lw=1, label="largest stable dt")
     ax_m.set_yscale("log")
-    ax_m.yaxis.set_major_locator(FixedLocator(sorted(set(runs["dt"]))))  # each run's dt labelled
     ax_m.yaxis.set_major_formatter(FuncFormatter(lambda y, _: f"{y:g}"))
-    ax_m.yaxis.set_minor_locator(NullLocator())
+    ax_m.yaxis.set_minor_formatter(FuncFormatter(lambda y, _: f"{y:g}" if f"{y:g}".lstrip("0.")[:1] in ("2", "5") else ""))
     ax_m.set_xlabel("particle spacing l0 [m]")
-    ax_m.set_ylabel("time step dt [s]")
-    ax_m.set_title("stability map (green: completed, red X: stopped by the guard)")
+    ax_m.set_ylabel("time step dt [ms]")
+    ax_m.set_title("stability map")
     ax_m.grid(True, which="both", alpha=0.3)
-    ax_m.margins(x=0.6)
+    ax_m.legend(fontsize=7, loc="upper left")
+    ax_m.margins(x=0.35 if many else 0.6)
     scene = ", ".join(sorted(set(runs["scene"])))
     variant = ", ".join(sorted(set(runs["variant"] + "/" + runs["threads"].astype(str) + " thr")))
     return _finish(fig, results, out, f"Speed against accuracy: {scene} ({variant})")
@@ -418,11 +446,11 @@ def figure_sweep_kind(results: Results, kind: str, out: pathlib.Path):
         ax_a.set_title("pressure against fp64 at the same origin")
         ax_a.legend(fontsize=7)
         ax_a.grid(True, which="both", alpha=0.3)
-        labels = [f"{r.sweep_label} ({r.precision})\nfront {100 * r.front_difference_reference:.2f} % from fp64, "
+        labels = [f"{r.sweep_label} ({r.precision})\nfront {100 * r.front_difference_reference:.2f} % from the reference, "
                   f"{r.ghosts:.0f} lost" for r in ok.itertuples()]
-        _bars(ax_b, labels, ok["speedup_vs_reference"].to_numpy(), "{:.2f}x", "tab:blue")
+        _bars(ax_b, labels, ok["speedup_vs_fp64"].fillna(ok["speedup_vs_reference"]).to_numpy(), "{:.2f}x", "tab:blue")
         ax_b.axvline(1.0, color="k", lw=0.8)
-        ax_b.set_xlabel("speed-up over the fp64 reference run at the same origin (wall time ratio)")
+        ax_b.set_xlabel("speed-up over the same layout in fp64 at the same origin (wall time ratio)")
         ax_b.set_title("speed and surge-front difference")
     elif kind == "terms":
         labels = list(ok["sweep_label"])

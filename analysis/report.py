@@ -170,6 +170,7 @@ def sweep_section(results: Results) -> str:
     runs = stats.sweep_points(results)
     rows = [[r.scene, r.sweep_label, r.variant, r.precision, r.threads, r.sweep_kind, f"{r.dt:g}", f"{r.spacing:g}",
              f"{r.particles:.0f}", r.steps, r.status, _fmt(r.seconds, ".2f"), _fmt(r.speedup_vs_reference, ".2f", "x"),
+             _fmt(r.speedup_vs_fp64, ".2f", "x"),
              _fmt(r.ghosts, ".0f"), _fmt(100 * r.front_error_experiment, ".1f", " %"),
              _fmt(100 * r.front_difference_reference, ".2f", " %"), _fmt(r.front_max_difference_l0, ".2f"),
              _fmt(r.pressure_l2_final, ".2e"), _fmt(r.pressure_l2_cells_final, ".2e"),
@@ -194,7 +195,7 @@ def sweep_section(results: Results) -> str:
             "averaged over cubes of 4 l0 (earlier fixed times in runs.jsonl and the precision figure). A run the guard stopped is reported with its step and "
             "reason and has no error.\n\n" + "".join(n + "\n\n" for n in notes)
             + table(["scene", "run", "variant", "precision", "threads", "kind", "dt s", "l0 m", "particles", "steps",
-                     "status", "seconds", "speed-up vs reference", "lost particles", "front error vs experiment",
+                     "status", "seconds", "speed-up vs reference", "vs same layout in fp64", "lost particles", "front error vs experiment",
                      "front vs reference", "max front vs reference [l0]", "pressure L2 vs reference",
                      "pressure L2, 4 l0 cells",
                      "stopped because"], rows))

@@ -143,7 +143,7 @@ def _runs_frame(records: list[dict], kernels: list[str]) -> pd.DataFrame:
             "checksum": rec.get("checksum", ""),
             # mps sweep: what varied and the surge-front errors (absent from bench records)
             "sweep_kind": rec.get("sweep", {}).get("kind", ""),
-            "sweep_factor": rec.get("sweep", {}).get("factor", np.nan),
+            "sweep_factor": _number(rec.get("sweep", {}).get("factor")),
             "dt": rec.get("sweep", {}).get("dt", np.nan),
             "spacing": rec.get("sweep", {}).get("spacing", np.nan),
             "front_error_experiment": _number(rec.get("front", {}).get("mean_error_experiment")),

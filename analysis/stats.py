@@ -96,9 +96,16 @@ def sweep_points(results: Results) -> pd.DataFrame:
     to their group's reference (the group's first run): > 1 means faster than the reference."""
     runs = results.runs[results.runs["sweep_kind"] != ""].copy()
     if runs.empty:
-        return runs.assign(speedup_vs_reference=pd.Series(dtype=float))
+        return runs.assign(speedup_vs_reference=pd.Series(dtype=float), speedup_vs_fp64=pd.Series(dtype=float))
     first = runs.groupby(["sweep_kind", "sweep_group"], sort=False)["seconds"].transform("first")
-    return runs.assign(speedup_vs_reference=first / runs["seconds"])
+    runs = runs.assign(speedup_vs_reference=first / runs["seconds"])
+    # fp32 and mixed runs also against the fp64 variant of the same layout in the same group.
+    siblings = fp64_siblings(results)
+    seconds = runs.set_index(["sweep_kind", "sweep_group", "variant"])["seconds"]
+    seconds = seconds[~seconds.index.duplicated()]
+    fp64 = [seconds.get((r.sweep_kind, r.sweep_group, siblings[r.variant]), np.nan) if r.variant in siblings else np.nan
+            for r in runs.itertuples()]
+    return runs.assign(speedup_vs_fp64=np.asarray(fp64, dtype=float) / runs["seconds"])
 
 
 def cost_growth(points: pd.DataFrame, by: str = "particles") -> float:

@@ -408,7 +408,7 @@ int main(int argc, char** argv) {
   sweep->add_option("--scene", sweep_cfg.scene, "a dam-break scene (default textbook_19136)");
   sweep->add_option("--variant", sweep_cfg.variant, "variant (default aosoa_avx512)");
   sweep->add_option("--variants", sweep_cfg.variants,
-                    "precision: variants, fp64 first (default aosoa_avx512,soa_avx512,aosoa_avx512_mixed,aosoa_avx512_fp32)")
+                    "precision: variants, fp64 first (default aosoa_avx512,soa_avx512 and the _mixed and _fp32 of each)")
       ->delimiter(',');
   sweep->add_option("--spacings", sweep_cfg.spacings, "stability: factors of l0, increasing (default 1,1.25,2.5)")
       ->delimiter(',')->check(kPositive);

@@ -170,7 +170,9 @@ std::vector<Point> plan(const SweepConfig& cfg, const Scene& base) {
     std::vector<std::string> names = cfg.variants;
     // soa_avx512: a second fp64 run, differing only in summation order, is the floor that
     // round-off alone reaches in this chaotic flow.
-    if (names.empty()) names = {"aosoa_avx512", "soa_avx512", "aosoa_avx512_mixed", "aosoa_avx512_fp32"};
+    if (names.empty())
+      names = {"aosoa_avx512",     "soa_avx512",      "aosoa_avx512_mixed",
+               "aosoa_avx512_fp32", "soa_avx512_mixed", "soa_avx512_fp32"};
     const VariantEntry* first = find_variant(names[0]);
     if (!first || first->info.precision != "fp64")
       throw BadInput("--variants: the first (the reference) must be an fp64 variant");

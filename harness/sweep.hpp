@@ -22,7 +22,7 @@ struct SweepConfig {
   std::string kind = "dt";
   std::string scene = "textbook_19136";
   std::string variant = "aosoa_avx512";  // dt, spacing, terms, stability
-  std::vector<std::string> variants;     // precision (default aosoa_avx512, soa_avx512, _mixed, _fp32)
+  std::vector<std::string> variants;     // precision (default aosoa_avx512, soa_avx512, their _mixed, _fp32)
   int threads = 0;                       // 0: all physical cores
   std::vector<double> factors;           // dt, spacing, stability (dt factors)
   std::vector<double> spacings;          // stability: factors of l0

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <string>
 
 #include "harness/check.hpp"
 #include "harness/choice.hpp"
@@ -18,42 +19,46 @@ struct Differences {
   StateDifference mixed, fp32;
 };
 
-// 40 steps (0.02 s: the column has started to fall) at the given origin, against
-// aosoa_avx512 in fp64 at the same origin.
-Differences at_origin(double offset, long steps) {
+// 40 steps (0.02 s: the column has started to fall) at the given origin, against the layout's
+// fp64 variant at the same origin.
+Differences at_origin(const std::string& layout, double offset, long steps) {
   Scene scene = test::reference_scene("dambreak_41352");
   scene.origin = {offset, offset, offset};
   const Params params = make_params(scene);
   const ParticleSet initial = generate_particles(scene);
-  const ParticleSet ref = run_steps(resolve_choice("aosoa_avx512", "", 2), params, initial, steps);
-  return {compare_states(ref, run_steps(resolve_choice("aosoa_avx512_mixed", "", 2), params, initial, steps), params.l0),
-          compare_states(ref, run_steps(resolve_choice("aosoa_avx512_fp32", "", 2), params, initial, steps), params.l0)};
+  const ParticleSet ref = run_steps(resolve_choice(layout, "", 2), params, initial, steps);
+  auto run = [&](const char* suffix) {
+    return compare_states(ref, run_steps(resolve_choice(layout + suffix, "", 2), params, initial, steps), params.l0);
+  };
+  return {run("_mixed"), run("_fp32")};
 }
 
-void print(const char* what, const StateDifference& d) {
-  std::printf("  %-22s position %.2e l0, velocity %.2e, pressure %.2e, same ghosts %s\n", what,
+void print(const std::string& what, const StateDifference& d) {
+  std::printf("  %-32s position %.2e l0, velocity %.2e, pressure %.2e, same ghosts %s\n", what.c_str(),
               d.position_l0, d.velocity, d.pressure, d.ghosts_equal ? "yes" : "no");
 }
 
 TEST(Precision, MixedDoesNotDependOnWhereTheTankSits) {
   if (!find_variant("aosoa_avx512_mixed")->availability().available) GTEST_SKIP() << "no AVX-512";
   const long steps = 40;
-  const Differences near = at_origin(0.0, steps), far = at_origin(1000.0, steps);
-  std::printf("against fp64 after %ld steps of dambreak_41352:\n", steps);
-  print("mixed at the origin", near.mixed);
-  print("mixed at 1,000 m", far.mixed);
-  print("fp32 at the origin", near.fp32);
-  print("fp32 at 1,000 m", far.fp32);
-  const CheckTolerances tol = CheckTolerances::for_steps(steps, "mixed");
-  EXPECT_TRUE(within(near.mixed, tol));
-  EXPECT_TRUE(within(far.mixed, tol));
-  // Not merely within the bound: as close at 1,000 m as at the origin.
-  EXPECT_LT(far.mixed.position_l0, 2 * near.mixed.position_l0);
-  EXPECT_LT(far.mixed.velocity, 2 * near.mixed.velocity);
-  EXPECT_LT(far.mixed.pressure, 2 * near.mixed.pressure);
-  // fp32 passes at the origin, and at 1,000 m (float spacing 6e-5 m = 3e-3 l0) it does not.
-  EXPECT_TRUE(within(near.fp32, CheckTolerances::for_steps(steps, "fp32")));
-  EXPECT_FALSE(within(far.fp32, CheckTolerances::for_steps(steps, "fp32")));
+  for (const std::string layout : {"aosoa_avx512", "soa_avx512"}) {
+    const Differences near = at_origin(layout, 0.0, steps), far = at_origin(layout, 1000.0, steps);
+    std::printf("%s, against fp64 after %ld steps of dambreak_41352:\n", layout.c_str(), steps);
+    print("mixed at the origin", near.mixed);
+    print("mixed at 1,000 m", far.mixed);
+    print("fp32 at the origin", near.fp32);
+    print("fp32 at 1,000 m", far.fp32);
+    const CheckTolerances tol = CheckTolerances::for_steps(steps, "mixed");
+    EXPECT_TRUE(within(near.mixed, tol)) << layout;
+    EXPECT_TRUE(within(far.mixed, tol)) << layout;
+    // Not merely within the bound: as close at 1,000 m as at the origin.
+    EXPECT_LT(far.mixed.position_l0, 2 * near.mixed.position_l0) << layout;
+    EXPECT_LT(far.mixed.velocity, 2 * near.mixed.velocity) << layout;
+    EXPECT_LT(far.mixed.pressure, 2 * near.mixed.pressure) << layout;
+    // fp32 passes at the origin, and at 1,000 m (float spacing 6e-5 m = 3e-3 l0) it does not.
+    EXPECT_TRUE(within(near.fp32, CheckTolerances::for_steps(steps, "fp32"))) << layout;
+    EXPECT_FALSE(within(far.fp32, CheckTolerances::for_steps(steps, "fp32"))) << layout;
+  }
 }
 
 }  // namespace

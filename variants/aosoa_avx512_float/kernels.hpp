@@ -22,8 +22,5 @@ MPS_KERNELS(MPS_DECLARE_KERNEL)
   void id(AosoaFloatState<FloatMode::fp32>& s) { id##_impl(s); } \
   void id(AosoaFloatState<FloatMode::mixed>& s) { id##_impl(s); }
 
-// The precision of per-particle arithmetic: float in fp32, double in mixed.
-template <FloatMode M>
-using Real = std::conditional_t<M == FloatMode::fp32, float, double>;
 
 }  // namespace mps::aosoa_avx512_float

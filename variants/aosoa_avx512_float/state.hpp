@@ -10,11 +10,11 @@
 #include "kernels/particles.hpp"
 #include "variants/common/aligned.hpp"
 #include "variants/common/fault.hpp"
+#include "variants/common/float_mode.hpp"
 #include "variants/common/table_solver.hpp"
 
 namespace mps {
 
-enum class FloatMode { fp32, mixed };
 
 template <FloatMode M>
 struct AosoaFloatState {

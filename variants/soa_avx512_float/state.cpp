@@ -1,0 +1,51 @@
+// soa_avx512_float state conversions (baseline code: runs before availability is known).
+#include "variants/soa_avx512_float/state.hpp"
+
+#include <algorithm>
+
+namespace mps {
+
+template <FloatMode M>
+void SoaFloatState<M>::load(const ParticleSet& s) {
+  const std::size_t n = s.size();
+  for (auto* a : {&x, &y, &z, &u, &v, &w, &ax, &ay, &az, &p}) a->assign(n, 0.0);
+  for (auto* a : {&xf, &yf, &zf, &uf, &vf, &wf, &pf}) a->assign(n, 0.0f);
+  // fp32 stores the state in float from the start: round everything once.
+  auto stored = [](double value) { return M == FloatMode::fp32 ? static_cast<double>(static_cast<float>(value)) : value; };
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = stored(s.pos[3 * i]), y[i] = stored(s.pos[3 * i + 1]), z[i] = stored(s.pos[3 * i + 2]);
+    u[i] = stored(s.vel[3 * i]), v[i] = stored(s.vel[3 * i + 1]), w[i] = stored(s.vel[3 * i + 2]);
+    ax[i] = stored(s.acc[3 * i]), ay[i] = stored(s.acc[3 * i + 1]), az[i] = stored(s.acc[3 * i + 2]);
+    p[i] = stored(s.prs[i]);
+    pf[i] = static_cast<float>(p[i]);
+    mirror(i);
+  }
+  type = s.type;
+  bucket_start.assign(params.buckets + 1, 0);
+  bucket_particles.assign(n, -1);
+  bucket_fill.assign(params.buckets, 0);
+}
+
+template <FloatMode M>
+const ParticleSet& SoaFloatState<M>::canonical() {
+  const std::size_t n = size();
+  cache.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    cache.pos[3 * i] = x[i], cache.pos[3 * i + 1] = y[i], cache.pos[3 * i + 2] = z[i];
+    cache.vel[3 * i] = u[i], cache.vel[3 * i + 1] = v[i], cache.vel[3 * i + 2] = w[i];
+    cache.acc[3 * i] = ax[i], cache.acc[3 * i + 1] = ay[i], cache.acc[3 * i + 2] = az[i];
+    cache.prs[i] = p[i];
+  }
+  cache.type = type;
+  return cache;
+}
+
+template <FloatMode M>
+std::size_t SoaFloatState<M>::ghost_count() const {
+  return static_cast<std::size_t>(std::count(type.begin(), type.end(), kGhost));
+}
+
+template struct SoaFloatState<FloatMode::fp32>;
+template struct SoaFloatState<FloatMode::mixed>;
+
+}  // namespace mps

@@ -1,0 +1,44 @@
+// soa_avx512_float state: soa_avx512's arrays and cell list, plus float mirrors of what the
+// neighbour loops gather 16 at a time (velocities, pressure; in fp32 the positions too). fp32
+// keeps the whole state in float; mixed keeps positions and velocities in double and takes
+// each candidate's coordinates relative to particle i in double before rounding to float.
+#pragma once
+
+#include <vector>
+
+#include "kernels/params.hpp"
+#include "kernels/particles.hpp"
+#include "variants/common/aligned.hpp"
+#include "variants/common/fault.hpp"
+#include "variants/common/float_mode.hpp"
+#include "variants/common/table_solver.hpp"
+
+namespace mps {
+
+template <FloatMode M>
+struct SoaFloatState {
+  static constexpr FloatMode mode = M;
+  Params params;
+  std::vector<double> x, y, z, u, v, w, ax, ay, az, p;  // in fp32 every value is a float
+  AlignedVector<float> xf, yf, zf, uf, vf, wf, pf;      // the gathered mirrors (xf.. fp32 only)
+  std::vector<int> type;
+  std::vector<int> bucket_start, bucket_particles, bucket_fill;  // as soa_avx512's cell list
+  ParticleSet cache;
+  unsigned short lane_mask;  // 0xFFFF; see variants/common/fault.hpp
+
+  SoaFloatState(const Params& prm, const SolverOptions&) : params(prm), lane_mask(simd_lane_mask16()) {}
+  void load(const ParticleSet& s);
+  const ParticleSet& canonical();
+  std::size_t size() const { return type.size(); }
+  std::size_t ghost_count() const;
+  ParticleView view(std::size_t i) const { return {type[i], x[i], y[i], z[i], u[i], v[i], w[i]}; }
+  std::vector<std::pair<std::string, double>> counters() const { return {}; }
+  // After particle i's position or velocity changed: its mirrors.
+  void mirror(std::size_t i) {
+    uf[i] = static_cast<float>(u[i]), vf[i] = static_cast<float>(v[i]), wf[i] = static_cast<float>(w[i]);
+    if constexpr (M == FloatMode::fp32)
+      xf[i] = static_cast<float>(x[i]), yf[i] = static_cast<float>(y[i]), zf[i] = static_cast<float>(z[i]);
+  }
+};
+
+}  // namespace mps
