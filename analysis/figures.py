@@ -373,9 +373,16 @@ def figure_sweep(results: Results, out: pathlib.Path):
     ax_m.grid(True, which="both", alpha=0.3)
     ax_m.legend(fontsize=7, loc="upper left")
     ax_m.margins(x=0.35 if many else 0.6)
+    return _finish(fig, results, out, f"Speed against accuracy: {_sweep_subject(runs)}")
+
+
+def _sweep_subject(runs: pd.DataFrame) -> str:
+    """Scene and variants of a sweep for a title, short enough to fit."""
     scene = ", ".join(sorted(set(runs["scene"])))
-    variant = ", ".join(sorted(set(runs["variant"] + "/" + runs["threads"].astype(str) + " thr")))
-    return _finish(fig, results, out, f"Speed against accuracy: {scene} ({variant})")
+    variants = sorted(set(runs["variant"]))
+    threads = "/".join(str(t) for t in sorted(set(runs["threads"])))
+    named = ", ".join(variants) if len(variants) <= 3 else f"{len(variants)} variants"
+    return f"{scene} ({named}, {threads} threads)"
 
 
 def _short(message: str) -> str:
@@ -407,7 +414,7 @@ def figure_sweep_kind(results: Results, kind: str, out: pathlib.Path):
     runs = stats.sweep_points(results)
     runs = runs[runs["sweep_kind"] == kind]
     ok = runs[runs["status"] == "ok"]
-    fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(13, 5.2))
+    fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(14, 7.5 if kind == "precision" else 5.2))
     if kind == "spacing":
         b, w = stats.cost_growth(ok), stats.cost_growth(ok, "pairs_per_step")
         ax_a.loglog(ok["particles"], 1e3 * ok["seconds_per_step"], "o-", label="measured")
@@ -434,9 +441,10 @@ def figure_sweep_kind(results: Results, kind: str, out: pathlib.Path):
         ax_b.legend(fontsize=8)
         ax_b.grid(True, alpha=0.3)
     elif kind == "precision":
+        palette = plt.get_cmap("tab20")
         for k, r in enumerate(runs.itertuples()):
             if r.pressure_l2:
-                color = f"C{k % 10}"
+                color = palette(k % 20)
                 t, e = zip(*r.pressure_l2)
                 ax_a.semilogy(t, e, "o-", color=color, label=f"{r.sweep_label}: per particle")
                 t, e = zip(*r.pressure_l2_cells)
@@ -444,13 +452,13 @@ def figure_sweep_kind(results: Results, kind: str, out: pathlib.Path):
         ax_a.set_xlabel("simulated time [s]")
         ax_a.set_ylabel("pressure, relative L2 difference from the fp64 run")
         ax_a.set_title("pressure against fp64 at the same origin")
-        ax_a.legend(fontsize=7)
+        ax_a.legend(fontsize=6, ncol=2, loc="upper center", bbox_to_anchor=(0.5, -0.14))
         ax_a.grid(True, which="both", alpha=0.3)
         labels = [f"{r.sweep_label} ({r.precision})\nfront {100 * r.front_difference_reference:.2f} % from the reference, "
                   f"{r.ghosts:.0f} lost" for r in ok.itertuples()]
         _bars(ax_b, labels, ok["speedup_vs_fp64"].fillna(ok["speedup_vs_reference"]).to_numpy(), "{:.2f}x", "tab:blue")
         ax_b.axvline(1.0, color="k", lw=0.8)
-        ax_b.set_xlabel("speed-up over the same layout in fp64 at the same origin (wall time ratio)")
+        ax_b.set_xlabel("speed-up over fp64 of the same layout (fp64: over the reference)")
         ax_b.set_title("speed and surge-front difference")
     elif kind == "terms":
         labels = list(ok["sweep_label"])
@@ -463,9 +471,7 @@ def figure_sweep_kind(results: Results, kind: str, out: pathlib.Path):
         ax_b.set_title("what each option costs in accuracy")
     else:
         raise ValueError(f"no detail figure for sweep kind {kind}")
-    variant = ", ".join(sorted(set(runs["variant"] + "/" + runs["threads"].astype(str) + " thr")))
-    scene = ", ".join(sorted(set(runs["scene"])))
-    return _finish(fig, results, out, f"Sweep of {kind}: {scene} ({variant})")
+    return _finish(fig, results, out, f"Sweep of {kind}: {_sweep_subject(runs)}")
 
 
 SWEEP_FIGURE = ("fig7_sweep.png", "Speed against accuracy: Pareto view and stability map")
