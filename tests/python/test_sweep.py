@@ -16,6 +16,7 @@ def test_dt_sweep_records_front_errors_and_stops_when_unstable(run_mps, tmp_path
     out = tmp_path / "sweep"
     r = run_mps("sweep", "--scene", "textbook_19136", "--factors", "1,8,16", "--threads", "2", "--until-front",
                 "--out", out)
+    _skip_without_avx512(r)
     assert r.returncode == 0, r.stdout + r.stderr
     assert check_directory(out) == []
     recs = [json.loads(line) for line in (out / "runs.jsonl").read_text().splitlines()]
@@ -55,6 +56,12 @@ def test_sweep_refuses_bad_input(run_mps, tmp_path):
     assert r.returncode == 2 and "never overwritten" in r.stderr
 
 
+def _skip_without_avx512(r):
+    """The sweeps' default variant needs AVX-512; a machine without it refuses it (exit 2)."""
+    if r.returncode == 2 and "cannot run" in r.stderr:
+        pytest.skip("the default sweep variant cannot run here: " + r.stderr.strip().splitlines()[-1])
+
+
 def _records(out):
     return [json.loads(line) for line in (out / "runs.jsonl").read_text().splitlines()]
 
@@ -69,6 +76,7 @@ def test_terms_sweep_measures_each_option_against_the_full_model(run_mps, tmp_pa
     out = tmp_path / "terms"
     r = run_mps("sweep", "--kind", "terms", "--scene", "textbook_19136", "--threads", "2", "--until-front",
                 "--out", out)
+    _skip_without_avx512(r)
     assert r.returncode == 0, r.stdout + r.stderr
     assert check_directory(out) == []
     recs = {rec["sweep"]["label"]: rec for rec in _records(out)}
@@ -95,8 +103,7 @@ def test_precision_and_spacing_sweeps(run_mps, tmp_path):
     out = tmp_path / "precision"
     r = run_mps("sweep", "--kind", "precision", "--scene", "textbook_19136", "--variants",
                 "aosoa_avx512,aosoa_avx512_mixed", "--threads", "2", "--until-front", "--out", out)
-    if r.returncode == 2 and "cannot run" in r.stderr:
-        pytest.skip("no AVX-512 here")
+    _skip_without_avx512(r)
     assert r.returncode == 0, r.stdout + r.stderr
     recs = _records(out)
     assert [(rec["sweep"]["label"], rec["precision"], rec["sweep"]["group"]) for rec in recs] == [
