@@ -21,7 +21,6 @@ struct AosoaFloatState {
   static constexpr int kLanes = 16;
   static constexpr int kEmpty = -1;  // slot index of an empty slot (its data are 0)
   static constexpr int kLeft = -2;   // slot of a particle that became a ghost after relocation
-  static constexpr FloatMode mode = M;
 
   Params params;
   ParticleSet p;  // canonical AoS arrays; in fp32 every value in them is a float

@@ -17,7 +17,6 @@ namespace mps {
 
 template <FloatMode M>
 struct SoaFloatState {
-  static constexpr FloatMode mode = M;
   Params params;
   std::vector<double> x, y, z, u, v, w, ax, ay, az, p;  // in fp32 every value is a float
   AlignedVector<float> xf, yf, zf, uf, vf, wf, pf;      // the gathered mirrors (xf.. fp32 only)
