@@ -85,4 +85,28 @@ inline void pressure_gradient_pair(T dx, T dy, T dz, T dist2, T re, T dp, T& sx,
   sz += dz * w;
 }
 
+// The same interactions written from 1/r, for variants that get 1/r from one refined
+// reciprocal square root instead of a square root and a division (or two).
+template <class T>
+inline T weight_from_inverse(T inv_dist, T re) {
+  return re * inv_dist - T(1);
+}
+
+template <class T>
+inline void viscosity_pair_from_inverse(T inv_dist, T re, T dux, T duy, T duz, T& sx, T& sy, T& sz) {
+  const T w = weight_from_inverse(inv_dist, re);
+  sx += dux * w;
+  sy += duy * w;
+  sz += duz * w;
+}
+
+template <class T>
+inline void pressure_gradient_pair_from_inverse(T dx, T dy, T dz, T inv_dist, T re, T dp, T& sx,
+                                                T& sy, T& sz) {
+  const T w = weight_from_inverse(inv_dist, re) * (dp * (inv_dist * inv_dist));
+  sx += dx * w;
+  sy += dy * w;
+  sz += dz * w;
+}
+
 }  // namespace mps

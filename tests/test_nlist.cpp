@@ -70,7 +70,7 @@ TEST(NeighbourList, EveryPairInsideReIsListedAfterTheParticlesMove) {
   nlist_avx512::bucket(s);
   nlist_avx512::relocate(s);
   auto listed = [&](int k, int j) {
-    for (int e = s.list_start[k]; e < s.list_start[k + 1]; ++e)
+    for (int e = s.list_begin[k]; e < s.list_end[k]; ++e)
       if (s.list[e] == j) return true;
     return false;
   };
@@ -81,6 +81,49 @@ TEST(NeighbourList, EveryPairInsideReIsListedAfterTheParticlesMove) {
   nlist_avx512::ensure_list(s);
   EXPECT_TRUE(listed(0, 1) && listed(1, 0)) << "pair at " << r / l0 << " l0 missing from the list";
   EXPECT_EQ(s.list_rebuilds, 1);
+}
+
+
+// Partial rebuilds: a particle that moved a medium distance (less than skin / 2) and one that
+// moved a large one (more than skin / 2, less than skin) approach head-on from just beyond the
+// list radius and end inside re. The rule must rebuild both lists (d_medium + max d > skin),
+// not only the fast particle's, and leave a resting particle far away alone.
+TEST(NeighbourList, PartialRebuildRelistsEveryListThatCanMissAPair) {
+  if (!find_variant("nlist_avx512")->availability().available) GTEST_SKIP() << "no AVX-512";
+  const double l0 = 0.02, dt = 5e-4;
+  const Params params = make_params(Physics{}, l0, dt, {0.0, 0.0, 0.0}, {0.4, 0.4, 0.4});
+  const double skin = params.bucket_edge - params.re, medium = 0.4 * skin, fast = 0.7 * skin;
+  const double gap = params.bucket_edge + 0.01 * l0;  // re + skin + 0.01 l0
+  ASSERT_LT(gap - medium - fast, params.re);
+  ParticleSet three;
+  three.resize(3);
+  const double x[3] = {0.1, 0.1 + gap, 0.3}, speed[3] = {medium / dt, -fast / dt, 0.0};
+  for (int i = 0; i < 3; ++i) {
+    three.type[i] = kFluid;
+    three.pos[3 * i] = x[i], three.pos[3 * i + 1] = three.pos[3 * i + 2] = 0.2;
+    three.vel[3 * i] = speed[i];
+  }
+  NlistState s(params, {});
+  s.load(three);
+  nlist_avx512::bucket(s);
+  nlist_avx512::relocate(s);
+  const auto listed = [&](int i, int j) {
+    const int k = s.where[i], m = s.where[j];
+    for (int e = s.list_begin[k]; e < s.list_end[k]; ++e)
+      if (s.list[e] == m) return true;
+    return false;
+  };
+  EXPECT_FALSE(listed(0, 1));
+  // Gravity would add g dt^2 to each displacement: the particles float for this test.
+  for (int i = 0; i < 3; ++i) s.ax[s.where[i]] = s.ay[s.where[i]] = s.az[s.where[i]] = 0.0;
+  s.params.gravity = {0.0, 0.0, 0.0};
+  nlist_avx512::update1(s);
+  ASSERT_LT(std::abs(s.x[s.where[1]] - s.x[s.where[0]]), params.re);
+  nlist_avx512::ensure_list(s);
+  EXPECT_TRUE(listed(0, 1)) << "the medium particle's list misses the fast one";
+  EXPECT_TRUE(listed(1, 0)) << "the fast particle's list misses the medium one";
+  EXPECT_EQ(s.list_partial_rebuilds, 1);
+  EXPECT_EQ(s.particles_relisted, 2);  // not the resting particle
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ inline __m512d gather(const Block& b, __mmask8 m, const double* a) {
 template <class F>
 inline void for_each_listed(const NlistState& s, int k, F&& f) {
   const int* list = s.list.data();
-  const int first = s.list_start[k], end = s.list_start[k + 1];
+  const int first = s.list_begin[k], end = s.list_end[k];
   const __m512d xi = _mm512_set1_pd(s.x[k]), yi = _mm512_set1_pd(s.y[k]), zi = _mm512_set1_pd(s.z[k]);
   const __m512d floor2 = _mm512_set1_pd(s.params.min_dist2);
   for (int q = first; q < end; q += 8) {

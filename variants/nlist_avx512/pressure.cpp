@@ -1,4 +1,4 @@
-// nlist_avx512 pressure (MkPrs): number density over the neighbour list; walls the list build
+// nlist_avx512 pressure (MkPrs): number density over the neighbour list, w from a refined 1/r; walls the list build
 // found dry (when the scene skips them) get P = 0 without a walk.
 #include "variants/nlist_avx512/kernels.hpp"
 #include "variants/nlist_avx512/neighbours.hpp"
@@ -20,7 +20,7 @@ void pressure(NlistState& s) {
     __m512d ni = _mm512_setzero_pd();
     for_each_listed(s, k, [&](const Block& b) {
       const __mmask8 m = simd::below(b.live, b.dist2, re2);
-      ni = _mm512_mask_add_pd(ni, m, ni, simd::weight(m, b.dist2, re));
+      ni = _mm512_mask_add_pd(ni, m, ni, simd::weight_from_inverse(m, simd::inverse_distance(b.dist2), re));
     });
     s.p[k] = pressure_of(_mm512_reduce_add_pd(ni), p.n0, p.A2, p.density);
   }

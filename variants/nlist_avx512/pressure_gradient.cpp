@@ -1,6 +1,7 @@
 // nlist_avx512 pressure gradient (PrsGrdTrm) in one walk of the list: the masked minimum, and
 // the in-range pairs (d, r^2, P_j) compacted with compress stores into a per-thread buffer; the
-// gradient sum then runs over dense blocks of in-range pairs only.
+// gradient sum then runs over dense blocks of in-range pairs only, with 1/r from one refined
+// reciprocal square root (no square root, no division).
 #include <algorithm>
 
 #include "variants/nlist_avx512/kernels.hpp"
@@ -14,7 +15,7 @@ void pressure_gradient(NlistState& s) {
   const int n = s.live;
   const double inv_density = 1.0 / p.density;
   int longest = 0;
-  for (int k = 0; k < n; ++k) longest = std::max(longest, s.list_start[k + 1] - s.list_start[k]);
+  for (int k = 0; k < n; ++k) longest = std::max(longest, s.list_end[k] - s.list_begin[k]);
 #pragma omp parallel
   {
     // dx, dy, dz, r^2, P_j of the in-range pairs of one particle (room for a full last block).
@@ -44,9 +45,10 @@ void pressure_gradient(NlistState& s) {
       __m512d sx = _mm512_setzero_pd(), sy = sx, sz = sx;
       for (int q = 0; q < count; q += 8) {
         const __mmask8 m = simd::tail_mask(count - q);
-        simd::pressure_gradient_pair(m, _mm512_maskz_loadu_pd(m, cx + q), _mm512_maskz_loadu_pd(m, cy + q),
-                                     _mm512_maskz_loadu_pd(m, cz + q), _mm512_maskz_loadu_pd(m, cd + q), re,
-                                     _mm512_sub_pd(_mm512_maskz_loadu_pd(m, cp + q), pmin), sx, sy, sz);
+        const __m512d inv_dist = simd::inverse_distance(_mm512_mask_loadu_pd(re2, m, cd + q));
+        simd::pressure_gradient_pair_from_inverse(m, _mm512_maskz_loadu_pd(m, cx + q), _mm512_maskz_loadu_pd(m, cy + q),
+                                                  _mm512_maskz_loadu_pd(m, cz + q), inv_dist, re,
+                                                  _mm512_sub_pd(_mm512_maskz_loadu_pd(m, cp + q), pmin), sx, sy, sz);
       }
       s.ax[k] = _mm512_reduce_add_pd(sx) * inv_density * p.A3;
       s.ay[k] = _mm512_reduce_add_pd(sy) * inv_density * p.A3;

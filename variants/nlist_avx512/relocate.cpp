@@ -1,9 +1,14 @@
 // nlist_avx512 neighbour list (in the table's relocate slot: the layout's per-step set-up):
 // for every particle the sorted indices within re + skin, from the 9 contiguous rows of its 27
-// buckets, 8 candidates a step, kept with compress stores. Built in parallel, each thread a
-// contiguous range of particles, then joined.
+// buckets. The distance test runs on 16 float lanes, on coordinates taken relative to the
+// domain's corner in double before rounding, against a radius widened by the rounding bound,
+// so the list holds every pair the fp64 test would keep (and a few more, which the kernels'
+// fp64 cutoffs drop); kept with compress stores. Built in parallel straight into one buffer,
+// each thread a contiguous range of particles in a region sized by its candidates. Mid-step,
+// only the lists that can have missed a pair are rebuilt (ensure_list).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <omp.h>
 
 #include "kernels/dry_walls.hpp"
@@ -14,95 +19,158 @@ namespace mps::nlist_avx512 {
 
 namespace {
 
+constexpr std::size_t kOverrun = 16;  // each compress stores a whole register
+
+// Float coordinates relative to the domain's corner (ghosts at +inf).
+void refresh_float_coordinates(NlistState& s) {
+  const Params& p = s.params;
+  const int n = static_cast<int>(s.size());
+  s.xf.resize(n), s.yf.resize(n), s.zf.resize(n);
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < n; ++k) {
+    s.xf[k] = static_cast<float>(s.x[k] - p.domain_min[0]);
+    s.yf[k] = static_cast<float>(s.y[k] - p.domain_min[1]);
+    s.zf[k] = static_cast<float>(s.z[k] - p.domain_min[2]);
+  }
+}
+
+// The list radius in float: each coordinate carries at most half an ulp of the domain's extent
+// (doubled for particles just outside, about to leave), a difference at most one such ulp per
+// axis, the float sums a few ulp of r^2; the radius is widened by twice both.
+__m512 float_list_radius2(const NlistState& s) {
+  const Params& p = s.params;
+  const double extent = 2.0 * std::max({p.domain_max[0] - p.domain_min[0], p.domain_max[1] - p.domain_min[1],
+                                        p.domain_max[2] - p.domain_min[2]});
+  const float inf = std::numeric_limits<float>::infinity();
+  const double ulp = std::nextafter(static_cast<float>(extent), inf) - static_cast<float>(extent);
+  const double widened = (std::sqrt(s.list_radius2) + 2.0 * std::sqrt(3.0) * ulp) * (1.0 + 1e-6);
+  return _mm512_set1_ps(std::nextafter(static_cast<float>(widened * widened), inf));
+}
+
+// The first bucket of k's rows (x offset -1) and k's bucket row and layer.
+inline int row_origin(const Params& p, const NlistState& s, int k, int& iy, int& iz) {
+  const int ix = bucket_coord(s.x[k], p.domain_min[0], p.bucket_edge_inv);
+  iy = bucket_coord(s.y[k], p.domain_min[1], p.bucket_edge_inv);
+  iz = bucket_coord(s.z[k], p.domain_min[2], p.bucket_edge_inv);
+  return ix - 1;
+}
+
+// How long k's list can be: the candidates of its 9 rows.
+inline std::size_t candidates(const NlistState& s, int k) {
+  const Params& p = s.params;
+  const int* start = s.bucket_start.data();
+  int iy, iz;
+  const int x0 = row_origin(p, s, k, iy, iz);
+  std::size_t total = 0;
+  for (int jz = iz - 1; jz <= iz + 1; ++jz)
+    for (int jy = iy - 1; jy <= iy + 1; ++jy) {
+      const int b = jz * p.nbxy + jy * p.nbx + x0;
+      total += start[b + 3] - start[b];
+    }
+  return total;
+}
+
+// Writes k's list at out (room for candidates(k) + kOverrun) and returns its end.
+inline int* write_list(const NlistState& s, __m512 radius2, int k, int* out) {
+  const Params& p = s.params;
+  const int* start = s.bucket_start.data();
+  const __m512i lanes = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);
+  int iy, iz;
+  const int x0 = row_origin(p, s, k, iy, iz);
+  const __m512 xi = _mm512_set1_ps(s.xf[k]), yi = _mm512_set1_ps(s.yf[k]), zi = _mm512_set1_ps(s.zf[k]);
+  const __m512i self = _mm512_set1_epi32(k);
+  for (int jz = iz - 1; jz <= iz + 1; ++jz)
+    for (int jy = iy - 1; jy <= iy + 1; ++jy) {
+      const int b = jz * p.nbxy + jy * p.nbx + x0;
+      const int first = start[b], end = start[b + 3];
+      for (int j = first; j < end; j += 16) {
+        const int left = end - j;
+        const __mmask16 tail = left >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << left) - 1);
+        const __m512 dx = _mm512_sub_ps(_mm512_maskz_loadu_ps(tail, s.xf.data() + j), xi);
+        const __m512 dy = _mm512_sub_ps(_mm512_maskz_loadu_ps(tail, s.yf.data() + j), yi);
+        const __m512 dz = _mm512_sub_ps(_mm512_maskz_loadu_ps(tail, s.zf.data() + j), zi);
+        const __m512 d2 =
+            _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)), _mm512_mul_ps(dz, dz));
+        const __m512i idx = _mm512_add_epi32(_mm512_set1_epi32(j), lanes);
+        const __mmask16 near = _mm512_mask_cmp_ps_mask(tail, d2, radius2, _CMP_LT_OQ);
+        const __mmask16 keep = _mm512_mask_cmpneq_epi32_mask(near, idx, self);
+        // Compress in a register and store all 16 lanes (the room allows it): a compress
+        // straight to memory is several times slower.
+        _mm512_storeu_si512(out, _mm512_maskz_compress_epi32(keep, idx));
+        out += __builtin_popcount(keep);
+      }
+    }
+  return out;
+}
+
 void build_list(NlistState& s) {
   const Params& p = s.params;
   const int n = static_cast<int>(s.size()), live = s.live;
-  s.list_start.assign(n + 1, 0);
+  s.list_begin.assign(n, 0);
+  s.list_end.assign(n, 0);
   s.dry.assign(n, 0);
   // Walls with no fluid in their 27 buckets need no list when the scene skips them.
   const auto wet = wet_buckets_if_skipping(p, live, s.type.data(), s.x.data(), s.y.data(), s.z.data(), 1);
-  std::vector<std::vector<int>> parts;
-  std::vector<int> offsets;
+  refresh_float_coordinates(s);
+  const __m512 radius2 = float_list_radius2(s);
+  std::vector<std::size_t> region;
 #pragma omp parallel
   {
     const int threads = omp_get_num_threads(), t = omp_get_thread_num();
 #pragma omp single
-    {
-      parts.resize(threads);
-      offsets.assign(threads + 1, 0);
-    }
+    region.assign(threads + 1, 0);
     const int lo = static_cast<int>(static_cast<long>(live) * t / threads);
     const int hi = static_cast<int>(static_cast<long>(live) * (t + 1) / threads);
-    std::vector<int>& mine = parts[t];
-    // Room for every candidate of a particle's 9 rows (plus a full register) before each
-    // particle; the list is written through a raw pointer and trimmed at the end.
-    std::size_t count = 0;
-    auto room_for = [&](std::size_t more) {
-      if (mine.size() < count + more + 16) mine.resize(std::max(2 * mine.size(), count + more + 16));
-    };
-    room_for(static_cast<std::size_t>(hi - lo) * 48);
-    const int* start = s.bucket_start.data();
-    const __m512d radius2 = _mm512_set1_pd(s.list_radius2);
+    std::size_t room = kOverrun;
+    for (int k = lo; k < hi; ++k)
+      if (s.type[k] != kGhost) room += candidates(s, k);
+    region[t + 1] = room;
+#pragma omp barrier
+#pragma omp single
+    {
+      for (int q = 0; q < threads; ++q) region[q + 1] += region[q];
+      if (s.list.size() < region[threads]) s.list.resize(region[threads] + region[threads] / 4);
+    }
+    int* const base = s.list.data();
+    int* out = base + region[t];
     for (int k = lo; k < hi; ++k) {
+      const int begin = static_cast<int>(out - base);
+      s.list_begin[k] = s.list_end[k] = begin;
       // A particle that became a ghost since the sort (a rebuild mid-step) has no list.
       const bool ghost = s.type[k] == kGhost;
       if (ghost || dry_wall(p, wet, s.type[k], s.x[k], s.y[k], s.z[k])) {
         s.dry[k] = !ghost;
-        s.list_start[k + 1] = static_cast<int>(count);
         continue;
       }
-      const int ix = bucket_coord(s.x[k], p.domain_min[0], p.bucket_edge_inv);
-      const int iy = bucket_coord(s.y[k], p.domain_min[1], p.bucket_edge_inv);
-      const int iz = bucket_coord(s.z[k], p.domain_min[2], p.bucket_edge_inv);
-      const __m512d xi = _mm512_set1_pd(s.x[k]), yi = _mm512_set1_pd(s.y[k]), zi = _mm512_set1_pd(s.z[k]);
-      const __m512i self = _mm512_set1_epi32(k), lanes = _mm512_set_epi32(0, 0, 0, 0, 0, 0, 0, 0, 7, 6, 5, 4, 3, 2, 1, 0);
-      std::size_t candidates = 0;
-      for (int jz = iz - 1; jz <= iz + 1; ++jz)
-        for (int jy = iy - 1; jy <= iy + 1; ++jy) {
-          const int b = jz * p.nbxy + jy * p.nbx + ix - 1;
-          candidates += start[b + 3] - start[b];
-        }
-      room_for(candidates);
-      int* out = mine.data() + count;
-      for (int jz = iz - 1; jz <= iz + 1; ++jz)
-        for (int jy = iy - 1; jy <= iy + 1; ++jy) {
-          const int b = jz * p.nbxy + jy * p.nbx + ix - 1;
-          const int first = start[b], end = start[b + 3];
-          for (int j = first; j < end; j += 8) {
-            const __mmask8 tail = simd::tail_mask(end - j);
-            const __m512d dx = _mm512_sub_pd(_mm512_maskz_loadu_pd(tail, s.x.data() + j), xi);
-            const __m512d dy = _mm512_sub_pd(_mm512_maskz_loadu_pd(tail, s.y.data() + j), yi);
-            const __m512d dz = _mm512_sub_pd(_mm512_maskz_loadu_pd(tail, s.z.data() + j), zi);
-            const __m512d d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)),
-                                             _mm512_mul_pd(dz, dz));
-            const __m512i idx = _mm512_add_epi32(_mm512_set1_epi32(j), lanes);
-            const __mmask8 near = _mm512_mask_cmp_pd_mask(tail, d2, radius2, _CMP_LT_OQ);
-            const __mmask16 keep = _mm512_mask_cmpneq_epi32_mask(static_cast<__mmask16>(near), idx, self);
-            // Compress in a register and store all 16 lanes (the room allows it): a compress
-            // straight to memory is several times slower.
-            _mm512_storeu_si512(out, _mm512_maskz_compress_epi32(keep, idx));
-            out += __builtin_popcount(keep);
-          }
-        }
-      count = static_cast<std::size_t>(out - mine.data());
-      s.list_start[k + 1] = static_cast<int>(count);  // local end, made global below
+      out = write_list(s, radius2, k, out);
+      s.list_end[k] = static_cast<int>(out - base);
     }
-    mine.resize(count);
-#pragma omp barrier
-#pragma omp single
-    {
-      for (int q = 0; q < threads; ++q) offsets[q + 1] = offsets[q] + static_cast<int>(parts[q].size());
-      s.list.resize(offsets[threads]);
-    }
-    std::copy(mine.begin(), mine.end(), s.list.begin() + offsets[t]);
-    for (int k = lo; k < hi; ++k) s.list_start[k + 1] += offsets[t];
   }
-  for (int k = live; k < n; ++k) s.list_start[k + 1] = s.list_start[live];
+  s.list_used = region.back();
   s.x0.assign(s.x.begin(), s.x.end());
   s.y0.assign(s.y.begin(), s.y.end());
   s.z0.assign(s.z.begin(), s.z.end());
   s.moved = false;
+  s.relisted_since_build = false;
   ++s.list_builds;
+}
+
+// New lists for the particles in `which`, appended after the buffer's used part.
+void relist(NlistState& s, const std::vector<int>& which) {
+  refresh_float_coordinates(s);
+  const __m512 radius2 = float_list_radius2(s);
+  const int m = static_cast<int>(which.size());
+  std::vector<std::size_t> at(m + 1, s.list_used);
+  for (int q = 0; q < m; ++q) at[q + 1] = at[q] + candidates(s, which[q]) + kOverrun;
+  if (s.list.size() < at[m]) s.list.resize(at[m] + at[m] / 4);
+  int* const base = s.list.data();
+#pragma omp parallel for schedule(dynamic, 16)
+  for (int q = 0; q < m; ++q) {
+    const int k = which[q];
+    s.list_begin[k] = static_cast<int>(at[q]);
+    s.list_end[k] = static_cast<int>(write_list(s, radius2, k, base + at[q]) - base);
+  }
+  s.list_used = at[m];
 }
 
 }  // namespace
@@ -112,19 +180,43 @@ void relocate(NlistState& s) { build_list(s); }
 void ensure_list(NlistState& s) {
   if (!s.moved) return;
   s.moved = false;
+  // After a partial rebuild the lists date from two instants; any further move rebuilds all
+  // (this happens only on output steps, whose pressure follows update2).
+  if (s.relisted_since_build) {
+    build_list(s);
+    ++s.list_rebuilds;
+    return;
+  }
   const int live = s.live;
+  s.moved_by.resize(live);
   double worst = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : worst)
   for (int k = 0; k < live; ++k) {
-    if (s.type[k] != kFluid) continue;  // walls do not move; ghosts are far away on purpose
-    const double dx = s.x[k] - s.x0[k], dy = s.y[k] - s.y0[k], dz = s.z[k] - s.z0[k];
-    worst = std::max(worst, dx * dx + dy * dy + dz * dz);
+    double d = 0.0;  // walls do not move; ghosts are far away on purpose and have no list
+    if (s.type[k] == kFluid) {
+      const double dx = s.x[k] - s.x0[k], dy = s.y[k] - s.y0[k], dz = s.z[k] - s.z0[k];
+      d = std::sqrt(dx * dx + dy * dy + dz * dz);
+    }
+    s.moved_by[k] = d;
+    worst = std::max(worst, d);
   }
-  // Both ends of a pair may have moved: the list is complete while 2 max|dx| < skin.
-  if (4.0 * worst >= s.skin * s.skin) {
+  // A pair (i, j) missing from i's list was at least re + skin apart at the build; it can be
+  // inside re now only if d_i + d_j > skin, so only when d_i + max d > skin. Every list is
+  // complete while 2 max d < skin; past that, the lists with d_i + max d >= skin are rebuilt
+  // (all of them once max d >= skin).
+  if (2.0 * worst < s.skin) return;
+  ++s.list_rebuilds;
+  if (worst >= s.skin) {
     build_list(s);
-    ++s.list_rebuilds;
+    return;
   }
+  std::vector<int> which;
+  for (int k = 0; k < live; ++k)
+    if (s.type[k] == kFluid && s.moved_by[k] + worst >= s.skin) which.push_back(k);
+  relist(s, which);
+  s.relisted_since_build = true;
+  ++s.list_partial_rebuilds;
+  s.particles_relisted += static_cast<long>(which.size());
 }
 
 }  // namespace mps::nlist_avx512

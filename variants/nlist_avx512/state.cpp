@@ -31,8 +31,11 @@ void NlistState::load(const ParticleSet& s) {
   // Until the first bucket build (which sorts), the ghosts are not yet at the end.
   live = static_cast<int>(n);
   bucket_start.assign(params.buckets + 1, 0);
-  list_start.assign(n + 1, 0);
+  list_begin.assign(n, 0);
+  list_end.assign(n, 0);
   list.clear();
+  list_used = 0;
+  relisted_since_build = false;
   x0.assign(n, 0.0), y0.assign(n, 0.0), z0.assign(n, 0.0);
   moved = false;
 }
@@ -59,9 +62,12 @@ const ParticleSet& NlistState::canonical() const {
 }
 
 std::vector<std::pair<std::string, double>> NlistState::counters() const {
-  const double entries = static_cast<double>(list.size());
+  double entries = 0;
+  for (int k = 0; k < live; ++k) entries += list_end[k] - list_begin[k];
   return {{"neighbour_list_builds", static_cast<double>(list_builds)},
           {"neighbour_list_rebuilds_mid_step", static_cast<double>(list_rebuilds)},
+          {"neighbour_list_partial_rebuilds", static_cast<double>(list_partial_rebuilds)},
+          {"neighbour_list_particles_relisted", static_cast<double>(particles_relisted)},
           {"neighbour_list_entries_per_particle", live ? entries / live : 0.0}};
 }
 

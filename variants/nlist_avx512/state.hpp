@@ -26,18 +26,23 @@ struct NlistState {
   std::vector<std::array<double, 3>> left_at;  // a ghost's last position (others unused)
   std::vector<int> bucket_start;               // bucket b holds sorted [start[b], start[b + 1])
   int live = 0;                                // particles before the ghosts
-  // The neighbour list: for each sorted k, list[list_start[k] .. list_start[k + 1]) are the
-  // sorted indices within list_radius of k when it was built (the 27 buckets' candidates, in
-  // the walk order), and x0/y0/z0 the positions then. Valid while every particle has moved
-  // less than skin / 2 since: a pair inside re now was inside re + skin then.
-  std::vector<int> list_start, list;
+  // The neighbour list: for each sorted k, list[list_begin[k] .. list_end[k]) are the sorted
+  // indices within list_radius of k when its list was built (the 27 buckets' candidates, in
+  // the walk order; lists rebuilt mid-step are appended after list_used), and x0/y0/z0 the
+  // positions at the last full build. Valid while every particle has moved less than skin / 2
+  // since: a pair inside re now was inside re + skin then (ensure_list).
+  std::vector<int> list_begin, list_end, list;
+  std::size_t list_used = 0;
   AlignedVector<double> x0, y0, z0;
+  std::vector<double> moved_by;  // distance from x0 at the last check
+  bool relisted_since_build = false;
+  AlignedVector<float> xf, yf, zf;  // the list build's coordinates (relocate.cpp)
   double skin = 0, list_radius2 = 0;
   bool moved = false;  // positions changed since the list was last checked
   std::vector<unsigned char> dry;  // per sorted index: a wall whose pressure is 0 (no list)
   std::vector<int> key, order;     // the sort's scratch
   AlignedVector<double> scratch;
-  long list_builds = 0, list_rebuilds = 0;
+  long list_builds = 0, list_rebuilds = 0, list_partial_rebuilds = 0, particles_relisted = 0;
   unsigned char lane_mask;  // 0xFF; see variants/common/fault.hpp
 
   mutable ParticleSet cache;

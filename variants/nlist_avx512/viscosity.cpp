@@ -1,4 +1,5 @@
-// nlist_avx512 viscosity (VscTrm): the neighbour list, 8 entries a step, velocities gathered.
+// nlist_avx512 viscosity (VscTrm): the neighbour list, 8 entries a step, velocities gathered,
+// w from a refined 1/r.
 #include "variants/nlist_avx512/kernels.hpp"
 #include "variants/nlist_avx512/neighbours.hpp"
 
@@ -16,7 +17,7 @@ void viscosity(NlistState& s) {
     for_each_listed(s, k, [&](const Block& b) {
       const __mmask8 m = simd::below(b.live, b.dist2, re2);
       if (!m) return;
-      simd::viscosity_pair(m, b.dist2, re, _mm512_sub_pd(gather(b, m, s.u.data()), ui),
+      simd::viscosity_pair_from_inverse(m, simd::inverse_distance(b.dist2), re, _mm512_sub_pd(gather(b, m, s.u.data()), ui),
                            _mm512_sub_pd(gather(b, m, s.v.data()), vi),
                            _mm512_sub_pd(gather(b, m, s.w.data()), wi), sx, sy, sz);
     });
