@@ -126,5 +126,27 @@ TEST(NeighbourList, PartialRebuildRelistsEveryListThatCanMissAPair) {
   EXPECT_EQ(s.particles_relisted, 2);  // not the resting particle
 }
 
+
+// 1/r from the refined reciprocal square root, against 1/sqrt in long double over every r^2 a
+// kernel can see (the separation floor to beyond the list radius, at several spacings): within
+// 4 ulp. One Newton step fewer gives about 1e-8 and fails.
+TEST(NeighbourList, InverseDistanceIsWithinFourUlp) {
+  if (!find_variant("nlist_avx512")->availability().available) GTEST_SKIP() << "no AVX-512";
+  std::vector<double> dist2, inv;
+  for (double l0 : {1e-3, 0.01, 0.02, 0.1}) {
+    const Params p = make_params(Physics{}, l0, 1e-4, {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0});
+    const double lo = p.min_dist2, hi = 1.5 * p.bucket_edge * p.bucket_edge;
+    for (int i = 0; i < 40000; ++i) dist2.push_back(lo * std::pow(hi / lo, (i + 0.5) / 40000));
+  }
+  inv.resize(dist2.size());
+  nlist_avx512::inverse_distances(dist2.data(), inv.data(), static_cast<int>(dist2.size()));
+  double worst = 0;
+  for (std::size_t i = 0; i < dist2.size(); ++i) {
+    const long double exact = 1.0L / std::sqrt(static_cast<long double>(dist2[i]));
+    worst = std::max(worst, static_cast<double>(std::fabs((inv[i] - exact) / exact)));
+  }
+  EXPECT_LT(worst, 4 * 0x1p-52) << "largest relative error " << worst;
+}
+
 }  // namespace
 }  // namespace mps

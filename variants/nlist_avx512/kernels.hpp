@@ -14,4 +14,7 @@ MPS_KERNELS(MPS_DECLARE_KERNEL)
 // neighbour kernels call it after the updates moved particles).
 void ensure_list(NlistState& s);
 
+// simd::inverse_distance on n values (for the accuracy test; n a multiple of 8).
+void inverse_distances(const double* dist2, double* out, int n);
+
 }  // namespace mps::nlist_avx512

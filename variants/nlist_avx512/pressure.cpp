@@ -26,4 +26,8 @@ void pressure(NlistState& s) {
   }
 }
 
+void inverse_distances(const double* dist2, double* out, int n) {
+  for (int i = 0; i < n; i += 8) _mm512_storeu_pd(out + i, simd::inverse_distance(_mm512_loadu_pd(dist2 + i)));
+}
+
 }  // namespace mps::nlist_avx512
