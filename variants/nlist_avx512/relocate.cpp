@@ -103,16 +103,60 @@ inline int* write_list(const NlistState& s, __m512 radius2, int k, int* out) {
   return out;
 }
 
-void build_list(NlistState& s) {
+// The lists of every particle in bucket b at once, right after the sort (each still lies in
+// the bucket it was sorted into): one load of 16 candidates serves all of them, and the loop
+// exits that mispredict are paid once per bucket, not once per particle. members[q]'s list
+// goes to outs[q] (room for the bucket's candidates + kOverrun each), advanced past its end.
+inline void write_bucket_lists(const NlistState& s, __m512 radius2, int b, const int* members, int m,
+                               int** outs) {
   const Params& p = s.params;
-  const int n = static_cast<int>(s.size()), live = s.live;
-  s.list_begin.assign(n, 0);
-  s.list_end.assign(n, 0);
-  s.dry.assign(n, 0);
-  // Walls with no fluid in their 27 buckets need no list when the scene skips them.
-  const auto wet = wet_buckets_if_skipping(p, live, s.type.data(), s.x.data(), s.y.data(), s.z.data(), 1);
-  refresh_float_coordinates(s);
-  const __m512 radius2 = float_list_radius2(s);
+  const int* start = s.bucket_start.data();
+  const __m512i lanes = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy) {
+      const int row = b + dz * p.nbxy + dy * p.nbx - 1;
+      const int first = start[row], end = start[row + 3];
+      for (int j = first; j < end; j += 16) {
+        const int left = end - j;
+        const __mmask16 tail = left >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << left) - 1);
+        const __m512 xj = _mm512_maskz_loadu_ps(tail, s.xf.data() + j);
+        const __m512 yj = _mm512_maskz_loadu_ps(tail, s.yf.data() + j);
+        const __m512 zj = _mm512_maskz_loadu_ps(tail, s.zf.data() + j);
+        const __m512i idx = _mm512_add_epi32(_mm512_set1_epi32(j), lanes);
+        for (int q = 0; q < m; ++q) {
+          const int k = members[q];
+          const __m512 dx = _mm512_sub_ps(xj, _mm512_set1_ps(s.xf[k]));
+          const __m512 dy2 = _mm512_sub_ps(yj, _mm512_set1_ps(s.yf[k]));
+          const __m512 dz2 = _mm512_sub_ps(zj, _mm512_set1_ps(s.zf[k]));
+          const __m512 d2 =
+              _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy2, dy2)), _mm512_mul_ps(dz2, dz2));
+          const __mmask16 near = _mm512_mask_cmp_ps_mask(tail, d2, radius2, _CMP_LT_OQ);
+          const __mmask16 keep = _mm512_mask_cmpneq_epi32_mask(near, idx, _mm512_set1_epi32(k));
+          _mm512_storeu_si512(outs[q], _mm512_maskz_compress_epi32(keep, idx));
+          outs[q] += __builtin_popcount(keep);
+        }
+      }
+    }
+}
+
+// Candidates of bucket b's 9 rows.
+inline std::size_t bucket_candidates(const NlistState& s, int b) {
+  const Params& p = s.params;
+  const int* start = s.bucket_start.data();
+  std::size_t total = 0;
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy) {
+      const int row = b + dz * p.nbxy + dy * p.nbx - 1;
+      total += start[row + 3] - start[row];
+    }
+  return total;
+}
+
+// After particles moved (a full rebuild mid-step): each particle's list from the buckets
+// around where it is now, each thread a contiguous range of particles.
+void build_each_list(NlistState& s, const std::vector<unsigned char>& wet, __m512 radius2) {
+  const Params& p = s.params;
+  const int live = s.live;
   std::vector<std::size_t> region;
 #pragma omp parallel
   {
@@ -147,6 +191,76 @@ void build_list(NlistState& s) {
     }
   }
   s.list_used = region.back();
+}
+
+// Right after the sort: every list, bucket by bucket, each thread the buckets whose first
+// particle falls in its share of the particles.
+void build_sorted_lists(NlistState& s, const std::vector<unsigned char>& wet, __m512 radius2) {
+  const Params& p = s.params;
+  const int live = s.live;
+  const int* start = s.bucket_start.data();
+  std::vector<std::size_t> region;
+#pragma omp parallel
+  {
+    const int threads = omp_get_num_threads(), t = omp_get_thread_num();
+#pragma omp single
+    region.assign(threads + 1, 0);
+    const int lo = static_cast<int>(static_cast<long>(live) * t / threads);
+    const int hi = static_cast<int>(static_cast<long>(live) * (t + 1) / threads);
+    const int b_lo = static_cast<int>(std::lower_bound(start, start + p.buckets, lo) - start);
+    const int b_hi = t == threads - 1 ? p.buckets : static_cast<int>(std::lower_bound(start, start + p.buckets, hi) - start);
+    std::size_t room = 0;
+    for (int b = b_lo; b < b_hi; ++b)
+      if (start[b + 1] > start[b]) room += (start[b + 1] - start[b]) * (bucket_candidates(s, b) + kOverrun);
+    region[t + 1] = room;
+#pragma omp barrier
+#pragma omp single
+    {
+      for (int q = 0; q < threads; ++q) region[q + 1] += region[q];
+      if (s.list.size() < region[threads]) s.list.resize(region[threads] + region[threads] / 4);
+    }
+    int* const base = s.list.data();
+    int* out = base + region[t];
+    std::vector<int> members;
+    std::vector<int*> outs;
+    for (int b = b_lo; b < b_hi; ++b) {
+      if (start[b + 1] == start[b]) continue;
+      const std::size_t room_each = bucket_candidates(s, b) + kOverrun;
+      members.clear();
+      outs.clear();
+      for (int k = start[b]; k < start[b + 1]; ++k) {
+        s.list_begin[k] = s.list_end[k] = static_cast<int>(out - base);
+        if (dry_wall(p, wet, s.type[k], s.x[k], s.y[k], s.z[k])) {
+          s.dry[k] = 1;
+          continue;
+        }
+        members.push_back(k);
+        outs.push_back(out);
+        out += room_each;
+      }
+      write_bucket_lists(s, radius2, b, members.data(), static_cast<int>(members.size()), outs.data());
+      for (std::size_t q = 0; q < members.size(); ++q) s.list_end[members[q]] = static_cast<int>(outs[q] - base);
+    }
+  }
+  s.list_used = region.back();
+}
+
+// sorted_now: positions are those of the last sort (every particle in the bucket it was
+// sorted into), so the bucket-by-bucket build applies.
+void build_list(NlistState& s, bool sorted_now) {
+  const Params& p = s.params;
+  const int n = static_cast<int>(s.size()), live = s.live;
+  s.list_begin.assign(n, 0);
+  s.list_end.assign(n, 0);
+  s.dry.assign(n, 0);
+  // Walls with no fluid in their 27 buckets need no list when the scene skips them.
+  const auto wet = wet_buckets_if_skipping(p, live, s.type.data(), s.x.data(), s.y.data(), s.z.data(), 1);
+  refresh_float_coordinates(s);
+  const __m512 radius2 = float_list_radius2(s);
+  if (sorted_now)
+    build_sorted_lists(s, wet, radius2);
+  else
+    build_each_list(s, wet, radius2);
   s.x0.assign(s.x.begin(), s.x.end());
   s.y0.assign(s.y.begin(), s.y.end());
   s.z0.assign(s.z.begin(), s.z.end());
@@ -175,7 +289,7 @@ void relist(NlistState& s, const std::vector<int>& which) {
 
 }  // namespace
 
-void relocate(NlistState& s) { build_list(s); }
+void relocate(NlistState& s) { build_list(s, true); }
 
 void ensure_list(NlistState& s) {
   if (!s.moved) return;
@@ -183,7 +297,7 @@ void ensure_list(NlistState& s) {
   // After a partial rebuild the lists date from two instants; any further move rebuilds all
   // (this happens only on output steps, whose pressure follows update2).
   if (s.relisted_since_build) {
-    build_list(s);
+    build_list(s, false);
     ++s.list_rebuilds;
     return;
   }
@@ -207,7 +321,7 @@ void ensure_list(NlistState& s) {
   if (2.0 * worst < s.skin) return;
   ++s.list_rebuilds;
   if (worst >= s.skin) {
-    build_list(s);
+    build_list(s, false);
     return;
   }
   std::vector<int> which;
