@@ -128,8 +128,8 @@ inline void write_bucket_lists(const NlistState& s, __m512 radius2, int b, const
           const __m512 dx = _mm512_sub_ps(xj, _mm512_set1_ps(s.xf[k]));
           const __m512 dy2 = _mm512_sub_ps(yj, _mm512_set1_ps(s.yf[k]));
           const __m512 dz2 = _mm512_sub_ps(zj, _mm512_set1_ps(s.zf[k]));
-          const __m512 d2 =
-              _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy2, dy2)), _mm512_mul_ps(dz2, dz2));
+          // Fused multiply-adds: this test only has to keep a superset (the radius is widened).
+          const __m512 d2 = _mm512_fmadd_ps(dz2, dz2, _mm512_fmadd_ps(dy2, dy2, _mm512_mul_ps(dx, dx)));
           const __mmask16 near = _mm512_mask_cmp_ps_mask(tail, d2, radius2, _CMP_LT_OQ);
           const __mmask16 keep = _mm512_mask_cmpneq_epi32_mask(near, idx, _mm512_set1_epi32(k));
           _mm512_storeu_si512(outs[q], _mm512_maskz_compress_epi32(keep, idx));
