@@ -109,4 +109,19 @@ inline void pressure_gradient_pair_from_inverse(T dx, T dy, T dz, T inv_dist, T 
   sz += dz * w;
 }
 
+// The pressure gradient in one walk: sum (P_j - Pmin) d q = sum P_j d q - Pmin sum d q with
+// q = w(r) / r^2, so Pmin (known only after the walk) enters once at the end:
+// grad = a - Pmin b with a += P_j d q, b += d q.
+template <class T>
+inline void pressure_gradient_terms_from_inverse(T dx, T dy, T dz, T inv_dist, T re, T pj, T (&a)[3],
+                                                 T (&b)[3]) {
+  const T q = weight_from_inverse(inv_dist, re) * (inv_dist * inv_dist);
+  const T d[3] = {dx, dy, dz};
+  for (int c = 0; c < 3; ++c) {
+    const T dq = d[c] * q;
+    b[c] += dq;
+    a[c] += dq * pj;
+  }
+}
+
 }  // namespace mps

@@ -1,5 +1,6 @@
-// nlist_avx512 neighbour walks: the list of particle k, 8 entries at a time, indices loaded and
-// coordinates gathered (the sorted layout keeps them close in memory); masks for the tail.
+// nlist_avx512 neighbour walks: the padded lists of 8 particles at a time, one lane each (no
+// reduction across lanes, no loop exit per particle), indices loaded and coordinates gathered
+// (the sorted layout keeps them close in memory); or one particle's own list, 8 entries a step.
 // No type test: ghosts sit at +inf, so no distance to them is inside any radius. AVX-512
 // translation units only.
 #pragma once
@@ -34,6 +35,41 @@ inline void for_each_listed(const NlistState& s, int k, F&& f) {
     b.dx = _mm512_sub_pd(gather(b, tail, s.x.data()), xi);
     b.dy = _mm512_sub_pd(gather(b, tail, s.y.data()), yi);
     b.dz = _mm512_sub_pd(gather(b, tail, s.z.data()), zi);
+    b.dist2 = simd::separation2(b.dx, b.dy, b.dz, floor2);
+    f(b);
+  }
+}
+
+// The particles of group g (8g .. 8g + 7, one lane each) that a kernel works for: non-ghosts
+// (all = true) or fluid only, within the live range.
+inline __mmask8 group_targets(const NlistState& s, int g, bool all) {
+  const int k0 = 8 * g;
+  const __mmask16 tail = static_cast<__mmask16>(simd::tail_mask(s.live - k0));
+  const __m512i type = _mm512_maskz_loadu_epi32(tail, s.type.data() + k0);
+  const __mmask16 m = all ? _mm512_mask_cmpneq_epi32_mask(tail, type, _mm512_set1_epi32(kGhost))
+                          : _mm512_mask_cmpeq_epi32_mask(tail, type, _mm512_set1_epi32(kFluid));
+  return static_cast<__mmask8>(m);
+}
+
+// Walks the padded lists of group g, one slot (8 lanes, 8 particles) at a time: the lanes in
+// `targets` whose slot holds a neighbour (not the padding) are live; coordinates gathered.
+template <class F>
+inline void for_each_slot(const NlistState& s, int g, __mmask8 targets, F&& f) {
+  const int k0 = 8 * g;
+  const __m512d xi = _mm512_maskz_loadu_pd(targets, s.x.data() + k0);
+  const __m512d yi = _mm512_maskz_loadu_pd(targets, s.y.data() + k0);
+  const __m512d zi = _mm512_maskz_loadu_pd(targets, s.z.data() + k0);
+  const __m512i self = _mm512_add_epi32(_mm512_set1_epi32(k0), _mm512_set_epi32(0, 0, 0, 0, 0, 0, 0, 0, 7, 6, 5, 4, 3, 2, 1, 0));
+  const __m512d floor2 = _mm512_set1_pd(s.params.min_dist2);
+  const int* slot = s.ell.data() + s.ell_offset[g];
+  const __mmask8 lanes = targets & s.lane_mask;
+  for (int t = 0, slots = s.ell_length[g]; t < slots; ++t, slot += 8) {
+    Block b;
+    b.idx = _mm256_load_si256(reinterpret_cast<const __m256i*>(slot));
+    b.live = static_cast<__mmask8>(_mm512_mask_cmpneq_epi32_mask(lanes, _mm512_castsi256_si512(b.idx), self));
+    b.dx = _mm512_sub_pd(gather(b, b.live, s.x.data()), xi);
+    b.dy = _mm512_sub_pd(gather(b, b.live, s.y.data()), yi);
+    b.dz = _mm512_sub_pd(gather(b, b.live, s.z.data()), zi);
     b.dist2 = simd::separation2(b.dx, b.dy, b.dz, floor2);
     f(b);
   }

@@ -1,5 +1,6 @@
-// nlist_avx512 pressure (MkPrs): number density over the neighbour list, w from a refined 1/r; walls the list build
-// found dry (when the scene skips them) get P = 0 without a walk.
+// nlist_avx512 pressure (MkPrs): number density over the padded lists, 8 particles a step, w
+// from a refined 1/r; walls the list build found dry (when the scene skips them) get P = 0
+// without a walk.
 #include "variants/nlist_avx512/kernels.hpp"
 #include "variants/nlist_avx512/neighbours.hpp"
 
@@ -8,21 +9,25 @@ namespace mps::nlist_avx512 {
 void pressure(NlistState& s) {
   ensure_list(s);
   const Params& p = s.params;
-  const int n = s.live;
+  const int groups = (s.live + 7) / 8;
 #pragma omp parallel for schedule(runtime)
-  for (int k = 0; k < n; ++k) {
-    if (s.type[k] == kGhost) continue;
-    if (s.dry[k]) {
-      s.p[k] = 0.0;
-      continue;
-    }
+  for (int g = 0; g < groups; ++g) {
+    const __mmask8 present = group_targets(s, g, true);
+    __mmask8 wet = present;
+    for (int lane = 0; lane < 8; ++lane)
+      if (((present >> lane) & 1) && s.dry[8 * g + lane]) wet &= static_cast<__mmask8>(~(1u << lane));
     const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
     __m512d ni = _mm512_setzero_pd();
-    for_each_listed(s, k, [&](const Block& b) {
+    for_each_slot(s, g, wet, [&](const Block& b) {
       const __mmask8 m = simd::below(b.live, b.dist2, re2);
       ni = _mm512_mask_add_pd(ni, m, ni, simd::weight_from_inverse(m, simd::inverse_distance(b.dist2), re));
     });
-    s.p[k] = pressure_of(_mm512_reduce_add_pd(ni), p.n0, p.A2, p.density);
+    // pressure_of lane by lane: (n - n0) A2 rho where n > n0, else 0 (and 0 for dry walls).
+    const __m512d n0 = _mm512_set1_pd(p.n0);
+    const __mmask8 compressed = _mm512_mask_cmp_pd_mask(wet, ni, n0, _CMP_GT_OQ);
+    const __m512d prs = _mm512_maskz_mul_pd(compressed, _mm512_mul_pd(_mm512_sub_pd(ni, n0), _mm512_set1_pd(p.A2)),
+                                            _mm512_set1_pd(p.density));
+    _mm512_mask_storeu_pd(s.p.data() + 8 * g, present, prs);
   }
 }
 

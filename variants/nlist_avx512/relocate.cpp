@@ -245,6 +245,49 @@ void build_sorted_lists(NlistState& s, const std::vector<unsigned char>& wet, __
   s.list_used = region.back();
 }
 
+// Pads the lists of the given groups (ascending) into the ELLPACK layout, after ell_used.
+void pad_groups(NlistState& s, const std::vector<int>& groups) {
+  const int live = s.live, m = static_cast<int>(groups.size());
+  const int* begin = s.list_begin.data();
+  const int* end = s.list_end.data();
+#pragma omp parallel for schedule(static)
+  for (int q = 0; q < m; ++q) {
+    const int g = groups[q];
+    int longest = 0;
+    for (int k = 8 * g; k < std::min(8 * g + 8, live); ++k) longest = std::max(longest, end[k] - begin[k]);
+    s.ell_length[g] = longest;
+  }
+  std::size_t at = s.ell_used;
+  for (int q = 0; q < m; ++q) {
+    s.ell_offset[groups[q]] = static_cast<int>(at);
+    at += 8 * static_cast<std::size_t>(s.ell_length[groups[q]]);
+  }
+  if (s.ell.size() < at) s.ell.resize(at + at / 4);
+  const int* list = s.list.data();
+#pragma omp parallel for schedule(static)
+  for (int q = 0; q < m; ++q) {
+    const int g = groups[q], slots = s.ell_length[g];
+    int* out = s.ell.data() + s.ell_offset[g];
+    for (int lane = 0; lane < 8; ++lane) {
+      const int k = 8 * g + lane;
+      const int len = k < live ? end[k] - begin[k] : 0;
+      const int* from = k < live ? list + begin[k] : nullptr;
+      for (int t = 0; t < slots; ++t) out[8 * t + lane] = t < len ? from[t] : k;
+    }
+  }
+  s.ell_used = at;
+}
+
+void pad_all(NlistState& s) {
+  const int groups = (s.live + 7) / 8;
+  s.ell_offset.assign(groups, 0);
+  s.ell_length.assign(groups, 0);
+  s.ell_used = 0;
+  std::vector<int> all(groups);
+  for (int g = 0; g < groups; ++g) all[g] = g;
+  pad_groups(s, all);
+}
+
 // sorted_now: positions are those of the last sort (every particle in the bucket it was
 // sorted into), so the bucket-by-bucket build applies.
 void build_list(NlistState& s, bool sorted_now) {
@@ -261,6 +304,7 @@ void build_list(NlistState& s, bool sorted_now) {
     build_sorted_lists(s, wet, radius2);
   else
     build_each_list(s, wet, radius2);
+  pad_all(s);
   s.x0.assign(s.x.begin(), s.x.end());
   s.y0.assign(s.y.begin(), s.y.end());
   s.z0.assign(s.z.begin(), s.z.end());
@@ -285,6 +329,10 @@ void relist(NlistState& s, const std::vector<int>& which) {
     s.list_end[k] = static_cast<int>(write_list(s, radius2, k, base + at[q]) - base);
   }
   s.list_used = at[m];
+  std::vector<int> groups;
+  for (int k : which)
+    if (groups.empty() || groups.back() != k / 8) groups.push_back(k / 8);
+  pad_groups(s, groups);
 }
 
 }  // namespace

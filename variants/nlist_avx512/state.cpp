@@ -35,6 +35,8 @@ void NlistState::load(const ParticleSet& s) {
   list_end.assign(n, 0);
   list.clear();
   list_used = 0;
+  ell.clear(), ell_offset.clear(), ell_length.clear();
+  ell_used = 0;
   relisted_since_build = false;
   x0.assign(n, 0.0), y0.assign(n, 0.0), z0.assign(n, 0.0);
   moved = false;
@@ -62,13 +64,15 @@ const ParticleSet& NlistState::canonical() const {
 }
 
 std::vector<std::pair<std::string, double>> NlistState::counters() const {
-  double entries = 0;
+  double entries = 0, slots = 0;
   for (int k = 0; k < live; ++k) entries += list_end[k] - list_begin[k];
+  for (std::size_t g = 0; g < ell_length.size(); ++g) slots += 8.0 * ell_length[g];
   return {{"neighbour_list_builds", static_cast<double>(list_builds)},
           {"neighbour_list_rebuilds_mid_step", static_cast<double>(list_rebuilds)},
           {"neighbour_list_partial_rebuilds", static_cast<double>(list_partial_rebuilds)},
           {"neighbour_list_particles_relisted", static_cast<double>(particles_relisted)},
-          {"neighbour_list_entries_per_particle", live ? entries / live : 0.0}};
+          {"neighbour_list_entries_per_particle", live ? entries / live : 0.0},
+          {"padded_list_slots_per_particle", live ? slots / live : 0.0}};
 }
 
 }  // namespace mps

@@ -33,6 +33,12 @@ struct NlistState {
   // since: a pair inside re now was inside re + skin then (ensure_list).
   std::vector<int> list_begin, list_end, list;
   std::size_t list_used = 0;
+  // The same lists padded (ELLPACK), as the neighbour kernels read them: group g holds the
+  // particles 8g .. 8g + 7, one SIMD lane each; slot t of lane l is ell[ell_offset[g] + 8 t + l],
+  // ell_length[g] slots, shorter lists padded with the lane's own index (masked off).
+  AlignedVector<int> ell;
+  std::vector<int> ell_offset, ell_length;
+  std::size_t ell_used = 0;
   AlignedVector<double> x0, y0, z0;
   std::vector<double> moved_by;  // distance from x0 at the last check
   bool relisted_since_build = false;
