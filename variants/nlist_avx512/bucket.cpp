@@ -1,6 +1,9 @@
 // nlist_avx512 bucket build: a stable counting sort of the whole state by bucket (ghosts last),
-// so each bucket, and each row of 3 neighbouring buckets, is one contiguous range.
+// so each bucket, and each row of 3 neighbouring buckets, is one contiguous range. Every part
+// runs in parallel: per-thread histograms over contiguous ranges of particles, a two-level scan
+// over (bucket, thread), the scatter, then every array permuted in one parallel region.
 #include <algorithm>
+#include <omp.h>
 
 #include "variants/nlist_avx512/kernels.hpp"
 
@@ -9,12 +12,8 @@ namespace mps::nlist_avx512 {
 namespace {
 
 template <class Array>
-void permute(Array& a, const std::vector<int>& order, Array& scratch) {
-  const int n = static_cast<int>(order.size());
-  scratch.resize(a.size());
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j < n; ++j) scratch[j] = a[order[j]];
-  a.swap(scratch);
+void permute_into(const Array& from, Array& to, const std::vector<int>& order, int lo, int hi) {
+  for (int j = lo; j < hi; ++j) to[j] = from[order[j]];
 }
 
 }  // namespace
@@ -22,23 +21,72 @@ void permute(Array& a, const std::vector<int>& order, Array& scratch) {
 void bucket(NlistState& s) {
   const Params& p = s.params;
   const int n = static_cast<int>(s.size());
-  const int ghosts = p.buckets;  // the key after every bucket
+  const int keys = p.buckets + 1;  // the buckets, then the ghosts
   s.key.resize(n);
   s.order.resize(n);
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < n; ++k) s.key[k] = s.type[k] == kGhost ? ghosts : bucket_of(p, s.x[k], s.y[k], s.z[k]);
-  std::vector<int> start(p.buckets + 2, 0);
-  for (int k = 0; k < n; ++k) ++start[s.key[k] + 1];
-  for (int b = 0; b <= p.buckets; ++b) start[b + 1] += start[b];
-  std::vector<int> fill(start.begin(), start.end() - 1);
-  for (int k = 0; k < n; ++k) s.order[fill[s.key[k]]++] = k;
-  for (auto* a : {&s.x, &s.y, &s.z, &s.u, &s.v, &s.w, &s.ax, &s.ay, &s.az, &s.p}) permute(*a, s.order, s.scratch);
-  std::vector<int> ints;
-  permute(s.type, s.order, ints);
-  permute(s.id, s.order, ints);
-  for (int k = 0; k < n; ++k) s.where[s.id[k]] = k;
-  std::vector<std::array<double, 3>> places;
-  permute(s.left_at, s.order, places);
+  std::vector<std::vector<int>> count;  // count[t][key]: thread t's particles, then its offsets
+  std::vector<int> start(keys + 1, 0), block_total;
+  // Scratch copies of the arrays to permute (sized once; swapped in at the end).
+  AlignedVector<double>* doubles[] = {&s.x, &s.y, &s.z, &s.u, &s.v, &s.w, &s.ax, &s.ay, &s.az, &s.p};
+  constexpr int kDoubles = 10;
+  s.sort_doubles.resize(kDoubles);
+  for (int a = 0; a < kDoubles; ++a) s.sort_doubles[a].resize(n);
+  s.sort_type.resize(n), s.sort_id.resize(n), s.sort_places.resize(n);
+#pragma omp parallel
+  {
+    const int threads = omp_get_num_threads(), t = omp_get_thread_num();
+#pragma omp single
+    {
+      count.assign(threads, {});
+      block_total.assign(threads + 1, 0);
+    }
+    const int lo = static_cast<int>(static_cast<long>(n) * t / threads);
+    const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
+    std::vector<int>& mine = count[t];
+    mine.assign(keys, 0);
+    for (int k = lo; k < hi; ++k) {
+      const int key = s.type[k] == kGhost ? p.buckets : bucket_of(p, s.x[k], s.y[k], s.z[k]);
+      s.key[k] = key;
+      ++mine[key];
+    }
+#pragma omp barrier
+    // Scan over (key, thread) in key-major order, each thread a range of keys: its local sums
+    // first, then the offsets of the earlier ranges.
+    const int key_lo = static_cast<int>(static_cast<long>(keys) * t / threads);
+    const int key_hi = static_cast<int>(static_cast<long>(keys) * (t + 1) / threads);
+    int running = 0;
+    for (int b = key_lo; b < key_hi; ++b)
+      for (int q = 0; q < threads; ++q) running += count[q][b];
+    block_total[t + 1] = running;
+#pragma omp barrier
+    int offset = 0;
+    for (int q = 0; q < t; ++q) offset += block_total[q + 1];
+    for (int b = key_lo; b < key_hi; ++b) {
+      start[b] = offset;
+      for (int q = 0; q < threads; ++q) {
+        const int c = count[q][b];
+        count[q][b] = offset;
+        offset += c;
+      }
+    }
+    if (t == threads - 1) start[keys] = n;
+#pragma omp barrier
+    for (int k = lo; k < hi; ++k) s.order[mine[s.key[k]]++] = k;
+#pragma omp barrier
+    // Every array in sorted order, each thread a contiguous range of destinations.
+    for (int a = 0; a < kDoubles; ++a) permute_into(*doubles[a], s.sort_doubles[a], s.order, lo, hi);
+    permute_into(s.type, s.sort_type, s.order, lo, hi);
+    permute_into(s.left_at, s.sort_places, s.order, lo, hi);
+    for (int j = lo; j < hi; ++j) {
+      const int i = s.id[s.order[j]];
+      s.sort_id[j] = i;
+      s.where[i] = j;
+    }
+  }
+  for (int a = 0; a < kDoubles; ++a) doubles[a]->swap(s.sort_doubles[a]);
+  s.type.swap(s.sort_type);
+  s.id.swap(s.sort_id);
+  s.left_at.swap(s.sort_places);
   s.bucket_start.assign(start.begin(), start.end() - 1);
   s.live = start[p.buckets];
 }

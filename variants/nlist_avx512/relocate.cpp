@@ -221,28 +221,59 @@ void build_sorted_lists(NlistState& s, const std::vector<unsigned char>& wet, __
     }
     int* const base = s.list.data();
     int* out = base + region[t];
+    // Each bucket's lists go to a small scratch first (it stays in cache), then are copied end
+    // to end into the list, so the list's pages are written densely.
     std::vector<int> members;
     std::vector<int*> outs;
+    AlignedVector<int> scratch;
     for (int b = b_lo; b < b_hi; ++b) {
       if (start[b + 1] == start[b]) continue;
       const std::size_t room_each = bucket_candidates(s, b) + kOverrun;
+      const std::size_t size = static_cast<std::size_t>(start[b + 1] - start[b]);
       members.clear();
       outs.clear();
+      if (scratch.size() < size * room_each) scratch.resize(2 * size * room_each);
       for (int k = start[b]; k < start[b + 1]; ++k) {
-        s.list_begin[k] = s.list_end[k] = static_cast<int>(out - base);
         if (dry_wall(p, wet, s.type[k], s.x[k], s.y[k], s.z[k])) {
           s.dry[k] = 1;
           continue;
         }
+        outs.push_back(scratch.data() + members.size() * room_each);
         members.push_back(k);
-        outs.push_back(out);
-        out += room_each;
       }
       write_bucket_lists(s, radius2, b, members.data(), static_cast<int>(members.size()), outs.data());
-      for (std::size_t q = 0; q < members.size(); ++q) s.list_end[members[q]] = static_cast<int>(outs[q] - base);
+      std::size_t q = 0;
+      for (int k = start[b]; k < start[b + 1]; ++k) {
+        s.list_begin[k] = static_cast<int>(out - base);
+        if (q < members.size() && members[q] == k) {
+          const int* from = scratch.data() + q * room_each;
+          out = std::copy(from, static_cast<const int*>(outs[q]), out);
+          ++q;
+        }
+        s.list_end[k] = static_cast<int>(out - base);
+      }
     }
   }
   s.list_used = region.back();
+}
+
+// r[l] holds 8 values of lane l; afterwards r[t] holds value t of every lane.
+inline void transpose8x8(__m256i (&r)[8]) {
+  __m256i t[8], u[8];
+  for (int i = 0; i < 8; i += 2) {
+    t[i] = _mm256_unpacklo_epi32(r[i], r[i + 1]);
+    t[i + 1] = _mm256_unpackhi_epi32(r[i], r[i + 1]);
+  }
+  for (int i = 0; i < 8; i += 4) {
+    u[i] = _mm256_unpacklo_epi64(t[i], t[i + 2]);
+    u[i + 1] = _mm256_unpackhi_epi64(t[i], t[i + 2]);
+    u[i + 2] = _mm256_unpacklo_epi64(t[i + 1], t[i + 3]);
+    u[i + 3] = _mm256_unpackhi_epi64(t[i + 1], t[i + 3]);
+  }
+  for (int i = 0; i < 4; ++i) {
+    r[i] = _mm256_permute2x128_si256(u[i], u[i + 4], 0x20);
+    r[i + 4] = _mm256_permute2x128_si256(u[i], u[i + 4], 0x31);
+  }
 }
 
 // Pads the lists of the given groups (ascending) into the ELLPACK layout, after ell_used.
@@ -268,11 +299,25 @@ void pad_groups(NlistState& s, const std::vector<int>& groups) {
   for (int q = 0; q < m; ++q) {
     const int g = groups[q], slots = s.ell_length[g];
     int* out = s.ell.data() + s.ell_offset[g];
+    const int* from[8];
+    int len[8];
     for (int lane = 0; lane < 8; ++lane) {
       const int k = 8 * g + lane;
-      const int len = k < live ? end[k] - begin[k] : 0;
-      const int* from = k < live ? list + begin[k] : nullptr;
-      for (int t = 0; t < slots; ++t) out[8 * t + lane] = t < len ? from[t] : k;
+      len[lane] = k < live ? end[k] - begin[k] : 0;
+      from[lane] = k < live ? list + begin[k] : list;
+    }
+    // 8 slots at a time: each lane's next 8 entries (padded with its own index), transposed
+    // in registers so each slot's 8 lanes are stored together.
+    for (int t0 = 0; t0 < slots; t0 += 8) {
+      __m256i r[8];
+      for (int lane = 0; lane < 8; ++lane) {
+        const int have = std::clamp(len[lane] - t0, 0, 8);
+        r[lane] = _mm512_castsi512_si256(_mm512_mask_loadu_epi32(
+            _mm512_set1_epi32(8 * g + lane), static_cast<__mmask16>((1u << have) - 1), from[lane] + t0));
+      }
+      transpose8x8(r);
+      for (int t = 0; t < std::min(8, slots - t0); ++t)
+        _mm256_store_si256(reinterpret_cast<__m256i*>(out + 8 * (t0 + t)), r[t]);
     }
   }
   s.ell_used = at;

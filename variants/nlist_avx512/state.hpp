@@ -47,7 +47,9 @@ struct NlistState {
   bool moved = false;  // positions changed since the list was last checked
   std::vector<unsigned char> dry;  // per sorted index: a wall whose pressure is 0 (no list)
   std::vector<int> key, order;     // the sort's scratch
-  AlignedVector<double> scratch;
+  std::vector<AlignedVector<double>> sort_doubles;
+  std::vector<int> sort_type, sort_id;
+  std::vector<std::array<double, 3>> sort_places;
   long list_builds = 0, list_rebuilds = 0, list_partial_rebuilds = 0, particles_relisted = 0;
   unsigned char lane_mask;  // 0xFF; see variants/common/fault.hpp
 
