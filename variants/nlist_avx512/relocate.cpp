@@ -21,16 +21,19 @@ namespace {
 
 constexpr std::size_t kOverrun = 16;  // each compress stores a whole register
 
-// Float coordinates relative to the domain's corner (ghosts at +inf).
-void refresh_float_coordinates(NlistState& s) {
+// Float coordinates relative to the domain's corner (ghosts at +inf); for a full build also
+// the positions the lists date from.
+void refresh_float_coordinates(NlistState& s, bool full_build) {
   const Params& p = s.params;
   const int n = static_cast<int>(s.size());
   s.xf.resize(n), s.yf.resize(n), s.zf.resize(n);
+  if (full_build) s.x0.resize(n), s.y0.resize(n), s.z0.resize(n);
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < n; ++k) {
     s.xf[k] = static_cast<float>(s.x[k] - p.domain_min[0]);
     s.yf[k] = static_cast<float>(s.y[k] - p.domain_min[1]);
     s.zf[k] = static_cast<float>(s.z[k] - p.domain_min[2]);
+    if (full_build) s.x0[k] = s.x[k], s.y0[k] = s.y[k], s.z0[k] = s.z[k];
   }
 }
 
@@ -182,10 +185,8 @@ void build_each_list(NlistState& s, const std::vector<unsigned char>& wet, __m51
       s.list_begin[k] = s.list_end[k] = begin;
       // A particle that became a ghost since the sort (a rebuild mid-step) has no list.
       const bool ghost = s.type[k] == kGhost;
-      if (ghost || dry_wall(p, wet, s.type[k], s.x[k], s.y[k], s.z[k])) {
-        s.dry[k] = !ghost;
-        continue;
-      }
+      s.dry[k] = !ghost && dry_wall(p, wet, s.type[k], s.x[k], s.y[k], s.z[k]);
+      if (ghost || s.dry[k]) continue;
       out = write_list(s, radius2, k, out);
       s.list_end[k] = static_cast<int>(out - base);
     }
@@ -234,10 +235,8 @@ void build_sorted_lists(NlistState& s, const std::vector<unsigned char>& wet, __
       outs.clear();
       if (scratch.size() < size * room_each) scratch.resize(2 * size * room_each);
       for (int k = start[b]; k < start[b + 1]; ++k) {
-        if (dry_wall(p, wet, s.type[k], s.x[k], s.y[k], s.z[k])) {
-          s.dry[k] = 1;
-          continue;
-        }
+        s.dry[k] = dry_wall(p, wet, s.type[k], s.x[k], s.y[k], s.z[k]);
+        if (s.dry[k]) continue;
         outs.push_back(scratch.data() + members.size() * room_each);
         members.push_back(k);
       }
@@ -338,21 +337,18 @@ void pad_all(NlistState& s) {
 void build_list(NlistState& s, bool sorted_now) {
   const Params& p = s.params;
   const int n = static_cast<int>(s.size()), live = s.live;
-  s.list_begin.assign(n, 0);
-  s.list_end.assign(n, 0);
-  s.dry.assign(n, 0);
+  // The builders write every live particle's entries; the ghosts have none.
+  s.list_begin.resize(n), s.list_end.resize(n), s.dry.resize(n);
+  for (int k = live; k < n; ++k) s.list_begin[k] = s.list_end[k] = 0, s.dry[k] = 0;
   // Walls with no fluid in their 27 buckets need no list when the scene skips them.
   const auto wet = wet_buckets_if_skipping(p, live, s.type.data(), s.x.data(), s.y.data(), s.z.data(), 1);
-  refresh_float_coordinates(s);
+  refresh_float_coordinates(s, true);
   const __m512 radius2 = float_list_radius2(s);
   if (sorted_now)
     build_sorted_lists(s, wet, radius2);
   else
     build_each_list(s, wet, radius2);
   pad_all(s);
-  s.x0.assign(s.x.begin(), s.x.end());
-  s.y0.assign(s.y.begin(), s.y.end());
-  s.z0.assign(s.z.begin(), s.z.end());
   s.moved = false;
   s.relisted_since_build = false;
   ++s.list_builds;
@@ -360,7 +356,7 @@ void build_list(NlistState& s, bool sorted_now) {
 
 // New lists for the particles in `which`, appended after the buffer's used part.
 void relist(NlistState& s, const std::vector<int>& which) {
-  refresh_float_coordinates(s);
+  refresh_float_coordinates(s, false);
   const __m512 radius2 = float_list_radius2(s);
   const int m = static_cast<int>(which.size());
   std::vector<std::size_t> at(m + 1, s.list_used);
