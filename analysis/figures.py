@@ -309,6 +309,49 @@ def figure_throughput(results: Results, summary: pd.DataFrame, out: pathlib.Path
     return _finish(fig, results, out, f"Pair throughput per core; {note}", bottom=0.1)
 
 
+def figure_roofline(results: Results, summary: pd.DataFrame, out: pathlib.Path):
+    """9. Roofline: modelled GFLOP/s per core against arithmetic intensity, per kernel and
+    variant (kernel benchmarks, best tuning), under the measured peak and bandwidth."""
+    roof = stats.roofline(results)
+    threads = sorted(set(roof["threads"])) if not roof.empty else [1]
+    panels = sorted({threads[0], threads[-1]})
+    fig, axes = plt.subplots(1, len(panels), figsize=(6.8 * len(panels), 5.6), squeeze=False)
+    if roof.empty:
+        for ax in axes[0]:
+            _no_data(ax, "kernel benchmarks with the cost model's bytes")
+        return _finish(fig, results, out, "Roofline")
+    colours = _colours(results.variants())
+    markers = dict(zip(results.kernels, "ov^sDP*Xh<>"))
+    peak, bandwidth = stats.compute_ceiling_per_core(results), stats.bandwidth_ceiling_per_core(results)
+    cache = stats.bandwidth_ceiling_per_core(results, "cache_bandwidth_gbytes_per_second")
+    lo, hi = roof["intensity"].min() / 3, roof["intensity"].max() * 3
+    for ax, t in zip(axes[0], panels):
+        rows = roof[roof["threads"] == t]
+        if peak and bandwidth:
+            x = np.geomspace(min(lo, peak / bandwidth / 3), max(hi, peak / bandwidth * 3), 200)
+            ax.plot(x, np.minimum(peak, bandwidth * x) / 1e9, color="k", lw=2,
+                    label=f"roofline: {peak / 1e9:.0f} GFLOP/s, {bandwidth / 1e9:.1f} GB/s per core")
+            if cache:
+                ax.plot(x, np.minimum(peak, cache * x) / 1e9, color="k", lw=1.2, ls="--",
+                        label=f"from cache: {cache / 1e9:.0f} GB/s per core")
+        for r in rows.itertuples():
+            ax.scatter(r.intensity, r.gflops_per_core, color=colours.get(r.variant, "0.5"),
+                       marker=markers.get(r.kernel, "o"), s=55, edgecolors="k", linewidths=0.4, zorder=3)
+        for v in [v for v in results.variants() if v in set(rows["variant"])]:
+            ax.scatter([], [], color=colours[v], marker="o", label=v)
+        for k in [k for k in results.kernels if k in set(rows["kernel"])]:
+            ax.scatter([], [], color="white", edgecolors="k", marker=markers[k], label=k)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("arithmetic intensity (modelled flops per modelled byte)")
+        ax.set_ylabel("GFLOP/s per core (textbook work per second)")
+        ax.set_title(f"{t} thread{'s' if t > 1 else ''}")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7, ncol=2, loc="lower right")
+    note = "" if peak and bandwidth else " (no measured ceilings in context.json)"
+    return _finish(fig, results, out, f"Roofline per kernel and variant{note}")
+
+
 def figure_sweep(results: Results, out: pathlib.Path):
     """7. Speed against accuracy: front error against wall time (a Pareto view, every point
     labelled), and the stability map (time step against spacing, stable or how it failed)."""
@@ -486,6 +529,7 @@ FIGURES = {
     "fig4_strong_scaling.png": ("Strong scaling and parallel efficiency", figure_scaling),
     "fig5_speedup_over_serial.png": ("Variant speed-up over aos_serial", figure_variant_speedups),
     "fig6_pair_throughput.png": ("Pair throughput per core with ceilings", figure_throughput),
+    "fig9_roofline.png": ("Roofline: GFLOP/s per core against arithmetic intensity", figure_roofline),
 }
 
 

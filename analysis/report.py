@@ -166,6 +166,21 @@ def throughput_section(results: Results, summary: pd.DataFrame) -> str:
                      "of peak"], rows))
 
 
+def roofline_section(results: Results) -> str:
+    roof = stats.roofline(results)
+    if roof.empty:
+        return "## Roofline\n\nNo kernel benchmarks with the cost model's bytes in these results."
+    rows = [[r.kernel, r.variant, r.tuning, r.threads, f"{r.intensity:.3f}", f"{r.gflops_per_core:.2f}",
+             _fmt(r.attainable_gflops, ".2f"), _fmt(100 * r.fraction if r.fraction == r.fraction else None, ".1f", " %")]
+            for r in roof.itertuples()]
+    return ("## Roofline (kernel benchmarks, best tuning)\n\nThe cost model's flops and bytes per call "
+            "(the textbook's work: 27-bucket candidates, in-range pairs, no cache reuse assumed) over the "
+            "measured time, per core; attainable = min(peak, bandwidth x intensity) with the measured "
+            "ceilings per core.\n\n"
+            + table(["kernel", "variant", "tuning", "threads", "flops/byte", "GFLOP/s/core", "attainable",
+                     "of attainable"], rows))
+
+
 def sweep_section(results: Results) -> str:
     runs = stats.sweep_points(results)
     rows = [[r.scene, r.sweep_label, r.variant, r.precision, r.threads, r.sweep_kind, f"{r.dt:g}", f"{r.spacing:g}",
@@ -220,7 +235,7 @@ def write(results: Results, summary: pd.DataFrame, written: dict[str, pathlib.Pa
     if not summary.empty or stats.sweep_points(results).empty:
         parts += [paper_section(results, summary), runs_section(results, summary), failed_section(results),
                   breakdown_section(results, summary), speedup_section(results, summary),
-                  tuning_section(results), throughput_section(results, summary)]
+                  tuning_section(results), throughput_section(results, summary), roofline_section(results)]
     if not stats.sweep_points(results).empty:
         parts.append(sweep_section(results))
     parts.append("## Figures\n\n" + inline)

@@ -184,7 +184,8 @@ def _kernel_frame(doc: dict) -> pd.DataFrame:
         rows.append({**dict(zip(KERNEL_CONFIG, key)), "seconds": b["real_time"] * unit,
                      "iterations": b.get("iterations", np.nan),
                      **{c: b.get(c, np.nan) for c in ("particles_per_second", "pairs_per_second",
-                                                      "candidates_per_second", "flops_per_second")}})
+                                                      "candidates_per_second", "flops_per_second",
+                                                      "bytes_per_second")}})
     frame = pd.DataFrame(rows)
     if frame.empty:
         return frame

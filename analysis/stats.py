@@ -146,6 +146,42 @@ def flops_per_pair(results: Results) -> dict[str, float]:
     return kb.assign(ratio=ratio).dropna(subset=["ratio"]).groupby("kernel")["ratio"].median().to_dict()
 
 
+def bandwidth_ceiling_per_core(results: Results, key: str = "bandwidth_gbytes_per_second") -> float | None:
+    """The measured copy bandwidth (likwid-bench) in bytes/s per core, or None: memory by
+    default, key="cache_bandwidth_gbytes_per_second" for a working set that fits the caches."""
+    c = results.context.get("ceilings", {})
+    if not c.get(key):
+        return None
+    return c[key] * 1e9 / c.get("threads", 1)
+
+
+def roofline(results: Results) -> pd.DataFrame:
+    """Each (kernel, variant, threads) of the kernel benchmarks at its best tuning: the cost
+    model's arithmetic intensity (flops per byte), the modelled GFLOP/s per core, the roofline's
+    attainable rate there (min(peak, bandwidth x intensity), per core) and the fraction of it.
+    The model counts the textbook's work (27-bucket candidates), so a variant that skips work
+    shows as doing more of it per second."""
+    kb = results.kernel_benchmarks
+    columns = ["kernel", "variant", "tuning", "threads", "intensity", "gflops_per_core", "attainable_gflops",
+               "fraction"]
+    if kb.empty or "bytes_per_second" not in kb or not (kb["bytes_per_second"] > 0).any():
+        return pd.DataFrame(columns=columns)
+    rows = kb[(kb["flops_per_second"] > 0) & (kb["bytes_per_second"] > 0)]
+    best = rows.loc[rows.groupby(["kernel", "variant", "threads"])["seconds"].idxmin()]
+    peak, bandwidth = compute_ceiling_per_core(results), bandwidth_ceiling_per_core(results)
+    out = best.assign(intensity=best["flops_per_second"] / best["bytes_per_second"],
+                      gflops_per_core=best["flops_per_second"] / best["threads"] / 1e9)
+    if peak and bandwidth:
+        out["attainable_gflops"] = [min(peak, bandwidth * i) / 1e9 for i in out["intensity"]]
+        out["fraction"] = out["gflops_per_core"] / out["attainable_gflops"]
+    else:
+        out["attainable_gflops"] = np.nan
+        out["fraction"] = np.nan
+    order = {k: i for i, k in enumerate(results.kernels)}
+    out = out.assign(o=out["kernel"].map(order)).sort_values(["o", "threads", "gflops_per_core"])
+    return out[columns].reset_index(drop=True)
+
+
 def compute_ceiling_per_core(results: Results) -> float | None:
     """The measured peak (likwid-bench) in flop/s per core, or None when not measured."""
     c = results.context.get("ceilings", {})

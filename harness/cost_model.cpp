@@ -17,6 +17,12 @@ double KernelCounts::flops() const {
          particles * c.flops_per_particle;
 }
 
+double KernelCounts::bytes() const {
+  const CostModel& c = info(kernel).cost;
+  const double passes = std::max(c.neighbour_passes, 1);
+  return candidates / passes * c.bytes_per_candidate + particles * c.bytes_per_particle;
+}
+
 std::array<KernelCounts, kKernelCount> count_work(const ParticleSet& state, const Params& p) {
   AosState s(p, SolverOptions{});
   s.load(state);

@@ -111,6 +111,7 @@ void run_kernel(benchmark::State& st, SolverChoice choice, Kernel k) {
   st.counters["pairs_per_second"] = C(work.pairs, C::kIsIterationInvariantRate);
   st.counters["candidates_per_second"] = C(work.candidates, C::kIsIterationInvariantRate);
   st.counters["flops_per_second"] = C(work.flops(), C::kIsIterationInvariantRate);
+  st.counters["bytes_per_second"] = C(work.bytes(), C::kIsIterationInvariantRate);
   st.counters["threads"] = choice.threads;
 }
 

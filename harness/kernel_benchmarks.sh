@@ -18,13 +18,17 @@ if command -v likwid-bench > /dev/null; then
   echo "ceilings: likwid-bench -t $peak and -t $copy on $cores cores"
   mflops=$(likwid-bench -t $peak -W N:512kB:"$cores" 2>&1 | awk '/^MFlops\/s/ {print $2}')
   mbytes=$(likwid-bench -t $copy -W N:2GB:"$cores" 2>&1 | awk '/^MByte\/s/ {print $2}')
-  "$python" - "$out/context.json" "$peak" "${mflops:-}" "$copy" "${mbytes:-}" "$cores" <<'PY'
+  # The same copy on 512 kB per core: the bandwidth of the caches the sorted layouts reuse.
+  cache_mbytes=$(likwid-bench -t $copy -W N:$((512 * cores))kB:"$cores" 2>&1 | awk '/^MByte\/s/ {print $2}')
+  "$python" - "$out/context.json" "$peak" "${mflops:-}" "$copy" "${mbytes:-}" "$cores" "${cache_mbytes:-}" <<'PY'
 import json, sys
-path, peak, mflops, copy, mbytes, cores = sys.argv[1:]
+path, peak, mflops, copy, mbytes, cores, cache_mbytes = sys.argv[1:]
 ctx = json.load(open(path))
 ctx["ceilings"] = {"source": "likwid-bench", "threads": int(cores),
                    "peak_flops_test": peak, "peak_gflops_per_second": float(mflops) / 1e3 if mflops else None,
-                   "bandwidth_test": copy, "bandwidth_gbytes_per_second": float(mbytes) / 1e3 if mbytes else None}
+                   "bandwidth_test": copy, "bandwidth_gbytes_per_second": float(mbytes) / 1e3 if mbytes else None,
+                   "cache_bandwidth_test": f"{copy}, 512 kB per core",
+                   "cache_bandwidth_gbytes_per_second": float(cache_mbytes) / 1e3 if cache_mbytes else None}
 json.dump(ctx, open(path, "w"), indent=2)
 PY
 else

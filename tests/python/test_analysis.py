@@ -98,6 +98,19 @@ def test_per_kernel_speedups_and_pair_rates_against_hand_computed_values():
     assert stats.flops_per_pair(r)["pressure"] == pytest.approx(40.0)
 
 
+def test_roofline_against_hand_computed_values():
+    roof = stats.roofline(load(FIXTURE))
+    row = roof[(roof["kernel"] == "pressure") & (roof["variant"] == "aos_omp") & (roof["threads"] == 2)].iloc[0]
+    assert row["tuning"] == "dynamic,64"  # the fastest tuning (18.0 ms)
+    assert row["intensity"] == pytest.approx(0.25)  # the fixture's flops / bytes for pressure
+    assert row["gflops_per_core"] == pytest.approx(2.6666666667 / 2)
+    # ceilings per core: 192.46769 / 2 GFLOP/s and 23.07235 / 2 GB/s; bandwidth-bound at 0.25
+    assert row["attainable_gflops"] == pytest.approx(23.07235 / 2 * 0.25)
+    assert row["fraction"] == pytest.approx((2.6666666667 / 2) / (23.07235 / 2 * 0.25))
+    assert set(roof["kernel"]) == {"bucket", "viscosity", "pressure"}
+    assert len(roof) == len(roof.drop_duplicates(["kernel", "variant", "threads"]))
+
+
 def test_every_figure_is_written_and_shows_something(results_dir):
     path = report.report(load(results_dir))
     text = path.read_text()
