@@ -18,6 +18,14 @@
 namespace mps {
 namespace {
 
+// Whether sorted particle k's padded list holds sorted particle j.
+bool padded_list_holds(const NlistState& s, int k, int j) {
+  const int g = k / 8, lane = k % 8;
+  for (int t = 0; t < s.ell_length[g]; ++t)
+    if (s.ell[s.ell_offset[g] + 8 * t + lane] == j) return true;
+  return false;
+}
+
 double counter(const Solver& s, const std::string& name) {
   for (const auto& [k, v] : s.counters())
     if (k == name) return v;
@@ -70,9 +78,7 @@ TEST(NeighbourList, EveryPairInsideReIsListedAfterTheParticlesMove) {
   nlist_avx512::bucket(s);
   nlist_avx512::relocate(s);
   auto listed = [&](int k, int j) {
-    for (int e = s.list_begin[k]; e < s.list_end[k]; ++e)
-      if (s.list[e] == j) return true;
-    return false;
+    return padded_list_holds(s, k, j);
   };
   EXPECT_FALSE(listed(0, 1));  // beyond re + skin at the build
   nlist_avx512::update1(s);
@@ -109,9 +115,7 @@ TEST(NeighbourList, PartialRebuildRelistsEveryListThatCanMissAPair) {
   nlist_avx512::relocate(s);
   const auto listed = [&](int i, int j) {
     const int k = s.where[i], m = s.where[j];
-    for (int e = s.list_begin[k]; e < s.list_end[k]; ++e)
-      if (s.list[e] == m) return true;
-    return false;
+    return padded_list_holds(s, k, m);
   };
   EXPECT_FALSE(listed(0, 1));
   // Gravity would add g dt^2 to each displacement: the particles float for this test.

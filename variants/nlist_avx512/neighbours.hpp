@@ -1,6 +1,6 @@
 // nlist_avx512 neighbour walks: the padded lists of 8 particles at a time, one lane each (no
 // reduction across lanes, no loop exit per particle), indices loaded and coordinates gathered
-// (the sorted layout keeps them close in memory); or one particle's own list, 8 entries a step.
+// (the sorted layout keeps them close in memory).
 // No type test: ghosts sit at +inf, so no distance to them is inside any radius. AVX-512
 // translation units only.
 #pragma once
@@ -19,25 +19,6 @@ struct Block {
 
 inline __m512d gather(const Block& b, __mmask8 m, const double* a) {
   return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), m, b.idx, a, 8);
-}
-
-template <class F>
-inline void for_each_listed(const NlistState& s, int k, F&& f) {
-  const int* list = s.list.data();
-  const int first = s.list_begin[k], end = s.list_end[k];
-  const __m512d xi = _mm512_set1_pd(s.x[k]), yi = _mm512_set1_pd(s.y[k]), zi = _mm512_set1_pd(s.z[k]);
-  const __m512d floor2 = _mm512_set1_pd(s.params.min_dist2);
-  for (int q = first; q < end; q += 8) {
-    Block b;
-    const __mmask8 tail = simd::tail_mask(end - q);
-    b.idx = _mm512_castsi512_si256(_mm512_maskz_loadu_epi32(static_cast<__mmask16>(tail), list + q));
-    b.live = tail & s.lane_mask;
-    b.dx = _mm512_sub_pd(gather(b, tail, s.x.data()), xi);
-    b.dy = _mm512_sub_pd(gather(b, tail, s.y.data()), yi);
-    b.dz = _mm512_sub_pd(gather(b, tail, s.z.data()), zi);
-    b.dist2 = simd::separation2(b.dx, b.dy, b.dz, floor2);
-    f(b);
-  }
 }
 
 // The particles of group g (8g .. 8g + 7, one lane each) that a kernel works for: non-ghosts

@@ -3,9 +3,11 @@
 // buckets. The distance test runs on 16 float lanes, on coordinates taken relative to the
 // domain's corner in double before rounding, against a radius widened by the rounding bound,
 // so the list holds every pair the fp64 test would keep (and a few more, which the kernels'
-// fp64 cutoffs drop); kept with compress stores. Built in parallel straight into one buffer,
-// each thread a contiguous range of particles in a region sized by its candidates. Mid-step,
-// only the lists that can have missed a pair are rebuilt (ensure_list).
+// fp64 cutoffs drop); kept with compress stores. Built group by group (8 consecutive particles,
+// the padded layout's unit) into a scratch that stays in cache, then transposed straight into
+// the padded (ELLPACK) lists the kernels read; each thread a contiguous range of groups in a
+// region sized by their candidates. Mid-step, only the groups holding a list that can have
+// missed a pair are rebuilt (ensure_list).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -155,107 +157,6 @@ inline std::size_t bucket_candidates(const NlistState& s, int b) {
   return total;
 }
 
-// After particles moved (a full rebuild mid-step): each particle's list from the buckets
-// around where it is now, each thread a contiguous range of particles.
-void build_each_list(NlistState& s, const std::vector<unsigned char>& wet, __m512 radius2) {
-  const Params& p = s.params;
-  const int live = s.live;
-  std::vector<std::size_t> region;
-#pragma omp parallel
-  {
-    const int threads = omp_get_num_threads(), t = omp_get_thread_num();
-#pragma omp single
-    region.assign(threads + 1, 0);
-    const int lo = static_cast<int>(static_cast<long>(live) * t / threads);
-    const int hi = static_cast<int>(static_cast<long>(live) * (t + 1) / threads);
-    std::size_t room = kOverrun;
-    for (int k = lo; k < hi; ++k)
-      if (s.type[k] != kGhost) room += candidates(s, k);
-    region[t + 1] = room;
-#pragma omp barrier
-#pragma omp single
-    {
-      for (int q = 0; q < threads; ++q) region[q + 1] += region[q];
-      if (s.list.size() < region[threads]) s.list.resize(region[threads] + region[threads] / 4);
-    }
-    int* const base = s.list.data();
-    int* out = base + region[t];
-    for (int k = lo; k < hi; ++k) {
-      const int begin = static_cast<int>(out - base);
-      s.list_begin[k] = s.list_end[k] = begin;
-      // A particle that became a ghost since the sort (a rebuild mid-step) has no list.
-      const bool ghost = s.type[k] == kGhost;
-      s.dry[k] = !ghost && dry_wall(p, wet, s.type[k], s.x[k], s.y[k], s.z[k]);
-      if (ghost || s.dry[k]) continue;
-      out = write_list(s, radius2, k, out);
-      s.list_end[k] = static_cast<int>(out - base);
-    }
-  }
-  s.list_used = region.back();
-}
-
-// Right after the sort: every list, bucket by bucket, each thread the buckets whose first
-// particle falls in its share of the particles.
-void build_sorted_lists(NlistState& s, const std::vector<unsigned char>& wet, __m512 radius2) {
-  const Params& p = s.params;
-  const int live = s.live;
-  const int* start = s.bucket_start.data();
-  std::vector<std::size_t> region;
-#pragma omp parallel
-  {
-    const int threads = omp_get_num_threads(), t = omp_get_thread_num();
-#pragma omp single
-    region.assign(threads + 1, 0);
-    const int lo = static_cast<int>(static_cast<long>(live) * t / threads);
-    const int hi = static_cast<int>(static_cast<long>(live) * (t + 1) / threads);
-    const int b_lo = static_cast<int>(std::lower_bound(start, start + p.buckets, lo) - start);
-    const int b_hi = t == threads - 1 ? p.buckets : static_cast<int>(std::lower_bound(start, start + p.buckets, hi) - start);
-    std::size_t room = 0;
-    for (int b = b_lo; b < b_hi; ++b)
-      if (start[b + 1] > start[b]) room += (start[b + 1] - start[b]) * (bucket_candidates(s, b) + kOverrun);
-    region[t + 1] = room;
-#pragma omp barrier
-#pragma omp single
-    {
-      for (int q = 0; q < threads; ++q) region[q + 1] += region[q];
-      if (s.list.size() < region[threads]) s.list.resize(region[threads] + region[threads] / 4);
-    }
-    int* const base = s.list.data();
-    int* out = base + region[t];
-    // Each bucket's lists go to a small scratch first (it stays in cache), then are copied end
-    // to end into the list, so the list's pages are written densely.
-    std::vector<int> members;
-    std::vector<int*> outs;
-    AlignedVector<int> scratch;
-    for (int b = b_lo; b < b_hi; ++b) {
-      if (start[b + 1] == start[b]) continue;
-      const std::size_t room_each = bucket_candidates(s, b) + kOverrun;
-      const std::size_t size = static_cast<std::size_t>(start[b + 1] - start[b]);
-      members.clear();
-      outs.clear();
-      if (scratch.size() < size * room_each) scratch.resize(2 * size * room_each);
-      for (int k = start[b]; k < start[b + 1]; ++k) {
-        s.dry[k] = dry_wall(p, wet, s.type[k], s.x[k], s.y[k], s.z[k]);
-        if (s.dry[k]) continue;
-        outs.push_back(scratch.data() + members.size() * room_each);
-        members.push_back(k);
-      }
-      write_bucket_lists(s, radius2, b, members.data(), static_cast<int>(members.size()), outs.data());
-      std::size_t q = 0;
-      for (int k = start[b]; k < start[b + 1]; ++k) {
-        s.list_begin[k] = static_cast<int>(out - base);
-        if (q < members.size() && members[q] == k) {
-          const int* from = scratch.data() + q * room_each;
-          out = std::copy(from, static_cast<const int*>(outs[q]), out);
-          ++q;
-        }
-        s.list_end[k] = static_cast<int>(out - base);
-      }
-    }
-  }
-  s.list_used = region.back();
-}
-
 // r[l] holds 8 values of lane l; afterwards r[t] holds value t of every lane.
 inline void transpose8x8(__m256i (&r)[8]) {
   __m256i t[8], u[8];
@@ -275,105 +176,236 @@ inline void transpose8x8(__m256i (&r)[8]) {
   }
 }
 
-// Pads the lists of the given groups (ascending) into the ELLPACK layout, after ell_used.
-void pad_groups(NlistState& s, const std::vector<int>& groups) {
-  const int live = s.live, m = static_cast<int>(groups.size());
-  const int* begin = s.list_begin.data();
-  const int* end = s.list_end.data();
-#pragma omp parallel for schedule(static)
-  for (int q = 0; q < m; ++q) {
-    const int g = groups[q];
-    int longest = 0;
-    for (int k = 8 * g; k < std::min(8 * g + 8, live); ++k) longest = std::max(longest, end[k] - begin[k]);
-    s.ell_length[g] = longest;
-  }
-  std::size_t at = s.ell_used;
-  for (int q = 0; q < m; ++q) {
-    s.ell_offset[groups[q]] = static_cast<int>(at);
-    at += 8 * static_cast<std::size_t>(s.ell_length[groups[q]]);
-  }
-  if (s.ell.size() < at) s.ell.resize(at + at / 4);
-  const int* list = s.list.data();
-#pragma omp parallel for schedule(static)
-  for (int q = 0; q < m; ++q) {
-    const int g = groups[q], slots = s.ell_length[g];
-    int* out = s.ell.data() + s.ell_offset[g];
-    const int* from[8];
-    int len[8];
+// Transposes 8 lane lists (lane l: len[l] entries at from[l]) into `slots` padded slots at
+// out, each lane padded with its own index: 8 slots at a time, in registers.
+inline void transpose_into(int g, const int* const (&from)[8], const int (&len)[8], int slots, int* out) {
+  for (int t0 = 0; t0 < slots; t0 += 8) {
+    __m256i r[8];
     for (int lane = 0; lane < 8; ++lane) {
-      const int k = 8 * g + lane;
-      len[lane] = k < live ? end[k] - begin[k] : 0;
-      from[lane] = k < live ? list + begin[k] : list;
+      const int have = std::clamp(len[lane] - t0, 0, 8);
+      r[lane] = _mm512_castsi512_si256(_mm512_mask_loadu_epi32(
+          _mm512_set1_epi32(8 * g + lane), static_cast<__mmask16>((1u << have) - 1), from[lane] + t0));
     }
-    // 8 slots at a time: each lane's next 8 entries (padded with its own index), transposed
-    // in registers so each slot's 8 lanes are stored together.
-    for (int t0 = 0; t0 < slots; t0 += 8) {
-      __m256i r[8];
-      for (int lane = 0; lane < 8; ++lane) {
-        const int have = std::clamp(len[lane] - t0, 0, 8);
-        r[lane] = _mm512_castsi512_si256(_mm512_mask_loadu_epi32(
-            _mm512_set1_epi32(8 * g + lane), static_cast<__mmask16>((1u << have) - 1), from[lane] + t0));
-      }
-      transpose8x8(r);
-      for (int t = 0; t < std::min(8, slots - t0); ++t)
-        _mm256_store_si256(reinterpret_cast<__m256i*>(out + 8 * (t0 + t)), r[t]);
-    }
+    transpose8x8(r);
+    for (int t = 0; t < std::min(8, slots - t0); ++t)
+      _mm256_store_si256(reinterpret_cast<__m256i*>(out + 8 * (t0 + t)), r[t]);
   }
-  s.ell_used = at;
 }
 
-void pad_all(NlistState& s) {
-  const int groups = (s.live + 7) / 8;
-  s.ell_offset.assign(groups, 0);
-  s.ell_length.assign(groups, 0);
-  s.ell_used = 0;
-  std::vector<int> all(groups);
-  for (int g = 0; g < groups; ++g) all[g] = g;
-  pad_groups(s, all);
+// Whether lane k has a list: live, not a ghost (it may have left mid-step), not a dry wall.
+inline bool needs_list(NlistState& s, const std::vector<unsigned char>& wet, int k) {
+  if (k >= s.live) return false;
+  const bool ghost = s.type[k] == kGhost;
+  s.dry[k] = !ghost && dry_wall(s.params, wet, s.type[k], s.x[k], s.y[k], s.z[k]);
+  return !ghost && !s.dry[k];
+}
+
+// Room for one lane of group g: the most candidates any of its particles has, plus the overrun.
+inline std::size_t group_room(const NlistState& s, int g, bool sorted_now) {
+  std::size_t most = 0;
+  for (int k = 8 * g; k < std::min(8 * g + 8, s.live); ++k) {
+    if (s.type[k] == kGhost) continue;
+    most = std::max(most, sorted_now ? bucket_candidates(s, bucket_of(s.params, s.x[k], s.y[k], s.z[k]))
+                                     : candidates(s, k));
+  }
+  return most + kOverrun;
+}
+
+// The lists of group g into scratch (lane l at scratch + l room); their lengths into len.
+// sorted_now: every particle still lies in the bucket it was sorted into, so the lanes of one
+// bucket are built together (write_bucket_lists); otherwise each from where it is now.
+inline void build_group(NlistState& s, const std::vector<unsigned char>& wet, __m512 radius2, int g, bool sorted_now,
+                        int* scratch, std::size_t room, int (&len)[8]) {
+  int members[8], bucket_of_lane[8];
+  int* outs[8];
+  for (int lane = 0; lane < 8; ++lane) len[lane] = 0;
+  int m = 0, current = -1;
+  const auto flush = [&]() {
+    if (m == 0) return;
+    write_bucket_lists(s, radius2, current, members, m, outs);
+    for (int q = 0; q < m; ++q) {
+      const int lane = members[q] - 8 * g;
+      len[lane] = static_cast<int>(outs[q] - (scratch + lane * room));
+    }
+    m = 0;
+  };
+  for (int lane = 0; lane < 8; ++lane) {
+    const int k = 8 * g + lane;
+    if (!needs_list(s, wet, k)) continue;
+    int* mine = scratch + lane * room;
+    if (!sorted_now) {
+      len[lane] = static_cast<int>(write_list(s, radius2, k, mine) - mine);
+      continue;
+    }
+    bucket_of_lane[lane] = bucket_of(s.params, s.x[k], s.y[k], s.z[k]);
+    if (bucket_of_lane[lane] != current) flush(), current = bucket_of_lane[lane];
+    members[m] = k, outs[m] = mine, ++m;
+  }
+  flush();
+}
+
+// Transposes group g's lanes from their scratch rows (lane l at row(8g + l)) into the padded
+// layout at base + at; returns the slots used.
+template <class Row>
+inline int pad_group(NlistState& s, int g, const int (&len)[8], Row row, int* out) {
+  const int* from[8];
+  for (int lane = 0; lane < 8; ++lane) from[lane] = row(8 * g + lane);
+  const int slots = *std::max_element(len, len + 8);
+  transpose_into(g, from, len, slots, out);
+  s.ell_length[g] = slots;
+  return slots;
+}
+
+// Every group's padded lists, each thread a contiguous range of groups. Right after the sort
+// (sorted_now) the lists are built bucket by bucket into a ring of scratch rows (one per
+// particle, a multiple of 8 rows, so a group's rows are contiguous), each group padded once its
+// last particle is built; otherwise group by group, each particle from where it is now.
+void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 radius2, bool sorted_now) {
+  const Params& p = s.params;
+  const int live = s.live, groups = (live + 7) / 8;
+  const int* start = s.bucket_start.data();
+  s.ell_offset.resize(groups);
+  s.ell_length.resize(groups);
+  std::vector<std::size_t> region;
+#pragma omp parallel
+  {
+    const int threads = omp_get_num_threads(), t = omp_get_thread_num();
+#pragma omp single
+    region.assign(threads + 1, 0);
+    const int lo = static_cast<int>(static_cast<long>(groups) * t / threads);
+    const int hi = static_cast<int>(static_cast<long>(groups) * (t + 1) / threads);
+    const int k_lo = 8 * lo, k_hi = std::min(8 * hi, live);
+    std::size_t bound = 0, widest = 0;
+    for (int g = lo; g < hi; ++g) {
+      const std::size_t room = group_room(s, g, sorted_now);
+      bound += 8 * room;
+      widest = std::max(widest, room);
+    }
+    region[t + 1] = bound;
+#pragma omp barrier
+#pragma omp single
+    {
+      for (int q = 0; q < threads; ++q) region[q + 1] += region[q];
+      if (s.ell.size() < region[threads]) s.ell.resize(region[threads] + region[threads] / 4);
+    }
+    int* const base = s.ell.data();
+    std::size_t at = region[t];
+    int len[8];
+    if (!sorted_now || k_lo >= k_hi) {
+      AlignedVector<int> scratch(8 * widest);
+      for (int g = lo; g < hi; ++g) {
+        build_group(s, wet, radius2, g, false, scratch.data(), widest, len);
+        s.ell_offset[g] = static_cast<int>(at);
+        at += 8 * static_cast<std::size_t>(pad_group(s, g, len, [&](int k) { return scratch.data() + (k - 8 * g) * widest; }, base + at));
+      }
+    } else {
+      const int b_first = bucket_of(p, s.x[k_lo], s.y[k_lo], s.z[k_lo]);
+      const int b_last = bucket_of(p, s.x[k_hi - 1], s.y[k_hi - 1], s.z[k_hi - 1]);
+      int biggest = 0;
+      for (int b = b_first; b <= b_last; ++b) biggest = std::max(biggest, start[b + 1] - start[b]);
+      const int rows = 8 * ((biggest + 16 + 7) / 8);
+      AlignedVector<int> scratch(static_cast<std::size_t>(rows) * widest);
+      std::vector<int> lengths(rows, 0);
+      const auto row = [&](int k) { return scratch.data() + static_cast<std::size_t>(k % rows) * widest; };
+      int members[512];
+      int* outs[512];
+      int next_group = lo;
+      for (int b = b_first; b <= b_last; ++b) {
+        const int first = std::max(start[b], k_lo), end = std::min(start[b + 1], k_hi);
+        if (first >= end) continue;
+        for (int k0 = first; k0 < end; k0 += 512) {  // a bucket of more than 512: in parts
+          int m = 0;
+          for (int k = k0; k < std::min(end, k0 + 512); ++k) {
+            lengths[k % rows] = 0;
+            if (needs_list(s, wet, k)) members[m] = k, outs[m] = row(k), ++m;
+          }
+          write_bucket_lists(s, radius2, b, members, m, outs);
+          for (int q = 0; q < m; ++q) lengths[members[q] % rows] = static_cast<int>(outs[q] - row(members[q]));
+        }
+        // Pad every group whose particles are all built.
+        for (; next_group < hi && std::min(8 * next_group + 8, k_hi) <= end; ++next_group) {
+          for (int lane = 0; lane < 8; ++lane) {
+            const int k = 8 * next_group + lane;
+            len[lane] = k < k_hi ? lengths[k % rows] : 0;
+          }
+          s.ell_offset[next_group] = static_cast<int>(at);
+          at += 8 * static_cast<std::size_t>(pad_group(s, next_group, len, row, base + at));
+        }
+      }
+    }
+  }
+  s.ell_used = region.back();
 }
 
 // sorted_now: positions are those of the last sort (every particle in the bucket it was
-// sorted into), so the bucket-by-bucket build applies.
+// sorted into), so the lanes of a bucket are built together.
 void build_list(NlistState& s, bool sorted_now) {
   const Params& p = s.params;
   const int n = static_cast<int>(s.size()), live = s.live;
-  // The builders write every live particle's entries; the ghosts have none.
-  s.list_begin.resize(n), s.list_end.resize(n), s.dry.resize(n);
-  for (int k = live; k < n; ++k) s.list_begin[k] = s.list_end[k] = 0, s.dry[k] = 0;
+  s.dry.resize(n);
+  for (int k = live; k < n; ++k) s.dry[k] = 0;
   // Walls with no fluid in their 27 buckets need no list when the scene skips them.
   const auto wet = wet_buckets_if_skipping(p, live, s.type.data(), s.x.data(), s.y.data(), s.z.data(), 1);
   refresh_float_coordinates(s, true);
-  const __m512 radius2 = float_list_radius2(s);
-  if (sorted_now)
-    build_sorted_lists(s, wet, radius2);
-  else
-    build_each_list(s, wet, radius2);
-  pad_all(s);
+  build_groups(s, wet, float_list_radius2(s), sorted_now);
   s.moved = false;
   s.relisted_since_build = false;
   ++s.list_builds;
 }
 
-// New lists for the particles in `which`, appended after the buffer's used part.
+// New lists for the particles in `which` (ascending): their groups rebuilt after ell_used, the
+// other lanes' lists copied from the old padded slots (each ends where its own index starts
+// the padding: no list holds its own particle).
 void relist(NlistState& s, const std::vector<int>& which) {
   refresh_float_coordinates(s, false);
   const __m512 radius2 = float_list_radius2(s);
-  const int m = static_cast<int>(which.size());
-  std::vector<std::size_t> at(m + 1, s.list_used);
-  for (int q = 0; q < m; ++q) at[q + 1] = at[q] + candidates(s, which[q]) + kOverrun;
-  if (s.list.size() < at[m]) s.list.resize(at[m] + at[m] / 4);
-  int* const base = s.list.data();
-#pragma omp parallel for schedule(dynamic, 16)
-  for (int q = 0; q < m; ++q) {
-    const int k = which[q];
-    s.list_begin[k] = static_cast<int>(at[q]);
-    s.list_end[k] = static_cast<int>(write_list(s, radius2, k, base + at[q]) - base);
-  }
-  s.list_used = at[m];
   std::vector<int> groups;
   for (int k : which)
     if (groups.empty() || groups.back() != k / 8) groups.push_back(k / 8);
-  pad_groups(s, groups);
+  const int m = static_cast<int>(groups.size());
+  std::vector<unsigned char> relisted(8 * static_cast<std::size_t>(m), 0);
+  for (std::size_t q = 0, i = 0; i < which.size(); ++i) {
+    while (groups[q] != which[i] / 8) ++q;
+    relisted[8 * q + which[i] % 8] = 1;
+  }
+  std::vector<std::size_t> room(m), at(m + 1, s.ell_used);
+  for (int q = 0; q < m; ++q) {
+    std::size_t most = static_cast<std::size_t>(s.ell_length[groups[q]]);
+    for (int lane = 0; lane < 8; ++lane)
+      if (relisted[8 * q + lane]) most = std::max(most, candidates(s, 8 * groups[q] + lane));
+    room[q] = most + kOverrun;
+    at[q + 1] = at[q] + 8 * room[q];
+  }
+  if (s.ell.size() < at[m]) s.ell.resize(at[m] + at[m] / 4);
+#pragma omp parallel
+  {
+    AlignedVector<int> scratch;
+#pragma omp for schedule(dynamic, 4)
+    for (int q = 0; q < m; ++q) {
+      const int g = groups[q];
+      scratch.resize(8 * room[q]);
+      int len[8];
+      const int* from[8];
+      const int* old = s.ell.data() + s.ell_offset[g];
+      for (int lane = 0; lane < 8; ++lane) {
+        const int k = 8 * g + lane;
+        int* mine = scratch.data() + lane * room[q];
+        from[lane] = mine;
+        if (relisted[8 * q + lane]) {
+          len[lane] = static_cast<int>(write_list(s, radius2, k, mine) - mine);
+          continue;
+        }
+        int t = 0;
+        for (; t < s.ell_length[g] && old[8 * t + lane] != k; ++t) mine[t] = old[8 * t + lane];
+        len[lane] = t;
+      }
+      const int slots = *std::max_element(len, len + 8);
+      transpose_into(g, from, len, slots, s.ell.data() + at[q]);
+      s.ell_offset[g] = static_cast<int>(at[q]);
+      s.ell_length[g] = slots;
+    }
+  }
+  s.ell_used = at[m];
 }
 
 }  // namespace

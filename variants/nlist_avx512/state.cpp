@@ -31,10 +31,6 @@ void NlistState::load(const ParticleSet& s) {
   // Until the first bucket build (which sorts), the ghosts are not yet at the end.
   live = static_cast<int>(n);
   bucket_start.assign(params.buckets + 1, 0);
-  list_begin.assign(n, 0);
-  list_end.assign(n, 0);
-  list.clear();
-  list_used = 0;
   ell.clear(), ell_offset.clear(), ell_length.clear();
   ell_used = 0;
   relisted_since_build = false;
@@ -65,8 +61,10 @@ const ParticleSet& NlistState::canonical() const {
 
 std::vector<std::pair<std::string, double>> NlistState::counters() const {
   double entries = 0, slots = 0;
-  for (int k = 0; k < live; ++k) entries += list_end[k] - list_begin[k];
-  for (std::size_t g = 0; g < ell_length.size(); ++g) slots += 8.0 * ell_length[g];
+  for (std::size_t g = 0; g < ell_length.size(); ++g) {
+    slots += 8.0 * ell_length[g];
+    for (int t = 0; t < 8 * ell_length[g]; ++t) entries += ell[ell_offset[g] + t] != static_cast<int>(8 * g + t % 8);
+  }
   return {{"neighbour_list_builds", static_cast<double>(list_builds)},
           {"neighbour_list_rebuilds_mid_step", static_cast<double>(list_rebuilds)},
           {"neighbour_list_partial_rebuilds", static_cast<double>(list_partial_rebuilds)},

@@ -26,16 +26,13 @@ struct NlistState {
   std::vector<std::array<double, 3>> left_at;  // a ghost's last position (others unused)
   std::vector<int> bucket_start;               // bucket b holds sorted [start[b], start[b + 1])
   int live = 0;                                // particles before the ghosts
-  // The neighbour list: for each sorted k, list[list_begin[k] .. list_end[k]) are the sorted
-  // indices within list_radius of k when its list was built (the 27 buckets' candidates, in
-  // the walk order; lists rebuilt mid-step are appended after list_used), and x0/y0/z0 the
+  // The neighbour lists, padded (ELLPACK) as the kernels read them: group g holds the
+  // particles 8g .. 8g + 7, one SIMD lane each; slot t of lane l is ell[ell_offset[g] + 8 t + l],
+  // ell_length[g] slots, each lane's sorted indices within list_radius of it when its list was
+  // built (the 27 buckets' candidates in the walk order), padded with its own index (no list
+  // holds its own particle). Groups rebuilt mid-step are appended after ell_used. x0/y0/z0: the
   // positions at the last full build. Valid while every particle has moved less than skin / 2
   // since: a pair inside re now was inside re + skin then (ensure_list).
-  std::vector<int> list_begin, list_end, list;
-  std::size_t list_used = 0;
-  // The same lists padded (ELLPACK), as the neighbour kernels read them: group g holds the
-  // particles 8g .. 8g + 7, one SIMD lane each; slot t of lane l is ell[ell_offset[g] + 8 t + l],
-  // ell_length[g] slots, shorter lists padded with the lane's own index (masked off).
   AlignedVector<int> ell;
   std::vector<int> ell_offset, ell_length;
   std::size_t ell_used = 0;
