@@ -121,6 +121,7 @@ inline void write_bucket_lists(const NlistState& s, __m512 radius2, int b, const
     for (int dy = -1; dy <= 1; ++dy) {
       const int row = b + dz * p.nbxy + dy * p.nbx - 1;
       const int first = start[row], end = start[row + 3];
+      const bool own_row = dz == 0 && dy == 0;  // only there can a member meet itself
       for (int j = first; j < end; j += 16) {
         const int left = end - j;
         const __mmask16 tail = left >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << left) - 1);
@@ -136,7 +137,7 @@ inline void write_bucket_lists(const NlistState& s, __m512 radius2, int b, const
           // Fused multiply-adds: this test only has to keep a superset (the radius is widened).
           const __m512 d2 = _mm512_fmadd_ps(dz2, dz2, _mm512_fmadd_ps(dy2, dy2, _mm512_mul_ps(dx, dx)));
           const __mmask16 near = _mm512_mask_cmp_ps_mask(tail, d2, radius2, _CMP_LT_OQ);
-          const __mmask16 keep = _mm512_mask_cmpneq_epi32_mask(near, idx, _mm512_set1_epi32(k));
+          const __mmask16 keep = own_row ? _mm512_mask_cmpneq_epi32_mask(near, idx, _mm512_set1_epi32(k)) : near;
           _mm512_storeu_si512(outs[q], _mm512_maskz_compress_epi32(keep, idx));
           outs[q] += __builtin_popcount(keep);
         }
