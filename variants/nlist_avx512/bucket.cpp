@@ -31,7 +31,7 @@ void bucket(NlistState& s) {
   constexpr int kDoubles = 10;
   s.sort_doubles.resize(kDoubles);
   for (int a = 0; a < kDoubles; ++a) s.sort_doubles[a].resize(n);
-  s.sort_type.resize(n), s.sort_id.resize(n), s.sort_places.resize(n);
+  s.sort_type.resize(n), s.sort_id.resize(n);
 #pragma omp parallel
   {
     const int threads = omp_get_num_threads(), t = omp_get_thread_num();
@@ -76,7 +76,6 @@ void bucket(NlistState& s) {
     // Every array in sorted order, each thread a contiguous range of destinations.
     for (int a = 0; a < kDoubles; ++a) permute_into(*doubles[a], s.sort_doubles[a], s.order, lo, hi);
     permute_into(s.type, s.sort_type, s.order, lo, hi);
-    permute_into(s.left_at, s.sort_places, s.order, lo, hi);
     for (int j = lo; j < hi; ++j) {
       const int i = s.id[s.order[j]];
       s.sort_id[j] = i;
@@ -86,7 +85,6 @@ void bucket(NlistState& s) {
   for (int a = 0; a < kDoubles; ++a) doubles[a]->swap(s.sort_doubles[a]);
   s.type.swap(s.sort_type);
   s.id.swap(s.sort_id);
-  s.left_at.swap(s.sort_places);
   s.bucket_start.assign(start.begin(), start.end() - 1);
   s.live = start[p.buckets];
 }

@@ -60,7 +60,7 @@ inline void for_each_slot(const NlistState& s, int g, __mmask8 targets, F&& f) {
 // away for the neighbour loops.
 inline void leave(NlistState& s, int k) {
   s.type[k] = kGhost;
-  s.left_at[k] = {s.x[k], s.y[k], s.z[k]};
+  s.left_at[s.id[k]] = {s.x[k], s.y[k], s.z[k]};
   s.x[k] = s.y[k] = s.z[k] = NlistState::kFarAway;
   s.p[k] = s.u[k] = s.v[k] = s.w[k] = 0.0;
 }

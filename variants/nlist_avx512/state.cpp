@@ -24,7 +24,7 @@ void NlistState::load(const ParticleSet& s) {
     ax[i] = s.acc[3 * i], ay[i] = s.acc[3 * i + 1], az[i] = s.acc[3 * i + 2];
     p[i] = s.prs[i];
     if (type[i] == kGhost) {
-      left_at[i] = {x[i], y[i], z[i]};
+      left_at[i] = {x[i], y[i], z[i]};  // id i = sorted index i until the first sort
       x[i] = y[i] = z[i] = kFarAway;
     }
   }
@@ -40,7 +40,7 @@ void NlistState::load(const ParticleSet& s) {
 
 ParticleView NlistState::view(std::size_t i) const {
   const std::size_t k = static_cast<std::size_t>(where[i]);
-  if (type[k] == kGhost) return {kGhost, left_at[k][0], left_at[k][1], left_at[k][2], u[k], v[k], w[k]};
+  if (type[k] == kGhost) return {kGhost, left_at[i][0], left_at[i][1], left_at[i][2], u[k], v[k], w[k]};
   return {type[k], x[k], y[k], z[k], u[k], v[k], w[k]};
 }
 

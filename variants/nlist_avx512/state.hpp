@@ -23,7 +23,7 @@ struct NlistState {
   // Sorted order: index k holds particle id[k]. Fluid and walls in bucket order, ghosts last.
   AlignedVector<double> x, y, z, u, v, w, ax, ay, az, p;
   std::vector<int> type, id, where;  // where[id[k]] = k
-  std::vector<std::array<double, 3>> left_at;  // a ghost's last position (others unused)
+  std::vector<std::array<double, 3>> left_at;  // by particle id: a ghost's last position (never sorted)
   std::vector<int> bucket_start;               // bucket b holds sorted [start[b], start[b + 1])
   int live = 0;                                // particles before the ghosts
   // The neighbour lists, padded (ELLPACK) as the kernels read them: group g holds the
@@ -46,7 +46,6 @@ struct NlistState {
   std::vector<int> key, order;     // the sort's scratch
   std::vector<AlignedVector<double>> sort_doubles;
   std::vector<int> sort_type, sort_id;
-  std::vector<std::array<double, 3>> sort_places;
   long list_builds = 0, list_rebuilds = 0, list_partial_rebuilds = 0, particles_relisted = 0;
   unsigned char lane_mask;  // 0xFF; see variants/common/fault.hpp
 
