@@ -24,7 +24,9 @@ void bucket(NlistState& s) {
   const int keys = p.buckets + 1;  // the buckets, then the ghosts
   s.key.resize(n);
   s.order.resize(n);
-  std::vector<std::vector<int>> count;  // count[t][key]: thread t's particles, then its offsets
+  // count[t * keys + key]: thread t's particles in a key, then its offsets (one flat array: a
+  // vector of vectors would instantiate weak library code in this AVX-512 object).
+  std::vector<int> count;
   std::vector<int> start(keys + 1, 0), block_total;
   // Scratch copies of the arrays to permute (sized once; swapped in at the end).
   AlignedVector<double>* doubles[] = {&s.x, &s.y, &s.z, &s.u, &s.v, &s.w, &s.ax, &s.ay, &s.az, &s.p};
@@ -37,13 +39,12 @@ void bucket(NlistState& s) {
     const int threads = omp_get_num_threads(), t = omp_get_thread_num();
 #pragma omp single
     {
-      count.assign(threads, {});
+      count.assign(static_cast<std::size_t>(threads) * keys, 0);
       block_total.assign(threads + 1, 0);
     }
     const int lo = static_cast<int>(static_cast<long>(n) * t / threads);
     const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
-    std::vector<int>& mine = count[t];
-    mine.assign(keys, 0);
+    int* const mine = count.data() + static_cast<std::size_t>(t) * keys;
     for (int k = lo; k < hi; ++k) {
       const int key = s.type[k] == kGhost ? p.buckets : bucket_of(p, s.x[k], s.y[k], s.z[k]);
       s.key[k] = key;
@@ -56,7 +57,7 @@ void bucket(NlistState& s) {
     const int key_hi = static_cast<int>(static_cast<long>(keys) * (t + 1) / threads);
     int running = 0;
     for (int b = key_lo; b < key_hi; ++b)
-      for (int q = 0; q < threads; ++q) running += count[q][b];
+      for (int q = 0; q < threads; ++q) running += count[static_cast<std::size_t>(q) * keys + b];
     block_total[t + 1] = running;
 #pragma omp barrier
     int offset = 0;
@@ -64,8 +65,9 @@ void bucket(NlistState& s) {
     for (int b = key_lo; b < key_hi; ++b) {
       start[b] = offset;
       for (int q = 0; q < threads; ++q) {
-        const int c = count[q][b];
-        count[q][b] = offset;
+        int& c_ref = count[static_cast<std::size_t>(q) * keys + b];
+        const int c = c_ref;
+        c_ref = offset;
         offset += c;
       }
     }
