@@ -44,6 +44,10 @@ def context_section(results: Results) -> str:
                               f"{ceil.get('bandwidth_gbytes_per_second', float('nan')):.1f} GB/s "
                               f"({ceil.get('bandwidth_test')}), {ceil.get('threads')} threads, likwid-bench"
          if ceil.get("peak_gflops_per_second") else "not measured"],
+        ["cache bandwidth", _fmt(ceil.get("cache_bandwidth_gbytes_per_second"), ".1f", " GB/s")
+         + f" ({ceil.get('cache_bandwidth_test', 'not measured')})"],
+        ["gather ceiling", _fmt(ceil.get("gathered_doubles_per_second_per_core"), ".3g", " doubles/s per core")
+         + f" ({ceil.get('gather_test', 'not measured')}; mps_gather_ceiling)"],
         ["date", c.get("date", "?")],
     ]
     return "## Machine and build\n\n" + table(["", ""], rows)

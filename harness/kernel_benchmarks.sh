@@ -35,6 +35,22 @@ else
   echo "ceilings: likwid-bench is not installed; context.json gets no ceilings"
 fi
 
+# The gather ceiling of the list kernels (one core), merged into the same ceilings.
+if [ -x "$build/mps_gather_ceiling" ]; then
+  gather=$("$build/mps_gather_ceiling")
+  echo "gather ceiling: $gather"
+  "$python" - "$out/context.json" "$gather" <<'PY'
+import json, sys
+path, gather = sys.argv[1:]
+ctx = json.load(open(path))
+g = json.loads(gather)
+ctx.setdefault("ceilings", {})
+ctx["ceilings"]["gathered_doubles_per_second_per_core"] = g.get("gathered_doubles_per_second")
+ctx["ceilings"]["gather_test"] = g.get("test") or g.get("reason")
+json.dump(ctx, open(path, "w"), indent=2)
+PY
+fi
+
 args=(--benchmark_min_time="$min_time" --benchmark_filter="$filter" --benchmark_out_format=json
       --benchmark_repetitions="$repetitions")
 if [ "$likwid" = 1 ]; then
