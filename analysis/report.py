@@ -46,7 +46,8 @@ def context_section(results: Results) -> str:
          if ceil.get("peak_gflops_per_second") else "not measured"],
         ["cache bandwidth", _fmt(ceil.get("cache_bandwidth_gbytes_per_second"), ".1f", " GB/s")
          + f" ({ceil.get('cache_bandwidth_test', 'not measured')})"],
-        ["gather ceiling", _fmt(ceil.get("gathered_doubles_per_second_per_core"), ".3g", " doubles/s per core")
+        ["gather ceiling", _fmt(ceil.get("gathered_doubles_per_second_per_core"), ".3g", " doubles/s, ")
+         + _fmt(ceil.get("gathered_floats_per_second_per_core"), ".3g", " floats/s per core")
          + f" ({ceil.get('gather_test', 'not measured')}; mps_gather_ceiling)"],
         ["date", c.get("date", "?")],
     ]

@@ -11,12 +11,14 @@
 
 namespace mps {
 double gather_sum_avx512(const double* x, const int* idx, std::size_t n, int passes);
+double gather_sum_float_avx512(const float* x, const int* idx, std::size_t n, int passes);
 }
 
 int main() {
   const mps::Availability a = mps::avx512f_availability();
   if (!a.available) {
-    std::printf("{\"gathered_doubles_per_second\": null, \"reason\": \"%s\"}\n", a.reason.c_str());
+    std::printf("{\"gathered_doubles_per_second\": null, \"gathered_floats_per_second\": null, \"reason\": \"%s\"}\n",
+                a.reason.c_str());
     return 0;
   }
   // 41,472 doubles (324 kB, one coordinate array of the dam break) and 2^21 indices, each
@@ -31,14 +33,20 @@ int main() {
     const int centre = static_cast<int>(static_cast<long>(i) * n / count);
     idx[i] = std::min(n - 1, std::max(0, centre + near(rng)));
   }
-  double best = 0, sink = 0;
+  const std::vector<float> xf(x.begin(), x.end());
+  double best = 0, best_float = 0, sink = 0;
   for (int trial = 0; trial < 5; ++trial) {  // the best of 5: the machine is shared
-    const auto t0 = std::chrono::steady_clock::now();
+    auto t0 = std::chrono::steady_clock::now();
     sink += mps::gather_sum_avx512(x.data(), idx.data(), idx.size(), 10);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     best = std::max(best, 10.0 * count / s);
+    t0 = std::chrono::steady_clock::now();
+    sink += mps::gather_sum_float_avx512(xf.data(), idx.data(), idx.size(), 10);
+    s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    best_float = std::max(best_float, 10.0 * count / s);
   }
-  std::printf("{\"gathered_doubles_per_second\": %.4e, \"test\": \"vgatherdpd zmm, 324 kB, neighbour-like indices, "
-              "1 core, best of 5\", \"checksum\": %.6g}\n", best, sink);
+  std::printf("{\"gathered_doubles_per_second\": %.4e, \"gathered_floats_per_second\": %.4e, \"test\": \"vgatherdpd and "
+              "vgatherdps zmm, 324 and 162 kB, neighbour-like indices, 1 core, best of 5\", \"checksum\": %.6g}\n",
+              best, best_float, sink);
   return 0;
 }

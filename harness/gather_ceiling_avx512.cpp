@@ -18,4 +18,17 @@ double gather_sum_avx512(const double* x, const int* idx, std::size_t n, int pas
   return _mm512_reduce_add_pd(_mm512_add_pd(_mm512_add_pd(s0, s1), _mm512_add_pd(s2, s3)));
 }
 
+// The same for floats, 16 indices a step with vgatherdps.
+double gather_sum_float_avx512(const float* x, const int* idx, std::size_t n, int passes) {
+  __m512 s0 = _mm512_setzero_ps(), s1 = s0, s2 = s0, s3 = s0;
+  for (int r = 0; r < passes; ++r)
+    for (std::size_t i = 0; i + 64 <= n; i += 64) {
+      s0 = _mm512_add_ps(s0, _mm512_i32gather_ps(_mm512_loadu_si512(idx + i), x, 4));
+      s1 = _mm512_add_ps(s1, _mm512_i32gather_ps(_mm512_loadu_si512(idx + i + 16), x, 4));
+      s2 = _mm512_add_ps(s2, _mm512_i32gather_ps(_mm512_loadu_si512(idx + i + 32), x, 4));
+      s3 = _mm512_add_ps(s3, _mm512_i32gather_ps(_mm512_loadu_si512(idx + i + 48), x, 4));
+    }
+  return _mm512_reduce_add_ps(_mm512_add_ps(_mm512_add_ps(s0, s1), _mm512_add_ps(s2, s3)));
+}
+
 }  // namespace mps

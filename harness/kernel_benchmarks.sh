@@ -46,6 +46,7 @@ ctx = json.load(open(path))
 g = json.loads(gather)
 ctx.setdefault("ceilings", {})
 ctx["ceilings"]["gathered_doubles_per_second_per_core"] = g.get("gathered_doubles_per_second")
+ctx["ceilings"]["gathered_floats_per_second_per_core"] = g.get("gathered_floats_per_second")
 ctx["ceilings"]["gather_test"] = g.get("test") or g.get("reason")
 json.dump(ctx, open(path, "w"), indent=2)
 PY
