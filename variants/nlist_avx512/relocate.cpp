@@ -212,37 +212,15 @@ inline std::size_t group_room(const NlistState& s, int g, bool sorted_now) {
   return most + kOverrun;
 }
 
-// The lists of group g into scratch (lane l at scratch + l room); their lengths into len.
-// sorted_now: every particle still lies in the bucket it was sorted into, so the lanes of one
-// bucket are built together (write_bucket_lists); otherwise each from where it is now.
-inline void build_group(NlistState& s, const std::vector<unsigned char>& wet, __m512 radius2, int g, bool sorted_now,
-                        int* scratch, std::size_t room, int (&len)[8]) {
-  int members[8], bucket_of_lane[8];
-  int* outs[8];
-  for (int lane = 0; lane < 8; ++lane) len[lane] = 0;
-  int m = 0, current = -1;
-  const auto flush = [&]() {
-    if (m == 0) return;
-    write_bucket_lists(s, radius2, current, members, m, outs);
-    for (int q = 0; q < m; ++q) {
-      const int lane = members[q] - 8 * g;
-      len[lane] = static_cast<int>(outs[q] - (scratch + lane * room));
-    }
-    m = 0;
-  };
+// The lists of group g into scratch (lane l at scratch + l room), each particle's from the
+// buckets around where it is now (after particles moved); their lengths into len.
+inline void build_group(NlistState& s, const std::vector<unsigned char>& wet, __m512 radius2, int g, int* scratch,
+                        std::size_t room, int (&len)[8]) {
   for (int lane = 0; lane < 8; ++lane) {
     const int k = 8 * g + lane;
-    if (!needs_list(s, wet, k)) continue;
     int* mine = scratch + lane * room;
-    if (!sorted_now) {
-      len[lane] = static_cast<int>(write_list(s, radius2, k, mine) - mine);
-      continue;
-    }
-    bucket_of_lane[lane] = bucket_of(s.params, s.x[k], s.y[k], s.z[k]);
-    if (bucket_of_lane[lane] != current) flush(), current = bucket_of_lane[lane];
-    members[m] = k, outs[m] = mine, ++m;
+    len[lane] = needs_list(s, wet, k) ? static_cast<int>(write_list(s, radius2, k, mine) - mine) : 0;
   }
-  flush();
 }
 
 // Transposes group g's lanes from their scratch rows (lane l at row(8g + l)) into the padded
@@ -295,7 +273,7 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
     if (!sorted_now || k_lo >= k_hi) {
       AlignedVector<int> scratch(8 * widest);
       for (int g = lo; g < hi; ++g) {
-        build_group(s, wet, radius2, g, false, scratch.data(), widest, len);
+        build_group(s, wet, radius2, g, scratch.data(), widest, len);
         s.ell_offset[g] = static_cast<int>(at);
         at += 8 * static_cast<std::size_t>(pad_group(s, g, len, [&](int k) { return scratch.data() + (k - 8 * g) * widest; }, base + at));
       }
