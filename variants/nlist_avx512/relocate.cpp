@@ -424,9 +424,30 @@ void ensure_list(NlistState& s) {
     build_list(s, false);
     return;
   }
-  std::vector<int> which;
-  for (int k = 0; k < live; ++k)
-    if (s.type[k] == kFluid && s.moved_by[k] + worst >= s.skin) which.push_back(k);
+  // The particles to relist, ascending: each thread marks its contiguous range, then the
+  // ranges are joined in order.
+  std::vector<int> which, count;
+#pragma omp parallel
+  {
+    const int threads = omp_get_num_threads(), t = omp_get_thread_num();
+#pragma omp single
+    count.assign(threads + 1, 0);
+    const int lo = static_cast<int>(static_cast<long>(live) * t / threads);
+    const int hi = static_cast<int>(static_cast<long>(live) * (t + 1) / threads);
+    const auto selected = [&](int k) { return s.type[k] == kFluid && s.moved_by[k] + worst >= s.skin; };
+    int mine = 0;
+    for (int k = lo; k < hi; ++k) mine += selected(k);
+    count[t + 1] = mine;
+#pragma omp barrier
+#pragma omp single
+    {
+      for (int q = 0; q < threads; ++q) count[q + 1] += count[q];
+      which.resize(count[threads]);
+    }
+    int at = count[t];
+    for (int k = lo; k < hi; ++k)
+      if (selected(k)) which[at++] = k;
+  }
   relist(s, which);
   s.relisted_since_build = true;
   ++s.list_partial_rebuilds;
