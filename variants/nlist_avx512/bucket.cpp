@@ -1,8 +1,10 @@
 // nlist_avx512 bucket build: a stable counting sort of the whole state by bucket (ghosts last),
 // so each bucket, and each row of 3 neighbouring buckets, is one contiguous range. Every part
 // runs in parallel: per-thread histograms over contiguous ranges of particles, a two-level scan
-// over (bucket, thread), the scatter, then every array permuted in one parallel region.
+// over (bucket, thread), the scatter, then every array permuted in one parallel region (the
+// accelerations only when some bit of them is set: at a step's start they are all +0).
 #include <algorithm>
+#include <cmath>
 #include <omp.h>
 
 #include "variants/nlist_avx512/kernels.hpp"
@@ -28,9 +30,13 @@ void bucket(NlistState& s) {
   // vector of vectors would instantiate weak library code in this AVX-512 object).
   std::vector<int> count;
   std::vector<int> start(keys + 1, 0), block_total;
+  // Accelerations are all +0 at a step's start (update2 clears them): then they need no moving.
+  std::vector<unsigned char> accelerations;
+  bool move_accelerations = true;
   // Scratch copies of the arrays to permute (sized once; swapped in at the end).
   AlignedVector<double>* doubles[] = {&s.x, &s.y, &s.z, &s.u, &s.v, &s.w, &s.ax, &s.ay, &s.az, &s.p};
   constexpr int kDoubles = 10;
+  const auto is_acceleration = [](int a) { return a >= 6 && a <= 8; };
   s.sort_doubles.resize(kDoubles);
   for (int a = 0; a < kDoubles; ++a) s.sort_doubles[a].resize(n);
   s.sort_type.resize(n), s.sort_id.resize(n);
@@ -41,16 +47,23 @@ void bucket(NlistState& s) {
     {
       count.assign(static_cast<std::size_t>(threads) * keys, 0);
       block_total.assign(threads + 1, 0);
+      accelerations.assign(threads, 0);
     }
     const int lo = static_cast<int>(static_cast<long>(n) * t / threads);
     const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
     int* const mine = count.data() + static_cast<std::size_t>(t) * keys;
+    bool nonzero = false;  // any bit set: -0 and NaN count
     for (int k = lo; k < hi; ++k) {
       const int key = s.type[k] == kGhost ? p.buckets : bucket_of(p, s.x[k], s.y[k], s.z[k]);
       s.key[k] = key;
       ++mine[key];
+      nonzero |= s.ax[k] != 0.0 || s.ay[k] != 0.0 || s.az[k] != 0.0 || std::signbit(s.ax[k]) ||
+                 std::signbit(s.ay[k]) || std::signbit(s.az[k]);
     }
+    accelerations[t] = nonzero;
 #pragma omp barrier
+#pragma omp single
+    move_accelerations = std::find(accelerations.begin(), accelerations.end(), 1) != accelerations.end();
     // Scan over (key, thread) in key-major order, each thread a range of keys: its local sums
     // first, then the offsets of the earlier ranges.
     const int key_lo = static_cast<int>(static_cast<long>(keys) * t / threads);
@@ -76,7 +89,8 @@ void bucket(NlistState& s) {
     for (int k = lo; k < hi; ++k) s.order[mine[s.key[k]]++] = k;
 #pragma omp barrier
     // Every array in sorted order, each thread a contiguous range of destinations.
-    for (int a = 0; a < kDoubles; ++a) permute_into(*doubles[a], s.sort_doubles[a], s.order, lo, hi);
+    for (int a = 0; a < kDoubles; ++a)
+      if (move_accelerations || !is_acceleration(a)) permute_into(*doubles[a], s.sort_doubles[a], s.order, lo, hi);
     permute_into(s.type, s.sort_type, s.order, lo, hi);
     for (int j = lo; j < hi; ++j) {
       const int i = s.id[s.order[j]];
@@ -84,7 +98,8 @@ void bucket(NlistState& s) {
       s.where[i] = j;
     }
   }
-  for (int a = 0; a < kDoubles; ++a) doubles[a]->swap(s.sort_doubles[a]);
+  for (int a = 0; a < kDoubles; ++a)
+    if (move_accelerations || !is_acceleration(a)) doubles[a]->swap(s.sort_doubles[a]);
   s.type.swap(s.sort_type);
   s.id.swap(s.sort_id);
   s.bucket_start.assign(start.begin(), start.end() - 1);
