@@ -1,6 +1,7 @@
 // soa_avx512_float provisional update (UpPcl1), u += (a + g) dt, in the mode's per-particle
 // precision (float in fp32, so positions are stored in float), mirrored for the gathers.
 #include "variants/soa_avx512_float/kernels.hpp"
+#include "variants/soa_avx512_float/neighbours.hpp"
 
 namespace mps::soa_avx512_float {
 
@@ -23,11 +24,7 @@ void update1_impl(SoaFloatState<M>& s) {
     s.y[i] = static_cast<R>(s.y[i]) + static_cast<R>(s.v[i]) * dt;
     s.z[i] = static_cast<R>(s.z[i]) + static_cast<R>(s.w[i]) * dt;
     s.ax[i] = s.ay[i] = s.az[i] = 0.0;
-    if (outside_domain(p, s.x[i], s.y[i], s.z[i])) {
-      s.type[i] = kGhost;
-      s.p[i] = s.u[i] = s.v[i] = s.w[i] = 0.0;
-      s.pf[i] = 0.0f;
-    }
+    if (outside_domain(p, s.x[i], s.y[i], s.z[i])) leave(s, i);
     s.mirror(i);
   }
 }

@@ -1,5 +1,6 @@
 // soa_avx512_float correction (UpPcl2) in the mode's per-particle precision, mirrored.
 #include "variants/soa_avx512_float/kernels.hpp"
+#include "variants/soa_avx512_float/neighbours.hpp"
 
 namespace mps::soa_avx512_float {
 
@@ -20,11 +21,7 @@ void update2_impl(SoaFloatState<M>& s) {
     s.x[i] = static_cast<R>(s.x[i]) + a[0] * dt * dt, s.y[i] = static_cast<R>(s.y[i]) + a[1] * dt * dt,
     s.z[i] = static_cast<R>(s.z[i]) + a[2] * dt * dt;
     s.ax[i] = s.ay[i] = s.az[i] = 0.0;
-    if (outside_domain(p, s.x[i], s.y[i], s.z[i])) {
-      s.type[i] = kGhost;
-      s.p[i] = s.u[i] = s.v[i] = s.w[i] = 0.0;
-      s.pf[i] = 0.0f;
-    }
+    if (outside_domain(p, s.x[i], s.y[i], s.z[i])) leave(s, i);
     s.mirror(i);
   }
 }
