@@ -10,6 +10,7 @@
 
 #include "harness/check.hpp"
 #include "harness/kernel_check.hpp"
+#include "kernels/pair_interactions.hpp"
 #include "kernels/params.hpp"
 #include "kernels/reference.hpp"
 #include "variants/nlist_avx512/kernels.hpp"
@@ -130,6 +131,50 @@ TEST(NeighbourList, PartialRebuildRelistsEveryListThatCanMissAPair) {
   EXPECT_EQ(s.particles_relisted, 2);  // not the resting particle
 }
 
+
+// Walls never move: a wall's list holds only its fluid neighbours (all of them within re), and
+// the wall-wall part of its number density, summed once, equals the brute-force sum over every
+// other wall within re (long double). A fluid particle's list holds every neighbour, walls too.
+TEST(NeighbourList, WallListsHoldTheFluidAndTheWallPartIsSummedOnce) {
+  if (!find_variant("nlist_avx512")->availability().available) GTEST_SKIP() << "no AVX-512";
+  const reference::Cloud cloud = reference::make_cloud({.wall_layers = 3, .jitter = 0.2, .seed = 5});
+  const Params& p = cloud.params;
+  NlistState s(p, {});
+  s.load(cloud.state);
+  nlist_avx512::bucket(s);
+  nlist_avx512::relocate(s);
+  const ParticleSet& c = cloud.state;
+  const int n = static_cast<int>(c.size());
+  int wet_walls = 0;
+  for (int i = 0; i < n; ++i) {
+    if (c.type[i] == kGhost) continue;
+    const int k = s.where[i];
+    long double wall_part = 0;
+    bool has_fluid = false;
+    for (int j = 0; j < n; ++j) {
+      if (j == i || c.type[j] == kGhost) continue;
+      const double dx = c.pos[3 * j] - c.pos[3 * i], dy = c.pos[3 * j + 1] - c.pos[3 * i + 1],
+                   dz = c.pos[3 * j + 2] - c.pos[3 * i + 2];
+      const double d2 = separation2(dx, dy, dz, p.min_dist2);
+      const bool listed = padded_list_holds(s, k, s.where[j]);
+      if (c.type[i] == kWall && c.type[j] == kWall) {
+        EXPECT_FALSE(listed) << "wall " << i << " lists wall " << j;
+        if (d2 < p.re2) wall_part += number_density_pair(static_cast<long double>(d2), static_cast<long double>(p.re));
+        continue;
+      }
+      if (d2 < p.re2) {
+        EXPECT_TRUE(listed) << i << " misses " << j << " at " << std::sqrt(d2) / p.l0 << " l0";
+        has_fluid |= c.type[j] == kFluid;
+      }
+    }
+    if (c.type[i] != kWall) continue;
+    wet_walls += has_fluid;
+    const double summed = s.wall_density[i];
+    EXPECT_GT(summed, 0.0) << "wall " << i;
+    EXPECT_NEAR(summed, static_cast<double>(wall_part), 1e-13 * static_cast<double>(wall_part)) << "wall " << i;
+  }
+  EXPECT_GT(wet_walls, 50);  // the cloud has walls in contact with the fluid
+}
 
 // 1/r from the refined reciprocal square root, against 1/sqrt in long double over every r^2 a
 // kernel can see (the separation floor to beyond the list radius, at several spacings): within

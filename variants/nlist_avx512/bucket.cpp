@@ -1,5 +1,6 @@
-// nlist_avx512 bucket build: a stable counting sort of the whole state by bucket (ghosts last),
-// so each bucket, and each row of 3 neighbouring buckets, is one contiguous range. Every part
+// nlist_avx512 bucket build: a stable counting sort of the whole state by (kind, bucket): the
+// fluid in bucket order, then the walls in bucket order, then the ghosts, so each bucket of a
+// kind, and each row of 3 neighbouring buckets, is one contiguous range. Every part
 // runs in parallel: per-thread histograms over contiguous ranges of particles, a two-level scan
 // over (bucket, thread), the scatter, then every array permuted in one parallel region (the
 // accelerations only when some bit of them is set: at a step's start they are all +0).
@@ -23,7 +24,7 @@ void permute_into(const Array& from, Array& to, const std::vector<int>& order, i
 void bucket(NlistState& s) {
   const Params& p = s.params;
   const int n = static_cast<int>(s.size());
-  const int keys = p.buckets + 1;  // the buckets, then the ghosts
+  const int keys = 2 * p.buckets + 1;  // the fluid's buckets, the walls' buckets, the ghosts
   s.key.resize(n);
   s.order.resize(n);
   // count[t * keys + key]: thread t's particles in a key, then its offsets (one flat array: a
@@ -54,7 +55,8 @@ void bucket(NlistState& s) {
     int* const mine = count.data() + static_cast<std::size_t>(t) * keys;
     bool nonzero = false;  // any bit set: -0 and NaN count
     for (int k = lo; k < hi; ++k) {
-      const int key = s.type[k] == kGhost ? p.buckets : bucket_of(p, s.x[k], s.y[k], s.z[k]);
+      const int key = s.type[k] == kGhost ? 2 * p.buckets
+                                           : (s.type[k] == kWall ? p.buckets : 0) + bucket_of(p, s.x[k], s.y[k], s.z[k]);
       s.key[k] = key;
       ++mine[key];
       nonzero |= s.ax[k] != 0.0 || s.ay[k] != 0.0 || s.az[k] != 0.0 || std::signbit(s.ax[k]) ||
@@ -103,7 +105,7 @@ void bucket(NlistState& s) {
   s.type.swap(s.sort_type);
   s.id.swap(s.sort_id);
   s.bucket_start.assign(start.begin(), start.end() - 1);
-  s.live = start[p.buckets];
+  s.live = start[2 * p.buckets];
 }
 
 }  // namespace mps::nlist_avx512

@@ -1,6 +1,6 @@
 // nlist_avx512 pressure (MkPrs): number density over the padded lists, 8 particles a step, w
-// from a refined 1/r; walls the list build found dry (when the scene skips them) get P = 0
-// without a walk.
+// from a refined 1/r, a wall's starting from its fixed wall-wall part (its list holds only
+// fluid); walls the list build found dry (when the scene skips them) get P = 0 without a walk.
 #include "variants/nlist_avx512/kernels.hpp"
 #include "variants/nlist_avx512/neighbours.hpp"
 
@@ -17,7 +17,9 @@ void pressure(NlistState& s) {
     for (int lane = 0; lane < 8; ++lane)
       if (((present >> lane) & 1) && s.dry[8 * g + lane]) wet &= static_cast<__mmask8>(~(1u << lane));
     const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
-    __m512d ni = _mm512_setzero_pd();
+    // The wall-wall part by particle id (0 for the fluid).
+    const __m256i ids = _mm512_castsi512_si256(_mm512_maskz_loadu_epi32(wet, s.id.data() + 8 * g));
+    __m512d ni = _mm512_mask_i32gather_pd(_mm512_setzero_pd(), wet, ids, s.wall_density.data(), 8);
     for_each_slot(s, g, wet, [&](const Block& b) {
       const __mmask8 m = simd::below(b.live, b.dist2, re2);
       ni = _mm512_mask_add_pd(ni, m, ni, simd::weight_from_inverse(m, simd::inverse_distance(b.dist2), re));

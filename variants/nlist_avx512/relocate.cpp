@@ -52,110 +52,76 @@ __m512 float_list_radius2(const NlistState& s) {
   return _mm512_set1_ps(std::nextafter(static_cast<float>(widened * widened), inf));
 }
 
-// The first bucket of k's rows (x offset -1) and k's bucket row and layer.
-inline int row_origin(const Params& p, const NlistState& s, int k, int& iy, int& iz) {
-  const int ix = bucket_coord(s.x[k], p.domain_min[0], p.bucket_edge_inv);
-  iy = bucket_coord(s.y[k], p.domain_min[1], p.bucket_edge_inv);
-  iz = bucket_coord(s.z[k], p.domain_min[2], p.bucket_edge_inv);
-  return ix - 1;
-}
-
-// How long k's list can be: the candidates of its 9 rows.
-inline std::size_t candidates(const NlistState& s, int k) {
+// Candidates of the 9 rows around bucket b: the fluid's, and for a fluid particle the walls'
+// too (a wall's list holds only fluid).
+inline std::size_t bucket_candidates(const NlistState& s, int b, bool fluid) {
   const Params& p = s.params;
   const int* start = s.bucket_start.data();
-  int iy, iz;
-  const int x0 = row_origin(p, s, k, iy, iz);
   std::size_t total = 0;
-  for (int jz = iz - 1; jz <= iz + 1; ++jz)
-    for (int jy = iy - 1; jy <= iy + 1; ++jy) {
-      const int b = jz * p.nbxy + jy * p.nbx + x0;
-      total += start[b + 3] - start[b];
-    }
+  for (int kind = 0; kind <= static_cast<int>(fluid); ++kind)
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int row = kind * p.buckets + b + dz * p.nbxy + dy * p.nbx - 1;
+        total += start[row + 3] - start[row];
+      }
   return total;
 }
 
-// Writes k's list at out (room for candidates(k) + kOverrun) and returns its end.
-inline int* write_list(const NlistState& s, __m512 radius2, int k, int* out) {
-  const Params& p = s.params;
-  const int* start = s.bucket_start.data();
-  const __m512i lanes = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);
-  int iy, iz;
-  const int x0 = row_origin(p, s, k, iy, iz);
-  const __m512 xi = _mm512_set1_ps(s.xf[k]), yi = _mm512_set1_ps(s.yf[k]), zi = _mm512_set1_ps(s.zf[k]);
-  const __m512i self = _mm512_set1_epi32(k);
-  for (int jz = iz - 1; jz <= iz + 1; ++jz)
-    for (int jy = iy - 1; jy <= iy + 1; ++jy) {
-      const int b = jz * p.nbxy + jy * p.nbx + x0;
-      const int first = start[b], end = start[b + 3];
-      for (int j = first; j < end; j += 16) {
-        const int left = end - j;
-        const __mmask16 tail = left >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << left) - 1);
-        const __m512 dx = _mm512_sub_ps(_mm512_maskz_loadu_ps(tail, s.xf.data() + j), xi);
-        const __m512 dy = _mm512_sub_ps(_mm512_maskz_loadu_ps(tail, s.yf.data() + j), yi);
-        const __m512 dz = _mm512_sub_ps(_mm512_maskz_loadu_ps(tail, s.zf.data() + j), zi);
-        const __m512 d2 =
-            _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)), _mm512_mul_ps(dz, dz));
-        const __m512i idx = _mm512_add_epi32(_mm512_set1_epi32(j), lanes);
-        const __mmask16 near = _mm512_mask_cmp_ps_mask(tail, d2, radius2, _CMP_LT_OQ);
-        const __mmask16 keep = _mm512_mask_cmpneq_epi32_mask(near, idx, self);
-        // Compress in a register and store all 16 lanes (the room allows it): a compress
-        // straight to memory is several times slower.
-        _mm512_storeu_si512(out, _mm512_maskz_compress_epi32(keep, idx));
-        out += __builtin_popcount(keep);
-      }
-    }
-  return out;
+// How long k's list can be: the candidates around where it is now.
+inline std::size_t candidates(const NlistState& s, int k) {
+  return bucket_candidates(s, bucket_of(s.params, s.x[k], s.y[k], s.z[k]), s.type[k] == kFluid);
 }
 
-// The lists of every particle in bucket b at once, right after the sort (each still lies in
-// the bucket it was sorted into): one load of 16 candidates serves all of them, and the loop
-// exits that mispredict are paid once per bucket, not once per particle. members[q]'s list
-// goes to outs[q] (room for the bucket's candidates + kOverrun each), advanced past its end.
-inline void write_bucket_lists(const NlistState& s, __m512 radius2, int b, const int* members, int m,
-                               int** outs) {
+// The lists of m particles of one kind (fluid or wall) that lie in bucket b, at once: one load
+// of 16 candidates serves all of them, and the loop exits that mispredict are paid once per
+// bucket, not once per particle. Right after the sort a member can meet itself only in its own
+// row of its own kind; after particles moved (sorted_now = false), anywhere. members[q]'s list
+// goes to outs[q] (room for its candidates + kOverrun), advanced past its end.
+inline void write_bucket_lists(const NlistState& s, __m512 radius2, int b, bool fluid, bool sorted_now,
+                               const int* members, int m, int** outs) {
   const Params& p = s.params;
   const int* start = s.bucket_start.data();
   const __m512i lanes = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);
-  for (int dz = -1; dz <= 1; ++dz)
-    for (int dy = -1; dy <= 1; ++dy) {
-      const int row = b + dz * p.nbxy + dy * p.nbx - 1;
-      const int first = start[row], end = start[row + 3];
-      const bool own_row = dz == 0 && dy == 0;  // only there can a member meet itself
-      for (int j = first; j < end; j += 16) {
-        const int left = end - j;
-        const __mmask16 tail = left >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << left) - 1);
-        const __m512 xj = _mm512_maskz_loadu_ps(tail, s.xf.data() + j);
-        const __m512 yj = _mm512_maskz_loadu_ps(tail, s.yf.data() + j);
-        const __m512 zj = _mm512_maskz_loadu_ps(tail, s.zf.data() + j);
-        const __m512i idx = _mm512_add_epi32(_mm512_set1_epi32(j), lanes);
-        for (int q = 0; q < m; ++q) {
-          const int k = members[q];
-          const __m512 dx = _mm512_sub_ps(xj, _mm512_set1_ps(s.xf[k]));
-          const __m512 dy2 = _mm512_sub_ps(yj, _mm512_set1_ps(s.yf[k]));
-          const __m512 dz2 = _mm512_sub_ps(zj, _mm512_set1_ps(s.zf[k]));
-          // Fused multiply-adds: this test only has to keep a superset (the radius is widened).
-          const __m512 d2 = _mm512_fmadd_ps(dz2, dz2, _mm512_fmadd_ps(dy2, dy2, _mm512_mul_ps(dx, dx)));
-          const __mmask16 near = _mm512_mask_cmp_ps_mask(tail, d2, radius2, _CMP_LT_OQ);
-          const __mmask16 keep = own_row ? _mm512_mask_cmpneq_epi32_mask(near, idx, _mm512_set1_epi32(k)) : near;
-          _mm512_storeu_si512(outs[q], _mm512_maskz_compress_epi32(keep, idx));
-          outs[q] += __builtin_popcount(keep);
+  for (int kind = 0; kind <= static_cast<int>(fluid); ++kind)  // the fluid's rows, then the walls'
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int row = kind * p.buckets + b + dz * p.nbxy + dy * p.nbx - 1;
+        const int first = start[row], end = start[row + 3];
+        const bool may_meet_itself = !sorted_now || (fluid && kind == 0 && dz == 0 && dy == 0);
+        for (int j = first; j < end; j += 16) {
+          const int left = end - j;
+          const __mmask16 tail =
+              left >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << left) - 1);
+          const __m512 xj = _mm512_maskz_loadu_ps(tail, s.xf.data() + j);
+          const __m512 yj = _mm512_maskz_loadu_ps(tail, s.yf.data() + j);
+          const __m512 zj = _mm512_maskz_loadu_ps(tail, s.zf.data() + j);
+          const __m512i idx = _mm512_add_epi32(_mm512_set1_epi32(j), lanes);
+          for (int q = 0; q < m; ++q) {
+            const int k = members[q];
+            const __m512 dx = _mm512_sub_ps(xj, _mm512_set1_ps(s.xf[k]));
+            const __m512 dy2 = _mm512_sub_ps(yj, _mm512_set1_ps(s.yf[k]));
+            const __m512 dz2 = _mm512_sub_ps(zj, _mm512_set1_ps(s.zf[k]));
+            // Fused multiply-adds: this test only has to keep a superset (the radius is widened).
+            const __m512 d2 = _mm512_fmadd_ps(dz2, dz2, _mm512_fmadd_ps(dy2, dy2, _mm512_mul_ps(dx, dx)));
+            const __mmask16 near = _mm512_mask_cmp_ps_mask(tail, d2, radius2, _CMP_LT_OQ);
+            const __mmask16 keep =
+                may_meet_itself ? _mm512_mask_cmpneq_epi32_mask(near, idx, _mm512_set1_epi32(k)) : near;
+            // Compress in a register and store all 16 lanes (the room allows it): a compress
+            // straight to memory is several times slower.
+            _mm512_storeu_si512(outs[q], _mm512_maskz_compress_epi32(keep, idx));
+            outs[q] += __builtin_popcount(keep);
+          }
         }
       }
-    }
 }
 
-// Candidates of bucket b's 9 rows.
-inline std::size_t bucket_candidates(const NlistState& s, int b) {
-  const Params& p = s.params;
-  const int* start = s.bucket_start.data();
-  std::size_t total = 0;
-  for (int dz = -1; dz <= 1; ++dz)
-    for (int dy = -1; dy <= 1; ++dy) {
-      const int row = b + dz * p.nbxy + dy * p.nbx - 1;
-      total += start[row + 3] - start[row];
-    }
-  return total;
+// Writes k's list, from the buckets around where it is now, at out (room for candidates(k) +
+// kOverrun) and returns its end.
+inline int* write_list(const NlistState& s, __m512 radius2, int k, int* out) {
+  int* outs[1] = {out};
+  write_bucket_lists(s, radius2, bucket_of(s.params, s.x[k], s.y[k], s.z[k]), s.type[k] == kFluid, false, &k, 1,
+                     outs);
+  return outs[0];
 }
 
 // r[l] holds 8 values of lane l; afterwards r[t] holds value t of every lane.
@@ -178,7 +144,9 @@ inline void transpose8x8(__m256i (&r)[8]) {
 }
 
 // Transposes 8 lane lists (lane l: len[l] entries at from[l]) into `slots` padded slots at
-// out, each lane padded with its own index: 8 slots at a time, in registers.
+// out, each lane padded with its own index: 8 slots at a time, in registers, all 8 stored (up
+// to 7 slots past the end, inside the room of kOverrun: a store loop of variable length
+// compiles to a slow rep movs).
 inline void transpose_into(int g, const int* const (&from)[8], const int (&len)[8], int slots, int* out) {
   for (int t0 = 0; t0 < slots; t0 += 8) {
     __m256i r[8];
@@ -188,8 +156,7 @@ inline void transpose_into(int g, const int* const (&from)[8], const int (&len)[
           _mm512_set1_epi32(8 * g + lane), static_cast<__mmask16>((1u << have) - 1), from[lane] + t0));
     }
     transpose8x8(r);
-    for (int t = 0; t < std::min(8, slots - t0); ++t)
-      _mm256_store_si256(reinterpret_cast<__m256i*>(out + 8 * (t0 + t)), r[t]);
+    for (int t = 0; t < 8; ++t) _mm256_store_si256(reinterpret_cast<__m256i*>(out + 8 * (t0 + t)), r[t]);
   }
 }
 
@@ -202,13 +169,10 @@ inline bool needs_list(NlistState& s, const std::vector<unsigned char>& wet, int
 }
 
 // Room for one lane of group g: the most candidates any of its particles has, plus the overrun.
-inline std::size_t group_room(const NlistState& s, int g, bool sorted_now) {
+inline std::size_t group_room(const NlistState& s, int g) {
   std::size_t most = 0;
-  for (int k = 8 * g; k < std::min(8 * g + 8, s.live); ++k) {
-    if (s.type[k] == kGhost) continue;
-    most = std::max(most, sorted_now ? bucket_candidates(s, bucket_of(s.params, s.x[k], s.y[k], s.z[k]))
-                                     : candidates(s, k));
-  }
+  for (int k = 8 * g; k < std::min(8 * g + 8, s.live); ++k)
+    if (s.type[k] != kGhost) most = std::max(most, candidates(s, k));
   return most + kOverrun;
 }
 
@@ -256,7 +220,7 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
     const int k_lo = 8 * lo, k_hi = std::min(8 * hi, live);
     std::size_t bound = 0, widest = 0;
     for (int g = lo; g < hi; ++g) {
-      const std::size_t room = group_room(s, g, sorted_now);
+      const std::size_t room = group_room(s, g);
       bound += 8 * room;
       widest = std::max(widest, room);
     }
@@ -278,10 +242,11 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
         at += 8 * static_cast<std::size_t>(pad_group(s, g, len, [&](int k) { return scratch.data() + (k - 8 * g) * widest; }, base + at));
       }
     } else {
-      const int b_first = bucket_of(p, s.x[k_lo], s.y[k_lo], s.z[k_lo]);
-      const int b_last = bucket_of(p, s.x[k_hi - 1], s.y[k_hi - 1], s.z[k_hi - 1]);
+      // The sort's keys: the fluid's buckets, then the walls'.
+      const auto key_of = [&](int k) { return (s.type[k] == kWall ? p.buckets : 0) + bucket_of(p, s.x[k], s.y[k], s.z[k]); };
+      const int key_first = key_of(k_lo), key_last = key_of(k_hi - 1);
       int biggest = 0;
-      for (int b = b_first; b <= b_last; ++b) biggest = std::max(biggest, start[b + 1] - start[b]);
+      for (int key = key_first; key <= key_last; ++key) biggest = std::max(biggest, start[key + 1] - start[key]);
       const int rows = 8 * ((biggest + 16 + 7) / 8);
       AlignedVector<int> scratch(static_cast<std::size_t>(rows) * widest);
       std::vector<int> lengths(rows, 0);
@@ -289,8 +254,9 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
       int members[512];
       int* outs[512];
       int next_group = lo;
-      for (int b = b_first; b <= b_last; ++b) {
-        const int first = std::max(start[b], k_lo), end = std::min(start[b + 1], k_hi);
+      for (int key = key_first; key <= key_last; ++key) {
+        const int first = std::max(start[key], k_lo), end = std::min(start[key + 1], k_hi);
+        const bool fluid = key < p.buckets;
         if (first >= end) continue;
         for (int k0 = first; k0 < end; k0 += 512) {  // a bucket of more than 512: in parts
           int m = 0;
@@ -298,7 +264,7 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
             lengths[k % rows] = 0;
             if (needs_list(s, wet, k)) members[m] = k, outs[m] = row(k), ++m;
           }
-          write_bucket_lists(s, radius2, b, members, m, outs);
+          write_bucket_lists(s, radius2, fluid ? key : key - p.buckets, fluid, true, members, m, outs);
           for (int q = 0; q < m; ++q) lengths[members[q] % rows] = static_cast<int>(outs[q] - row(members[q]));
         }
         // Pad every group whose particles are all built.
@@ -316,6 +282,38 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
   s.ell_used = region.back();
 }
 
+// The wall-wall part of every wall's number density, in fp64 as the pressure kernel sums it
+// (from the refined 1/r), from the walls' buckets as sorted: once, since walls never move.
+void sum_wall_density(NlistState& s) {
+  const Params& p = s.params;
+  const int* start = s.bucket_start.data();
+  const __m512i lanes = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
+#pragma omp parallel for schedule(dynamic, 64)
+  for (int k = start[p.buckets]; k < start[2 * p.buckets]; ++k) {
+    const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2), floor2 = _mm512_set1_pd(p.min_dist2);
+    const __m512d xi = _mm512_set1_pd(s.x[k]), yi = _mm512_set1_pd(s.y[k]), zi = _mm512_set1_pd(s.z[k]);
+    const int b = p.buckets + bucket_of(p, s.x[k], s.y[k], s.z[k]);
+    __m512d n = _mm512_setzero_pd();
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int row = b + dz * p.nbxy + dy * p.nbx - 1;
+        for (int j = start[row], end = start[row + 3]; j < end; j += 8) {
+          const __mmask8 tail = simd::tail_mask(end - j);
+          const __mmask8 other = _mm512_mask_cmpneq_epi64_mask(
+              tail, _mm512_add_epi64(_mm512_set1_epi64(j), lanes), _mm512_set1_epi64(k));
+          const __m512d dx = _mm512_sub_pd(_mm512_maskz_loadu_pd(tail, s.x.data() + j), xi);
+          const __m512d dy2 = _mm512_sub_pd(_mm512_maskz_loadu_pd(tail, s.y.data() + j), yi);
+          const __m512d dz2 = _mm512_sub_pd(_mm512_maskz_loadu_pd(tail, s.z.data() + j), zi);
+          const __m512d dist2 = simd::separation2(dx, dy2, dz2, floor2);
+          const __mmask8 m = simd::below(other, dist2, re2);
+          n = _mm512_mask_add_pd(n, m, n, simd::weight_from_inverse(m, simd::inverse_distance(dist2), re));
+        }
+      }
+    s.wall_density[s.id[k]] = _mm512_reduce_add_pd(n);
+  }
+  s.wall_density_ready = true;
+}
+
 // sorted_now: positions are those of the last sort (every particle in the bucket it was
 // sorted into), so the lanes of a bucket are built together.
 void build_list(NlistState& s, bool sorted_now) {
@@ -325,6 +323,7 @@ void build_list(NlistState& s, bool sorted_now) {
   for (int k = live; k < n; ++k) s.dry[k] = 0;
   // Walls with no fluid in their 27 buckets need no list when the scene skips them.
   const auto wet = wet_buckets_if_skipping(p, live, s.type.data(), s.x.data(), s.y.data(), s.z.data(), 1);
+  if (!s.wall_density_ready) sum_wall_density(s);
   refresh_float_coordinates(s, true);
   build_groups(s, wet, float_list_radius2(s), sorted_now);
   s.moved = false;

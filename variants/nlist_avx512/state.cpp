@@ -30,7 +30,9 @@ void NlistState::load(const ParticleSet& s) {
   }
   // Until the first bucket build (which sorts), the ghosts are not yet at the end.
   live = static_cast<int>(n);
-  bucket_start.assign(params.buckets + 1, 0);
+  bucket_start.assign(2 * params.buckets + 1, 0);
+  wall_density.assign(n, 0.0);
+  wall_density_ready = false;
   ell.clear(), ell_offset.clear(), ell_length.clear();
   ell_used = 0;
   relisted_since_build = false;

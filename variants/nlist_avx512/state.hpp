@@ -1,6 +1,7 @@
-// nlist_avx512 state: structure of arrays kept sorted by bucket (a counting sort every step),
-// so each row of 3 neighbouring buckets is one contiguous range, and one neighbour list per
-// step shared by every neighbour kernel. Ghosts sit at the end, outside every bucket.
+// nlist_avx512 state: structure of arrays kept sorted by kind and bucket (a counting sort every
+// step): the fluid, then the walls, each in bucket order, so each row of 3 neighbouring buckets
+// of a kind is one contiguous range; one neighbour list per step shared by every neighbour
+// kernel. Ghosts sit at the end, outside every bucket.
 #pragma once
 
 #include <array>
@@ -24,15 +25,21 @@ struct NlistState {
   AlignedVector<double> x, y, z, u, v, w, ax, ay, az, p;
   std::vector<int> type, id, where;  // where[id[k]] = k
   std::vector<std::array<double, 3>> left_at;  // by particle id: a ghost's last position (never sorted)
-  std::vector<int> bucket_start;               // bucket b holds sorted [start[b], start[b + 1])
+  // The fluid of bucket b is sorted [start[b], start[b + 1]), its walls [start[B + b],
+  // start[B + b + 1]) (B buckets); start[2 B] = live.
+  std::vector<int> bucket_start;
   int live = 0;                                // particles before the ghosts
   // The neighbour lists, padded (ELLPACK) as the kernels read them: group g holds the
   // particles 8g .. 8g + 7, one SIMD lane each; slot t of lane l is ell[ell_offset[g] + 8 t + l],
-  // ell_length[g] slots, each lane's sorted indices within list_radius of it when its list was
-  // built (the 27 buckets' candidates in the walk order), padded with its own index (no list
-  // holds its own particle). Groups rebuilt mid-step are appended after ell_used. x0/y0/z0: the
+  // ell_length[g] slots, each lane's sorted indices (a wall's: only fluid ones) within
+  // list_radius of it when its list was built (the 27 buckets' candidates in the walk order),
+  // padded with its own index (no list holds its own particle). Groups rebuilt mid-step are appended after ell_used. x0/y0/z0: the
   // positions at the last full build. Valid while every particle has moved less than skin / 2
   // since: a pair inside re now was inside re + skin then (ensure_list).
+  // Walls never move, so the wall-wall part of a wall's number density never changes: summed
+  // once (by particle id, 0 for the fluid), and a wall's list holds only its fluid neighbours.
+  std::vector<double> wall_density;
+  bool wall_density_ready = false;
   AlignedVector<int> ell;
   std::vector<int> ell_offset, ell_length;
   std::size_t ell_used = 0;
