@@ -1,8 +1,9 @@
-// nlist_avx512 bucket build: a stable counting sort of the whole state by (kind, bucket): the
-// fluid in bucket order, then the walls in bucket order, then the ghosts, so each bucket of a
-// kind, and each row of 3 neighbouring buckets, is one contiguous range. Every part
-// runs in parallel: per-thread histograms over contiguous ranges of particles, a two-level scan
-// over (bucket, thread), the scatter, then every array permuted in one parallel region (the
+// nlist_avx512 bucket build: a stable counting sort of the state by (kind, bucket): the walls in
+// bucket order, then the fluid in bucket order, then the ghosts, so each bucket of a kind, and
+// each row of 3 neighbouring buckets, is one contiguous range. Walls never move: after the first
+// sort they keep their places and only the fluid and the ghosts after them are sorted. Every
+// part runs in parallel: per-thread histograms over contiguous ranges of particles, a two-level
+// scan over (bucket, thread), the scatter, then every array permuted in one parallel region (the
 // accelerations only when some bit of them is set: at a step's start they are all +0).
 #include <algorithm>
 #include <cmath>
@@ -19,12 +20,21 @@ void permute_into(const Array& from, Array& to, const std::vector<int>& order, i
   for (int j = lo; j < hi; ++j) to[j] = from[order[j]];
 }
 
+template <class Array>
+void copy_back(const Array& from, Array& to, int lo, int hi) {
+  std::copy(from.begin() + lo, from.begin() + hi, to.begin() + lo);
+}
+
 }  // namespace
 
 void bucket(NlistState& s) {
   const Params& p = s.params;
   const int n = static_cast<int>(s.size());
-  const int keys = 2 * p.buckets + 1;  // the fluid's buckets, the walls' buckets, the ghosts
+  // The range to sort, [first, n), and its keys, [key0, 2B]: walls' buckets, fluid's, ghosts.
+  const int first = s.walls_sorted ? s.walls : 0;
+  const int key0 = s.walls_sorted ? p.buckets : 0;
+  const int keys = 2 * p.buckets + 1 - key0;  // counted from key0
+  const int sorted = n - first;
   s.key.resize(n);
   s.order.resize(n);
   // count[t * keys + key]: thread t's particles in a key, then its offsets (one flat array: a
@@ -34,7 +44,7 @@ void bucket(NlistState& s) {
   // Accelerations are all +0 at a step's start (update2 clears them): then they need no moving.
   std::vector<unsigned char> accelerations;
   bool move_accelerations = true;
-  // Scratch copies of the arrays to permute (sized once; swapped in at the end).
+  // Scratch copies of the arrays to permute, copied back over the sorted range.
   AlignedVector<double>* doubles[] = {&s.x, &s.y, &s.z, &s.u, &s.v, &s.w, &s.ax, &s.ay, &s.az, &s.p};
   constexpr int kDoubles = 10;
   const auto is_acceleration = [](int a) { return a >= 6 && a <= 8; };
@@ -50,15 +60,16 @@ void bucket(NlistState& s) {
       block_total.assign(threads + 1, 0);
       accelerations.assign(threads, 0);
     }
-    const int lo = static_cast<int>(static_cast<long>(n) * t / threads);
-    const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
+    const int lo = first + static_cast<int>(static_cast<long>(sorted) * t / threads);
+    const int hi = first + static_cast<int>(static_cast<long>(sorted) * (t + 1) / threads);
     int* const mine = count.data() + static_cast<std::size_t>(t) * keys;
     bool nonzero = false;  // any bit set: -0 and NaN count
     for (int k = lo; k < hi; ++k) {
-      const int key = s.type[k] == kGhost ? 2 * p.buckets
-                                           : (s.type[k] == kWall ? p.buckets : 0) + bucket_of(p, s.x[k], s.y[k], s.z[k]);
-      s.key[k] = key;
-      ++mine[key];
+      const int key = s.type[k] == kGhost
+                          ? 2 * p.buckets
+                          : (s.type[k] == kWall ? 0 : p.buckets) + bucket_of(p, s.x[k], s.y[k], s.z[k]);
+      s.key[k] = key - key0;
+      ++mine[key - key0];
       nonzero |= s.ax[k] != 0.0 || s.ay[k] != 0.0 || s.az[k] != 0.0 || std::signbit(s.ax[k]) ||
                  std::signbit(s.ay[k]) || std::signbit(s.az[k]);
     }
@@ -75,7 +86,7 @@ void bucket(NlistState& s) {
       for (int q = 0; q < threads; ++q) running += count[static_cast<std::size_t>(q) * keys + b];
     block_total[t + 1] = running;
 #pragma omp barrier
-    int offset = 0;
+    int offset = first;
     for (int q = 0; q < t; ++q) offset += block_total[q + 1];
     for (int b = key_lo; b < key_hi; ++b) {
       start[b] = offset;
@@ -99,13 +110,15 @@ void bucket(NlistState& s) {
       s.sort_id[j] = i;
       s.where[i] = j;
     }
+#pragma omp barrier
+    for (int a = 0; a < kDoubles; ++a)
+      if (move_accelerations || !is_acceleration(a)) copy_back(s.sort_doubles[a], *doubles[a], lo, hi);
+    copy_back(s.sort_type, s.type, lo, hi);
+    copy_back(s.sort_id, s.id, lo, hi);
   }
-  for (int a = 0; a < kDoubles; ++a)
-    if (move_accelerations || !is_acceleration(a)) doubles[a]->swap(s.sort_doubles[a]);
-  s.type.swap(s.sort_type);
-  s.id.swap(s.sort_id);
-  s.bucket_start.assign(start.begin(), start.end() - 1);
-  s.live = start[2 * p.buckets];
+  std::copy(start.begin(), start.end() - 1, s.bucket_start.begin() + key0);
+  s.live = start[keys - 1];
+  if (!s.walls_sorted) s.walls = s.bucket_start[p.buckets], s.walls_sorted = true;
 }
 
 }  // namespace mps::nlist_avx512

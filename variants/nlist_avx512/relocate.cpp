@@ -52,6 +52,9 @@ __m512 float_list_radius2(const NlistState& s) {
   return _mm512_set1_ps(std::nextafter(static_cast<float>(widened * widened), inf));
 }
 
+// Where the sort's keys of a kind start: kind 0 the fluid, 1 the walls (sorted first).
+inline int kind_base(const Params& p, int kind) { return kind == 0 ? p.buckets : 0; }
+
 // Candidates of the 9 rows around bucket b: the fluid's, and for a fluid particle the walls'
 // too (a wall's list holds only fluid).
 inline std::size_t bucket_candidates(const NlistState& s, int b, bool fluid) {
@@ -61,7 +64,7 @@ inline std::size_t bucket_candidates(const NlistState& s, int b, bool fluid) {
   for (int kind = 0; kind <= static_cast<int>(fluid); ++kind)
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy) {
-        const int row = kind * p.buckets + b + dz * p.nbxy + dy * p.nbx - 1;
+        const int row = kind_base(p, kind) + b + dz * p.nbxy + dy * p.nbx - 1;
         total += start[row + 3] - start[row];
       }
   return total;
@@ -85,7 +88,7 @@ inline void write_bucket_lists(const NlistState& s, __m512 radius2, int b, bool 
   for (int kind = 0; kind <= static_cast<int>(fluid); ++kind)  // the fluid's rows, then the walls'
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy) {
-        const int row = kind * p.buckets + b + dz * p.nbxy + dy * p.nbx - 1;
+        const int row = kind_base(p, kind) + b + dz * p.nbxy + dy * p.nbx - 1;
         const int first = start[row], end = start[row + 3];
         const bool may_meet_itself = !sorted_now || (fluid && kind == 0 && dz == 0 && dy == 0);
         for (int j = first; j < end; j += 16) {
@@ -242,8 +245,8 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
         at += 8 * static_cast<std::size_t>(pad_group(s, g, len, [&](int k) { return scratch.data() + (k - 8 * g) * widest; }, base + at));
       }
     } else {
-      // The sort's keys: the fluid's buckets, then the walls'.
-      const auto key_of = [&](int k) { return (s.type[k] == kWall ? p.buckets : 0) + bucket_of(p, s.x[k], s.y[k], s.z[k]); };
+      // The sort's keys: the walls' buckets, then the fluid's.
+      const auto key_of = [&](int k) { return (s.type[k] == kWall ? 0 : p.buckets) + bucket_of(p, s.x[k], s.y[k], s.z[k]); };
       const int key_first = key_of(k_lo), key_last = key_of(k_hi - 1);
       int biggest = 0;
       for (int key = key_first; key <= key_last; ++key) biggest = std::max(biggest, start[key + 1] - start[key]);
@@ -256,7 +259,7 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
       int next_group = lo;
       for (int key = key_first; key <= key_last; ++key) {
         const int first = std::max(start[key], k_lo), end = std::min(start[key + 1], k_hi);
-        const bool fluid = key < p.buckets;
+        const bool fluid = key >= p.buckets;
         if (first >= end) continue;
         for (int k0 = first; k0 < end; k0 += 512) {  // a bucket of more than 512: in parts
           int m = 0;
@@ -264,7 +267,7 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
             lengths[k % rows] = 0;
             if (needs_list(s, wet, k)) members[m] = k, outs[m] = row(k), ++m;
           }
-          write_bucket_lists(s, radius2, fluid ? key : key - p.buckets, fluid, true, members, m, outs);
+          write_bucket_lists(s, radius2, fluid ? key - p.buckets : key, fluid, true, members, m, outs);
           for (int q = 0; q < m; ++q) lengths[members[q] % rows] = static_cast<int>(outs[q] - row(members[q]));
         }
         // Pad every group whose particles are all built.
@@ -289,10 +292,10 @@ void sum_wall_density(NlistState& s) {
   const int* start = s.bucket_start.data();
   const __m512i lanes = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
 #pragma omp parallel for schedule(dynamic, 64)
-  for (int k = start[p.buckets]; k < start[2 * p.buckets]; ++k) {
+  for (int k = 0; k < s.walls; ++k) {
     const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2), floor2 = _mm512_set1_pd(p.min_dist2);
     const __m512d xi = _mm512_set1_pd(s.x[k]), yi = _mm512_set1_pd(s.y[k]), zi = _mm512_set1_pd(s.z[k]);
-    const int b = p.buckets + bucket_of(p, s.x[k], s.y[k], s.z[k]);
+    const int b = bucket_of(p, s.x[k], s.y[k], s.z[k]);
     __m512d n = _mm512_setzero_pd();
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy) {

@@ -1,5 +1,5 @@
 // nlist_avx512 state: structure of arrays kept sorted by kind and bucket (a counting sort every
-// step): the fluid, then the walls, each in bucket order, so each row of 3 neighbouring buckets
+// step): the walls, then the fluid, each in bucket order, so each row of 3 neighbouring buckets
 // of a kind is one contiguous range; one neighbour list per step shared by every neighbour
 // kernel. Ghosts sit at the end, outside every bucket.
 #pragma once
@@ -21,13 +21,16 @@ struct NlistState {
   static constexpr double kFarAway = 1e300;
 
   Params params;
-  // Sorted order: index k holds particle id[k]. Fluid and walls in bucket order, ghosts last.
+  // Sorted order: index k holds particle id[k]. Walls, then fluid, in bucket order, ghosts last.
   AlignedVector<double> x, y, z, u, v, w, ax, ay, az, p;
   std::vector<int> type, id, where;  // where[id[k]] = k
   std::vector<std::array<double, 3>> left_at;  // by particle id: a ghost's last position (never sorted)
-  // The fluid of bucket b is sorted [start[b], start[b + 1]), its walls [start[B + b],
-  // start[B + b + 1]) (B buckets); start[2 B] = live.
+  // The walls of bucket b are sorted [start[b], start[b + 1]), its fluid [start[B + b],
+  // start[B + b + 1]) (B buckets); start[2 B] = live. Walls never move: once sorted, the first
+  // `walls` indices stay as they are.
   std::vector<int> bucket_start;
+  int walls = 0;
+  bool walls_sorted = false;
   int live = 0;                                // particles before the ghosts
   // The neighbour lists, padded (ELLPACK) as the kernels read them: group g holds the
   // particles 8g .. 8g + 7, one SIMD lane each; slot t of lane l is ell[ell_offset[g] + 8 t + l],
