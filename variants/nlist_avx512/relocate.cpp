@@ -221,12 +221,25 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
     const int lo = static_cast<int>(static_cast<long>(groups) * t / threads);
     const int hi = static_cast<int>(static_cast<long>(groups) * (t + 1) / threads);
     const int k_lo = 8 * lo, k_hi = std::min(8 * hi, live);
-    std::size_t bound = 0, widest = 0;
-    for (int g = lo; g < hi; ++g) {
-      const std::size_t room = group_room(s, g);
-      bound += 8 * room;
-      widest = std::max(widest, room);
+    const bool by_bucket = sorted_now && k_lo < k_hi;
+    // The sort's keys: the walls' buckets, then the fluid's.
+    const auto key_of = [&](int k) { return (s.type[k] == kWall ? 0 : p.buckets) + bucket_of(p, s.x[k], s.y[k], s.z[k]); };
+    const int key_first = by_bucket ? key_of(k_lo) : 0, key_last = by_bucket ? key_of(k_hi - 1) : -1;
+    std::vector<std::size_t> room(hi - lo, 0);
+    if (by_bucket) {
+      // Each particle still lies in its bucket: the candidates counted once a bucket.
+      for (int key = key_first; key <= key_last; ++key) {
+        const int first = std::max(start[key], k_lo), end = std::min(start[key + 1], k_hi);
+        if (first >= end) continue;
+        const bool fluid = key >= p.buckets;
+        const std::size_t c = bucket_candidates(s, fluid ? key - p.buckets : key, fluid);
+        for (int g = first / 8; g <= (end - 1) / 8; ++g) room[g - lo] = std::max(room[g - lo], c + kOverrun);
+      }
+    } else {
+      for (int g = lo; g < hi; ++g) room[g - lo] = group_room(s, g);
     }
+    std::size_t bound = 0, widest = 0;
+    for (const std::size_t r : room) bound += 8 * r, widest = std::max(widest, r);
     region[t + 1] = bound;
 #pragma omp barrier
 #pragma omp single
@@ -237,7 +250,7 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
     int* const base = s.ell.data();
     std::size_t at = region[t];
     int len[8];
-    if (!sorted_now || k_lo >= k_hi) {
+    if (!by_bucket) {
       AlignedVector<int> scratch(8 * widest);
       for (int g = lo; g < hi; ++g) {
         build_group(s, wet, radius2, g, scratch.data(), widest, len);
@@ -245,15 +258,15 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
         at += 8 * static_cast<std::size_t>(pad_group(s, g, len, [&](int k) { return scratch.data() + (k - 8 * g) * widest; }, base + at));
       }
     } else {
-      // The sort's keys: the walls' buckets, then the fluid's.
-      const auto key_of = [&](int k) { return (s.type[k] == kWall ? 0 : p.buckets) + bucket_of(p, s.x[k], s.y[k], s.z[k]); };
-      const int key_first = key_of(k_lo), key_last = key_of(k_hi - 1);
       int biggest = 0;
       for (int key = key_first; key <= key_last; ++key) biggest = std::max(biggest, start[key + 1] - start[key]);
-      const int rows = 8 * ((biggest + 16 + 7) / 8);
+      // A power of two (k % rows as a mask), at least a bucket and two groups.
+      int rows = 16;
+      while (rows < biggest + 16) rows *= 2;
+      const int wrap = rows - 1;
       AlignedVector<int> scratch(static_cast<std::size_t>(rows) * widest);
       std::vector<int> lengths(rows, 0);
-      const auto row = [&](int k) { return scratch.data() + static_cast<std::size_t>(k % rows) * widest; };
+      const auto row = [&](int k) { return scratch.data() + static_cast<std::size_t>(k & wrap) * widest; };
       int members[512];
       int* outs[512];
       int next_group = lo;
@@ -264,17 +277,17 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
         for (int k0 = first; k0 < end; k0 += 512) {  // a bucket of more than 512: in parts
           int m = 0;
           for (int k = k0; k < std::min(end, k0 + 512); ++k) {
-            lengths[k % rows] = 0;
+            lengths[k & wrap] = 0;
             if (needs_list(s, wet, k)) members[m] = k, outs[m] = row(k), ++m;
           }
           write_bucket_lists(s, radius2, fluid ? key - p.buckets : key, fluid, true, members, m, outs);
-          for (int q = 0; q < m; ++q) lengths[members[q] % rows] = static_cast<int>(outs[q] - row(members[q]));
+          for (int q = 0; q < m; ++q) lengths[members[q] & wrap] = static_cast<int>(outs[q] - row(members[q]));
         }
         // Pad every group whose particles are all built.
         for (; next_group < hi && std::min(8 * next_group + 8, k_hi) <= end; ++next_group) {
           for (int lane = 0; lane < 8; ++lane) {
             const int k = 8 * next_group + lane;
-            len[lane] = k < k_hi ? lengths[k % rows] : 0;
+            len[lane] = k < k_hi ? lengths[k & wrap] : 0;
           }
           s.ell_offset[next_group] = static_cast<int>(at);
           at += 8 * static_cast<std::size_t>(pad_group(s, next_group, len, row, base + at));
