@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 #include <string>
 
@@ -174,6 +175,57 @@ TEST(NeighbourList, WallListsHoldTheFluidAndTheWallPartIsSummedOnce) {
     EXPECT_NEAR(summed, static_cast<double>(wall_part), 1e-13 * static_cast<double>(wall_part)) << "wall " << i;
   }
   EXPECT_GT(wet_walls, 50);  // the cloud has walls in contact with the fluid
+}
+
+// The guard's quick filter over the sorted arrays clears only states the generic guard clears:
+// after the sort (walls first) a non-finite or supersonic fluid particle, and a ghost that left
+// at a non-finite position, each make it defer to the generic guard, which names the particle.
+TEST(NeighbourList, GuardFilterDefersEveryUnstableParticle) {
+  if (!find_variant("nlist_avx512")->availability().available) GTEST_SKIP() << "no AVX-512";
+  const reference::Cloud cloud = reference::make_cloud({.jitter = 0.2, .seed = 7});
+  NlistState s(cloud.params, {});
+  s.load(cloud.state);
+  nlist_avx512::bucket(s);
+  ASSERT_GT(s.walls, 0);
+  ASSERT_TRUE(s.certainly_stable());
+  int fluid = -1, ghost = -1;
+  for (int k = s.walls; k < static_cast<int>(s.size()); ++k) {
+    if (s.type[k] == kFluid && fluid < 0) fluid = k;
+    if (s.type[k] == kGhost && ghost < 0) ghost = k;
+  }
+  ASSERT_GE(fluid, 0);
+  ASSERT_GE(ghost, 0);
+  const double c = cloud.params.sound_speed;
+  for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity(), 1.01 * c}) {
+    const double keep = s.w[fluid];
+    s.w[fluid] = bad;
+    EXPECT_FALSE(s.certainly_stable()) << "w = " << bad;
+    s.w[fluid] = keep;
+    const double x = s.x[fluid];
+    s.x[fluid] = bad == 1.01 * c ? x : bad;
+    EXPECT_EQ(s.certainly_stable(), bad == 1.01 * c) << "x = " << s.x[fluid];
+    s.x[fluid] = x;
+  }
+  s.left_at[s.id[ghost]][1] = std::nan("");
+  EXPECT_FALSE(s.certainly_stable());
+
+  // Through the solver: the particle named is the one made unstable.
+  const VariantEntry* v = find_variant("nlist_avx512");
+  auto solver = v->make(cloud.params, {});
+  solver->load(cloud.state);
+  solver->run(Kernel::bucket);
+  EXPECT_FALSE(solver->check_stability().has_value());
+  ParticleSet broken = solver->canonical();
+  for (std::size_t i = 0; i < broken.size(); ++i)
+    if (broken.type[i] == kFluid) {
+      broken.vel[3 * i] = 2.0 * c;
+      solver->load(broken);
+      solver->run(Kernel::bucket);
+      const auto found = solver->check_stability();
+      ASSERT_TRUE(found.has_value());
+      EXPECT_EQ(found->particle, static_cast<long>(i));
+      break;
+    }
 }
 
 // 1/r from the refined reciprocal square root, against 1/sqrt in long double over every r^2 a

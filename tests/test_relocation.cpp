@@ -40,7 +40,9 @@ void expect_consistent(const AosoaState& s) {
         ASSERT_EQ(s.block_pos[off + 8 * c], s.p.pos[3 * i + c]);
         ASSERT_EQ(s.block_vel[off + 8 * c], s.p.vel[3 * i + c]);
       }
-      if (k > 0) ASSERT_LT(s.slot_index[g - 1], i) << "slots in particle-id order";
+      if (k > 0) {
+        ASSERT_LT(s.slot_index[g - 1], i) << "slots in particle-id order";
+      }
     }
     ASSERT_EQ(s.used[b], s.count[b]);
   }

@@ -58,6 +58,10 @@ class TableSolver final : public Solver {
     functions_[index(k)](state_);
   }
   std::optional<Instability> check_stability() const override {
+    // A layout may offer a quick filter over its own arrays; only a state it cannot clear
+    // goes through the generic guard, which names the particle.
+    if constexpr (requires { state_.certainly_stable(); })
+      if (state_.certainly_stable()) return std::nullopt;
     return find_instability(state_.size(), state_.params.sound_speed,
                             [this](std::size_t i) { return state_.view(i); });
   }

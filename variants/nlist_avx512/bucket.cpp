@@ -37,6 +37,7 @@ void bucket(NlistState& s) {
   const int sorted = n - first;
   s.key.resize(n);
   s.order.resize(n);
+  s.sorted_key.resize(n);
   // count[t * keys + key]: thread t's particles in a key, then its offsets (one flat array: a
   // vector of vectors would instantiate weak library code in this AVX-512 object).
   std::vector<int> count;
@@ -109,6 +110,7 @@ void bucket(NlistState& s) {
       const int i = s.id[s.order[j]];
       s.sort_id[j] = i;
       s.where[i] = j;
+      s.sorted_key[j] = s.key[s.order[j]] + key0;
     }
 #pragma omp barrier
     for (int a = 0; a < kDoubles; ++a)

@@ -13,7 +13,7 @@ void pressure_gradient(NlistState& s) {
   const int groups = (s.live + 7) / 8;
   const double inv_density = 1.0 / p.density;
 #pragma omp parallel for schedule(runtime)
-  for (int g = 0; g < groups; ++g) {
+  for (int g = first_fluid_group(s); g < groups; ++g) {
     const __mmask8 fluid = group_targets(s, g, false);
     if (!fluid) continue;
     const int k0 = 8 * g;

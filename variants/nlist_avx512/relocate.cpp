@@ -202,53 +202,61 @@ inline int pad_group(NlistState& s, int g, const int (&len)[8], Row row, int* ou
   return slots;
 }
 
-// Every group's padded lists, each thread a contiguous range of groups. Right after the sort
-// (sorted_now) the lists are built bucket by bucket into a ring of scratch rows (one per
-// particle, a multiple of 8 rows, so a group's rows are contiguous), each group padded once its
-// last particle is built; otherwise group by group, each particle from where it is now.
+// Every group's padded lists, each thread a contiguous range of groups of about equal work (by
+// their rooms: a wall's list, from the fluid rows alone, is far cheaper than a fluid
+// particle's). Right after the sort (sorted_now) the lists are built bucket by bucket into a
+// ring of scratch rows (one per particle, a multiple of 8 rows, so a group's rows are
+// contiguous), each group padded once its last particle is built; otherwise group by group,
+// each particle from where it is now.
 void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 radius2, bool sorted_now) {
   const Params& p = s.params;
   const int live = s.live, groups = (live + 7) / 8;
   const int* start = s.bucket_start.data();
+  const int* key = s.sorted_key.data();
   s.ell_offset.resize(groups);
   s.ell_length.resize(groups);
-  std::vector<std::size_t> region;
+  // room_before[g]: the rooms of the groups before g, and where each thread's range starts.
+  std::vector<std::size_t> candidates_of_key, room_before(groups + 1, 0);
+  std::vector<int> cut;
+  if (sorted_now) candidates_of_key.resize(2 * p.buckets);
 #pragma omp parallel
   {
     const int threads = omp_get_num_threads(), t = omp_get_thread_num();
-#pragma omp single
-    region.assign(threads + 1, 0);
-    const int lo = static_cast<int>(static_cast<long>(groups) * t / threads);
-    const int hi = static_cast<int>(static_cast<long>(groups) * (t + 1) / threads);
-    const int k_lo = 8 * lo, k_hi = std::min(8 * hi, live);
-    const bool by_bucket = sorted_now && k_lo < k_hi;
-    // The sort's keys: the walls' buckets, then the fluid's.
-    const auto key_of = [&](int k) { return (s.type[k] == kWall ? 0 : p.buckets) + bucket_of(p, s.x[k], s.y[k], s.z[k]); };
-    const int key_first = by_bucket ? key_of(k_lo) : 0, key_last = by_bucket ? key_of(k_hi - 1) : -1;
-    std::vector<std::size_t> room(hi - lo, 0);
-    if (by_bucket) {
-      // Each particle still lies in its bucket: the candidates counted once a bucket.
-      for (int key = key_first; key <= key_last; ++key) {
-        const int first = std::max(start[key], k_lo), end = std::min(start[key + 1], k_hi);
-        if (first >= end) continue;
-        const bool fluid = key >= p.buckets;
-        const std::size_t c = bucket_candidates(s, fluid ? key - p.buckets : key, fluid);
-        for (int g = first / 8; g <= (end - 1) / 8; ++g) room[g - lo] = std::max(room[g - lo], c + kOverrun);
-      }
-    } else {
-      for (int g = lo; g < hi; ++g) room[g - lo] = group_room(s, g);
+    if (sorted_now) {
+      // Each particle still lies in its bucket: candidates counted once a bucket.
+#pragma omp for schedule(static)
+      for (int c = 0; c < 2 * p.buckets; ++c)
+        candidates_of_key[c] = start[c] == start[c + 1] ? 0
+                                                         : bucket_candidates(s, c % p.buckets, c >= p.buckets);
     }
-    std::size_t bound = 0, widest = 0;
-    for (const std::size_t r : room) bound += 8 * r, widest = std::max(widest, r);
-    region[t + 1] = bound;
-#pragma omp barrier
+#pragma omp for schedule(static)
+    for (int g = 0; g < groups; ++g) {
+      if (!sorted_now) {
+        room_before[g + 1] = group_room(s, g);
+        continue;
+      }
+      std::size_t most = 0;
+      for (int k = 8 * g; k < std::min(8 * g + 8, live); ++k) most = std::max(most, candidates_of_key[key[k]]);
+      room_before[g + 1] = most + kOverrun;
+    }
 #pragma omp single
     {
-      for (int q = 0; q < threads; ++q) region[q + 1] += region[q];
-      if (s.ell.size() < region[threads]) s.ell.resize(region[threads] + region[threads] / 4);
+      for (int g = 0; g < groups; ++g) room_before[g + 1] += room_before[g];
+      cut.assign(threads + 1, groups);
+      for (int q = 0; q < threads; ++q)
+        cut[q] = static_cast<int>(std::lower_bound(room_before.begin(), room_before.end() - 1,
+                                                   room_before[groups] * q / threads) -
+                                  room_before.begin());
+      if (s.ell.size() < 8 * room_before[groups]) s.ell.resize(10 * room_before[groups]);
     }
+    const int lo = cut[t], hi = cut[t + 1];
+    const int k_lo = 8 * lo, k_hi = std::min(8 * hi, live);
+    const bool by_bucket = sorted_now && k_lo < k_hi;
+    const int key_first = by_bucket ? key[k_lo] : 0, key_last = by_bucket ? key[k_hi - 1] : -1;
+    std::size_t widest = 0;
+    for (int g = lo; g < hi; ++g) widest = std::max(widest, room_before[g + 1] - room_before[g]);
     int* const base = s.ell.data();
-    std::size_t at = region[t];
+    std::size_t at = 8 * room_before[lo];
     int len[8];
     if (!by_bucket) {
       AlignedVector<int> scratch(8 * widest);
@@ -295,7 +303,7 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
       }
     }
   }
-  s.ell_used = region.back();
+  s.ell_used = 8 * room_before[groups];
 }
 
 // The wall-wall part of every wall's number density, in fp64 as the pressure kernel sums it

@@ -2,6 +2,7 @@
 #include "variants/nlist_avx512/state.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace mps {
 
@@ -45,6 +46,23 @@ ParticleView NlistState::view(std::size_t i) const {
   const std::size_t k = static_cast<std::size_t>(where[i]);
   if (type[k] == kGhost) return {kGhost, left_at[i][0], left_at[i][1], left_at[i][2], u[k], v[k], w[k]};
   return {type[k], x[k], y[k], z[k], u[k], v[k], w[k]};
+}
+
+bool NlistState::certainly_stable() const {
+  const double c2 = params.sound_speed * params.sound_speed;
+  const int n = static_cast<int>(size());
+  bool doubtful = false;
+  // A sum of non-finite parts is not finite; a non-finite speed^2 fails the comparison.
+  for (int k = walls; k < n; ++k) {
+    if (type[k] == kFluid) {
+      const double speed2 = u[k] * u[k] + v[k] * v[k] + w[k] * w[k];
+      doubtful |= !std::isfinite(x[k] + y[k] + z[k]) || !(speed2 <= c2);
+    } else if (type[k] == kGhost) {
+      const auto& at = left_at[id[k]];
+      doubtful |= !std::isfinite(at[0] + at[1] + at[2]);
+    }
+  }
+  return !doubtful;
 }
 
 const ParticleSet& NlistState::canonical() const {

@@ -54,6 +54,7 @@ struct NlistState {
   bool moved = false;  // positions changed since the list was last checked
   std::vector<unsigned char> dry;  // per sorted index: a wall whose pressure is 0 (no list)
   std::vector<int> key, order;     // the sort's scratch
+  std::vector<int> sorted_key;     // per sorted index: the key it was sorted by (walls' from the first sort)
   std::vector<AlignedVector<double>> sort_doubles;
   std::vector<int> sort_type, sort_id;
   long list_builds = 0, list_rebuilds = 0, list_partial_rebuilds = 0, particles_relisted = 0;
@@ -67,6 +68,9 @@ struct NlistState {
   std::size_t size() const { return type.size(); }
   std::size_t ghost_count() const { return size() - live; }
   ParticleView view(std::size_t i) const;  // particle id i
+  // The stability guard's quick filter: true only if the generic guard would find nothing (all
+  // positions finite, fluid speeds finite and below the sound speed); walls, first, skipped.
+  bool certainly_stable() const;
   std::vector<std::pair<std::string, double>> counters() const;
 };
 
