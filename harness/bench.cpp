@@ -265,7 +265,9 @@ int run_bench(const BenchConfig& cfg) {
   const int cores = physical_cores();
   const std::vector<int> threads = cfg.threads.empty() ? default_thread_list(cores) : cfg.threads;
 
-  // The plan: variants x tunings x threads x repeats.
+  // The plan: repeats x (variants x tunings x threads), round-robin, so a busy spell on this
+  // shared machine slows one repeat of every configuration rather than all of one.
+  std::vector<SolverChoice> configurations;
   std::vector<PlanItem> plan;
   for (const auto& v : variants()) {
     const std::string name(v.info.name);
@@ -284,10 +286,11 @@ int run_bench(const BenchConfig& cfg) {
     for (const auto& t : tunings)
       for (int n : threads) {
         if (!v.info.tunable && n != 1) continue;
-        const SolverChoice c = resolve_choice(name, t, n);
-        for (int r = 0; r < cfg.repeat; ++r) plan.push_back({c, r});
+        configurations.push_back(resolve_choice(name, t, n));
       }
   }
+  for (int r = 0; r < cfg.repeat; ++r)
+    for (const SolverChoice& c : configurations) plan.push_back({c, r});
   for (const auto& name : cfg.variants) resolve_choice(name, "", 1);  // unknown: exit 2
   if (plan.empty()) throw BadInput("nothing to run: no available variant matches");
 

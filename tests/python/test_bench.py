@@ -28,6 +28,9 @@ def test_records_and_context_are_complete(run_mps, tmp_path):
     assert "estimate:" in r.stdout and "runs planned" in r.stdout and "vs serial" in r.stdout
     got, recs = keys(out)
     assert ("aos_serial", "none", 1, 0) in got and ("aos_serial", "none", 2, 0) not in got
+    # Round-robin: every configuration's first repeat before any second one (noise is shared).
+    repeats = [k[3] for k in got]
+    assert repeats == sorted(repeats) and repeats.count(0) == repeats.count(1) > 1
     for rec in recs:  # the first step is the warm-up, reported apart
         assert rec["measured_steps"] == 5 and rec["warmup_seconds"] > 0
         assert rec["in_range_pairs_per_step"]["pressure"] > 0 and rec["pairs_per_second"] > 0
