@@ -24,14 +24,16 @@ namespace {
 constexpr std::size_t kOverrun = 16;  // each compress stores a whole register
 
 // Float coordinates relative to the domain's corner (ghosts at +inf); for a full build also
-// the positions the lists date from.
+// the positions the lists date from. The walls' once their places are fixed (they never move).
 void refresh_float_coordinates(NlistState& s, bool full_build) {
   const Params& p = s.params;
   const int n = static_cast<int>(s.size());
   s.xf.resize(n), s.yf.resize(n), s.zf.resize(n);
   if (full_build) s.x0.resize(n), s.y0.resize(n), s.z0.resize(n);
+  const int first = s.walls_refreshed ? s.walls : 0;
+  if (s.walls_sorted && full_build) s.walls_refreshed = true;
 #pragma omp parallel for schedule(static)
-  for (int k = 0; k < n; ++k) {
+  for (int k = first; k < n; ++k) {
     s.xf[k] = static_cast<float>(s.x[k] - p.domain_min[0]);
     s.yf[k] = static_cast<float>(s.y[k] - p.domain_min[1]);
     s.zf[k] = static_cast<float>(s.z[k] - p.domain_min[2]);

@@ -34,7 +34,7 @@ void NlistState::load(const ParticleSet& s) {
   bucket_start.assign(2 * params.buckets + 1, 0);
   wall_density.assign(n, 0.0);
   wall_density_ready = false;
-  walls = 0, walls_sorted = false;
+  walls = 0, walls_sorted = false, walls_refreshed = false;
   ell.clear(), ell_offset.clear(), ell_length.clear();
   ell_used = 0;
   relisted_since_build = false;

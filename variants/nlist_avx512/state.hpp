@@ -31,6 +31,7 @@ struct NlistState {
   std::vector<int> bucket_start;
   int walls = 0;
   bool walls_sorted = false;
+  bool walls_refreshed = false;  // their float coordinates and x0 are set (relocate.cpp)
   int live = 0;                                // particles before the ghosts
   // The neighbour lists, padded (ELLPACK) as the kernels read them: group g holds the
   // particles 8g .. 8g + 7, one SIMD lane each; slot t of lane l is ell[ell_offset[g] + 8 t + l],
