@@ -314,7 +314,8 @@ void sum_wall_density(NlistState& s) {
   const Params& p = s.params;
   const int* start = s.bucket_start.data();
   const __m512i lanes = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
-#pragma omp parallel for schedule(dynamic, 64)
+  long pairs = 0;
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : pairs)
   for (int k = 0; k < s.walls; ++k) {
     const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2), floor2 = _mm512_set1_pd(p.min_dist2);
     const __m512d xi = _mm512_set1_pd(s.x[k]), yi = _mm512_set1_pd(s.y[k]), zi = _mm512_set1_pd(s.z[k]);
@@ -333,11 +334,13 @@ void sum_wall_density(NlistState& s) {
           const __m512d dist2 = simd::separation2(dx, dy2, dz2, floor2);
           const __mmask8 m = simd::below(other, dist2, re2);
           n = _mm512_mask_add_pd(n, m, n, simd::weight_from_inverse(m, simd::inverse_distance(dist2), re));
+          pairs += __builtin_popcount(m);
         }
       }
     s.wall_density[s.id[k]] = _mm512_reduce_add_pd(n);
   }
   s.wall_density_ready = true;
+  s.static_wall_pairs = pairs;
 }
 
 // sorted_now: positions are those of the last sort (every particle in the bucket it was

@@ -91,7 +91,8 @@ std::vector<std::pair<std::string, double>> NlistState::counters() const {
           {"neighbour_list_partial_rebuilds", static_cast<double>(list_partial_rebuilds)},
           {"neighbour_list_particles_relisted", static_cast<double>(particles_relisted)},
           {"neighbour_list_entries_per_particle", live ? entries / live : 0.0},
-          {"padded_list_slots_per_particle", live ? slots / live : 0.0}};
+          {"padded_list_slots_per_particle", live ? slots / live : 0.0},
+          {"wall_wall_pairs_summed_once", static_cast<double>(static_wall_pairs)}};
 }
 
 }  // namespace mps

@@ -44,6 +44,7 @@ struct NlistState {
   // once (by particle id, 0 for the fluid), and a wall's list holds only its fluid neighbours.
   std::vector<double> wall_density;
   bool wall_density_ready = false;
+  long static_wall_pairs = 0;  // (wall, wall) pairs within re, summed once
   AlignedVector<int> ell;
   std::vector<int> ell_offset, ell_length;
   std::size_t ell_used = 0;
