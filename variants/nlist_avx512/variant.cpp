@@ -7,19 +7,22 @@ namespace mps {
 std::vector<VariantEntry> nlist_avx512_entries() {
   VariantEntry e{};
   e.info = {"nlist_avx512", "SoA+list", "OpenMP", "AVX-512F", "fp64",
-            "Beyond the paper. Techniques: the whole state sorted by bucket every step (a stable "
-            "parallel counting sort, ghosts last), so the 3 buckets of a row are one contiguous "
-            "range read with plain loads; one neighbour list per step shared by all neighbour "
-            "kernels (pairs within re + skin, skin = the bucket margin 0.1 re; when a particle has "
-            "moved skin/2, only the lists that can miss a pair are rebuilt: those with d_i + max d "
-            ">= skin), built on 16 float lanes from coordinates relative to the domain with a radius "
-            "widened by the rounding bound, bucket by bucket (one candidate load serves a whole "
-            "bucket), with compress stores; lists padded (ELLPACK) so each kernel runs 8 particles "
-            "a step, one per lane, with no reduction or loop exit per particle; 1/r from a refined "
-            "reciprocal square root (rsqrt14 + 2 Newton steps, within 4 ulp), no square root or "
-            "division; the pressure gradient's minimum and sums in one walk (sum P_j d q - Pmin sum "
-            "d q); ghosts at +inf instead of type tests; dry walls skipped when the scene asks; "
-            "8 doubles a register, OpenMP over groups of 8 particles with the tuning.",
+            "Beyond the paper. Techniques: the state sorted by kind and bucket (a stable parallel "
+            "counting sort, walls first, ghosts last), so the 3 buckets of a row are one contiguous "
+            "range read with plain loads; walls never move, so they are sorted once and each step "
+            "sorts only the fluid, a wall's list holds only its fluid neighbours and the wall-wall "
+            "part of its number density is summed once; one neighbour list per step shared by all "
+            "neighbour kernels (pairs within re + skin, skin = the bucket margin 0.1 re; when a "
+            "particle has moved skin/2, only the lists that can miss a pair are rebuilt: those with "
+            "d_i + max d >= skin), built on 16 float lanes from coordinates relative to the domain "
+            "with a radius widened by the rounding bound, bucket by bucket (one candidate load "
+            "serves a whole bucket), with compress stores, each thread a range of equal work; lists "
+            "padded (ELLPACK) so each kernel runs 8 particles a step, one per lane, with no "
+            "reduction or loop exit per particle; 1/r from a refined reciprocal square root "
+            "(rsqrt14 + 2 Newton steps, within 4 ulp), no square root or division; the pressure "
+            "gradient's minimum and sums in one walk (sum P_j d q - Pmin sum d q); ghosts at +inf "
+            "instead of type tests; dry walls skipped when the scene asks; 8 doubles a register, "
+            "OpenMP over groups of 8 particles with the tuning.",
             true};
   e.make = [](const Params& p, const SolverOptions& o) -> std::unique_ptr<Solver> {
 #define MPS_FN(id, ...) &nlist_avx512::id,
@@ -27,7 +30,7 @@ std::vector<VariantEntry> nlist_avx512_entries() {
 #undef MPS_FN
   };
   e.availability = avx512f_availability;
-  e.sharing[index(Kernel::bucket)] = "parallel stable counting sort of the whole state (per-thread histograms, two-level scan)";
+  e.sharing[index(Kernel::bucket)] = "parallel stable counting sort of the fluid and ghosts (walls sorted once; per-thread histograms, two-level scan)";
   e.sharing[index(Kernel::relocate)] = "builds the padded neighbour lists (parallel)";
   e.sharing[index(Kernel::update1)] = "plain per-particle loop (no intrinsics needed)";
   e.sharing[index(Kernel::update2)] = "plain per-particle loop (no intrinsics needed)";
