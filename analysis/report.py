@@ -166,7 +166,9 @@ def throughput_section(results: Results, summary: pd.DataFrame) -> str:
                      _fmt(gflops, ".2f"), _fmt(100 * gflops * 1e9 / peak if peak else None, ".1f", " %")])
     return ("## Pair throughput per core (full runs, medians)\n\nIn-range pair interactions per second "
             "per core; modelled flops per in-range pair (candidate tests included) from the kernel "
-            "benchmarks' cost model; the fraction is of the measured peak per core.\n\n"
+            "benchmarks' cost model; the fraction is of the measured peak per core. The pairs are the "
+            "physics' (the textbook's passes): a variant that sums fixed pairs once is credited with "
+            "them (nlist_avx512's counter wall_wall_pairs_summed_once says how many).\n\n"
             + table(["kernel", "variant", "tuning", "threads", "pairs/s/core", "flops/pair", "GFLOP/s/core",
                      "of peak"], rows))
 
@@ -181,7 +183,10 @@ def roofline_section(results: Results) -> str:
     return ("## Roofline (kernel benchmarks, best tuning)\n\nThe cost model's flops and bytes per call "
             "(the textbook's work: 27-bucket candidates, in-range pairs, no cache reuse assumed) over the "
             "measured time, per core; attainable = min(peak, bandwidth x intensity) with the measured "
-            "ceilings per core.\n\n"
+            "ceilings per core. Above 100 % a variant does less than the textbook's work (nlist_avx512: "
+            "no candidate tests in its neighbour kernels, one walk for the pressure gradient, walls' "
+            "wall-wall pairs summed once, cached data reused): the model counts the physics' work, not "
+            "the instructions run.\n\n"
             + table(["kernel", "variant", "tuning", "threads", "flops/byte", "GFLOP/s/core", "attainable",
                      "of attainable"], rows))
 
