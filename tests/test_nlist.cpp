@@ -186,10 +186,10 @@ TEST(NeighbourList, GuardFilterDefersEveryUnstableParticle) {
   NlistState s(cloud.params, {});
   s.load(cloud.state);
   nlist_avx512::bucket(s);
-  ASSERT_GT(s.walls, 0);
+  ASSERT_GT(s.walls(), 0);
   ASSERT_TRUE(s.certainly_stable());
   int fluid = -1, ghost = -1;
-  for (int k = s.walls; k < static_cast<int>(s.size()); ++k) {
+  for (int k = s.walls(); k < static_cast<int>(s.size()); ++k) {
     if (s.type[k] == kFluid && fluid < 0) fluid = k;
     if (s.type[k] == kGhost && ghost < 0) ghost = k;
   }

@@ -31,7 +31,7 @@ void bucket(NlistState& s) {
   const Params& p = s.params;
   const int n = static_cast<int>(s.size());
   // The range to sort, [first, n), and its keys, [key0, 2B]: walls' buckets, fluid's, ghosts.
-  const int first = s.walls_sorted ? s.walls : 0;
+  const int first = s.walls_sorted ? s.walls() : 0;
   const int key0 = s.walls_sorted ? p.buckets : 0;
   const int keys = 2 * p.buckets + 1 - key0;  // counted from key0
   const int sorted = n - first;
@@ -120,7 +120,7 @@ void bucket(NlistState& s) {
   }
   std::copy(start.begin(), start.end() - 1, s.bucket_start.begin() + key0);
   s.live = start[keys - 1];
-  if (!s.walls_sorted) s.walls = s.bucket_start[p.buckets], s.walls_sorted = true;
+  s.walls_sorted = true;
 }
 
 }  // namespace mps::nlist_avx512

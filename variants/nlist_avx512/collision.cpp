@@ -34,7 +34,7 @@ void collision(NlistState& s) {
       _mm512_mask_storeu_pd(s.az.data() + k0, fluid, _mm512_sub_pd(wi, dvz));
     }
 #pragma omp for schedule(static)
-    for (int k = s.walls; k < n; ++k)
+    for (int k = s.walls(); k < n; ++k)
       if (s.type[k] == kFluid) s.u[k] = s.ax[k], s.v[k] = s.ay[k], s.w[k] = s.az[k];
   }
 }

@@ -33,7 +33,7 @@ inline __mmask8 group_targets(const NlistState& s, int g, bool all) {
 }
 
 // The first group holding fluid: the walls are sorted first (none before the first sort).
-inline int first_fluid_group(const NlistState& s) { return s.walls / 8; }
+inline int first_fluid_group(const NlistState& s) { return s.walls() / 8; }
 
 // Walks the padded lists of group g, one slot (8 lanes, 8 particles) at a time: the lanes in
 // `targets` whose slot holds a neighbour (not the padding) are live; coordinates gathered.

@@ -30,8 +30,7 @@ void refresh_float_coordinates(NlistState& s, bool full_build) {
   const int n = static_cast<int>(s.size());
   s.xf.resize(n), s.yf.resize(n), s.zf.resize(n);
   if (full_build) s.x0.resize(n), s.y0.resize(n), s.z0.resize(n);
-  const int first = s.walls_refreshed ? s.walls : 0;
-  if (s.walls_sorted && full_build) s.walls_refreshed = true;
+  const int first = s.walls_prepared ? s.walls() : 0;
 #pragma omp parallel for schedule(static)
   for (int k = first; k < n; ++k) {
     s.xf[k] = static_cast<float>(s.x[k] - p.domain_min[0]);
@@ -316,7 +315,7 @@ void sum_wall_density(NlistState& s) {
   const __m512i lanes = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
   long pairs = 0;
 #pragma omp parallel for schedule(dynamic, 64) reduction(+ : pairs)
-  for (int k = 0; k < s.walls; ++k) {
+  for (int k = 0; k < s.walls(); ++k) {
     const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2), floor2 = _mm512_set1_pd(p.min_dist2);
     const __m512d xi = _mm512_set1_pd(s.x[k]), yi = _mm512_set1_pd(s.y[k]), zi = _mm512_set1_pd(s.z[k]);
     const int b = bucket_of(p, s.x[k], s.y[k], s.z[k]);
@@ -339,7 +338,6 @@ void sum_wall_density(NlistState& s) {
       }
     s.wall_density[s.id[k]] = _mm512_reduce_add_pd(n);
   }
-  s.wall_density_ready = true;
   s.static_wall_pairs = pairs;
 }
 
@@ -352,8 +350,11 @@ void build_list(NlistState& s, bool sorted_now) {
   for (int k = live; k < n; ++k) s.dry[k] = 0;
   // Walls with no fluid in their 27 buckets need no list when the scene skips them.
   const auto wet = wet_buckets_if_skipping(p, live, s.type.data(), s.x.data(), s.y.data(), s.z.data(), 1);
-  if (!s.wall_density_ready) sum_wall_density(s);
+  // Once the walls have their places (before the first sort there is nothing to prepare).
+  const bool prepare_walls = s.walls_sorted && !s.walls_prepared;
+  if (prepare_walls) sum_wall_density(s);
   refresh_float_coordinates(s, true);
+  s.walls_prepared = s.walls_prepared || prepare_walls;
   build_groups(s, wet, float_list_radius2(s), sorted_now);
   s.moved = false;
   s.relisted_since_build = false;

@@ -33,8 +33,7 @@ void NlistState::load(const ParticleSet& s) {
   live = static_cast<int>(n);
   bucket_start.assign(2 * params.buckets + 1, 0);
   wall_density.assign(n, 0.0);
-  wall_density_ready = false;
-  walls = 0, walls_sorted = false, walls_refreshed = false;
+  walls_sorted = walls_prepared = false;
   ell.clear(), ell_offset.clear(), ell_length.clear();
   ell_used = 0;
   relisted_since_build = false;
@@ -53,7 +52,7 @@ bool NlistState::certainly_stable() const {
   const int n = static_cast<int>(size());
   bool doubtful = false;
   // A sum of non-finite parts is not finite; a non-finite speed^2 fails the comparison.
-  for (int k = walls; k < n; ++k) {
+  for (int k = walls(); k < n; ++k) {
     if (type[k] == kFluid) {
       const double speed2 = u[k] * u[k] + v[k] * v[k] + w[k] * w[k];
       doubtful |= !std::isfinite(x[k] + y[k] + z[k]) || !(speed2 <= c2);

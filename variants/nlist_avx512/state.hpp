@@ -27,11 +27,10 @@ struct NlistState {
   std::vector<std::array<double, 3>> left_at;  // by particle id: a ghost's last position (never sorted)
   // The walls of bucket b are sorted [start[b], start[b + 1]), its fluid [start[B + b],
   // start[B + b + 1]) (B buckets); start[2 B] = live. Walls never move: once sorted, the first
-  // `walls` indices stay as they are.
+  // walls() indices stay as they are.
   std::vector<int> bucket_start;
-  int walls = 0;
   bool walls_sorted = false;
-  bool walls_refreshed = false;  // their float coordinates and x0 are set (relocate.cpp)
+  int walls() const { return bucket_start.empty() ? 0 : bucket_start[params.buckets]; }  // 0 until sorted
   int live = 0;                                // particles before the ghosts
   // The neighbour lists, padded (ELLPACK) as the kernels read them: group g holds the
   // particles 8g .. 8g + 7, one SIMD lane each; slot t of lane l is ell[ell_offset[g] + 8 t + l],
@@ -43,7 +42,8 @@ struct NlistState {
   // Walls never move, so the wall-wall part of a wall's number density never changes: summed
   // once (by particle id, 0 for the fluid), and a wall's list holds only its fluid neighbours.
   std::vector<double> wall_density;
-  bool wall_density_ready = false;
+  // Set once after the walls' sort: their wall-wall density, float coordinates and x0.
+  bool walls_prepared = false;
   long static_wall_pairs = 0;  // (wall, wall) pairs within re, summed once
   AlignedVector<int> ell;
   std::vector<int> ell_offset, ell_length;

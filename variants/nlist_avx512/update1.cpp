@@ -11,7 +11,7 @@ void update1(NlistState& s) {
   const double* g = p.gravity.data();
   const int n = s.live;
 #pragma omp parallel for schedule(static)
-  for (int k = s.walls; k < n; ++k) {  // walls never move: sorted first
+  for (int k = s.walls(); k < n; ++k) {  // walls never move: sorted first
     if (s.type[k] != kFluid) continue;
     s.u[k] += (s.ax[k] + g[0]) * dt, s.v[k] += (s.ay[k] + g[1]) * dt, s.w[k] += (s.az[k] + g[2]) * dt;
     s.x[k] += s.u[k] * dt, s.y[k] += s.v[k] * dt, s.z[k] += s.w[k] * dt;

@@ -8,7 +8,7 @@ void update2(NlistState& s) {
   const double dt = s.params.dt;
   const int n = s.live;
 #pragma omp parallel for schedule(static)
-  for (int k = s.walls; k < n; ++k) {  // walls never move: sorted first
+  for (int k = s.walls(); k < n; ++k) {  // walls never move: sorted first
     if (s.type[k] != kFluid) continue;
     s.u[k] += s.ax[k] * dt, s.v[k] += s.ay[k] * dt, s.w[k] += s.az[k] * dt;
     s.x[k] += s.ax[k] * dt * dt, s.y[k] += s.ay[k] * dt * dt, s.z[k] += s.az[k] * dt * dt;
