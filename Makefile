@@ -57,7 +57,7 @@ sanitize: deps
 	$(ASAN_BUILD)/tests/mps_tests --gtest_filter='AllVariants*:Check.*:Relocation.*:Buckets.*:StabilityGuard.*:Extremes.*'
 	MPS_NO_PROGRESS=1 $(ASAN_BUILD)/mps check --scene hydrostatic --steps 10 --threads 1,2 --tunings dynamic,64 static
 	MPS_NO_PROGRESS=1 $(ASAN_BUILD)/mps check --scene hydrostatic --steps 10 --threads 2 --tunings dynamic,8 --bucket-capacity 8
-	for v in soa_avx512 soa_avx512_fp32 soa_avx512_mixed aosoa_avx512 aosoa_avx512_fp32 aosoa_avx512_mixed nlist_avx512; do \
+	for v in soa_avx512 soa_avx512_fp32 soa_avx512_mixed aosoa_avx512 aosoa_avx512_fp32 aosoa_avx512_mixed nlist_avx512 nlist_avx512_mixed; do \
 	  MPS_NO_PROGRESS=1 $(ASAN_BUILD)/mps run --scene hydrostatic --steps 4 --every 2 --threads 2 \
 	    --variant $$v --output $(ASAN_BUILD)/sanitize-output/$$v > /dev/null || exit 1; done
 

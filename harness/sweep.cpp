@@ -171,8 +171,8 @@ std::vector<Point> plan(const SweepConfig& cfg, const Scene& base) {
     // soa_avx512: a second fp64 run, differing only in summation order, is the floor that
     // round-off alone reaches in this chaotic flow.
     if (names.empty())
-      names = {"aosoa_avx512",     "soa_avx512",      "aosoa_avx512_mixed",
-               "aosoa_avx512_fp32", "soa_avx512_mixed", "soa_avx512_fp32"};
+      names = {"aosoa_avx512",     "soa_avx512",      "aosoa_avx512_mixed", "aosoa_avx512_fp32",
+               "soa_avx512_mixed",  "soa_avx512_fp32", "nlist_avx512",       "nlist_avx512_mixed"};
     const VariantEntry* first = find_variant(names[0]);
     if (!first || first->info.precision != "fp64")
       throw BadInput("--variants: the first (the reference) must be an fp64 variant");

@@ -15,6 +15,7 @@
 #include "kernels/params.hpp"
 #include "kernels/reference.hpp"
 #include "variants/nlist_avx512/kernels.hpp"
+#include "variants/nlist_avx512_mixed/kernels.hpp"
 #include "variants/registry.hpp"
 
 namespace mps {
@@ -247,6 +248,65 @@ TEST(NeighbourList, InverseDistanceIsWithinFourUlp) {
     worst = std::max(worst, static_cast<double>(std::fabs((inv[i] - exact) / exact)));
   }
   EXPECT_LT(worst, 4 * 0x1p-52) << "largest relative error " << worst;
+}
+
+// The float 1/r of nlist_avx512_mixed (one Newton step), against 1/sqrt in long double over
+// the same range: within 4 float ulp. Without the Newton step it is about 6e-5 and fails.
+TEST(NeighbourList, FloatInverseDistanceIsWithinFourUlp) {
+  if (!find_variant("nlist_avx512_mixed")->availability().available) GTEST_SKIP() << "no AVX-512";
+  std::vector<float> dist2, inv;
+  for (double l0 : {1e-3, 0.01, 0.02, 0.1}) {
+    const Params p = make_params(Physics{}, l0, 1e-4, {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0});
+    const double lo = p.min_dist2, hi = 1.5 * p.bucket_edge * p.bucket_edge;
+    for (int i = 0; i < 40000; ++i) dist2.push_back(static_cast<float>(lo * std::pow(hi / lo, (i + 0.5) / 40000)));
+  }
+  inv.resize(dist2.size());
+  nlist_avx512_mixed::inverse_distances(dist2.data(), inv.data(), static_cast<int>(dist2.size()));
+  double worst = 0;
+  for (std::size_t i = 0; i < dist2.size(); ++i) {
+    const long double exact = 1.0L / std::sqrt(static_cast<long double>(dist2[i]));
+    worst = std::max(worst, static_cast<double>(std::fabs((inv[i] - exact) / exact)));
+  }
+  EXPECT_LT(worst, 4 * 0x1p-23) << "largest relative error " << worst;
+}
+
+// Collision's walk sums the fluid's number density for pressure, which takes it only while
+// nothing has moved or been re-sorted since: pressure after collision equals pressure without
+// it (bitwise: the same sums in the same order), and after update2 or a sort that followed
+// collision, pressure equals a second pressure call (which always walks).
+TEST(NeighbourList, PressureTakesCollisionsDensityOnlyWhileNothingMoved) {
+  for (const char* name : {"nlist_avx512", "nlist_avx512_mixed"}) {
+    SCOPED_TRACE(name);
+    const VariantEntry* v = find_variant(name);
+    ASSERT_NE(v, nullptr);
+    if (!v->availability().available) GTEST_SKIP() << v->availability().reason;
+    const reference::Cloud cloud = reference::make_cloud({.jitter = 0.2, .speed = 2.0, .seed = 5});
+    auto pressures = [](Solver& s) { return s.canonical().prs; };
+    auto run = [](Solver& s, std::initializer_list<Kernel> ks) {
+      for (Kernel k : ks) s.run(k);
+    };
+    auto with = v->make(cloud.params, {}), without = v->make(cloud.params, {});
+    with->load(cloud.state), without->load(cloud.state);
+    run(*with, {Kernel::bucket, Kernel::relocate, Kernel::viscosity, Kernel::update1, Kernel::collision, Kernel::pressure});
+    run(*without, {Kernel::bucket, Kernel::relocate, Kernel::viscosity, Kernel::update1, Kernel::pressure});
+    const std::vector<double> p_with = pressures(*with);
+    EXPECT_EQ(p_with, pressures(*without));
+    long compressed = 0;
+    for (double q : p_with) compressed += q > 0;
+    EXPECT_GT(compressed, 50);  // the comparison sees real sums
+
+    // Collision, then the fluid moves: the density it summed is stale.
+    run(*with, {Kernel::pressure_gradient, Kernel::collision, Kernel::update2, Kernel::pressure});
+    std::vector<double> first = pressures(*with);
+    with->run(Kernel::pressure);
+    EXPECT_EQ(first, pressures(*with)) << "pressure after update2 used collision's density";
+    EXPECT_NE(first, p_with);  // the fluid did move
+    // Collision, then a sort: the density is stored by sorted index.
+    run(*with, {Kernel::collision, Kernel::bucket, Kernel::relocate, Kernel::pressure});
+    first = pressures(*with);
+    with->run(Kernel::pressure);
+    EXPECT_EQ(first, pressures(*with)) << "pressure after a sort used collision's density";
+  }
 }
 
 }  // namespace

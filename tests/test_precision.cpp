@@ -30,7 +30,7 @@ Differences at_origin(const std::string& layout, double offset, long steps) {
   auto run = [&](const char* suffix) {
     return compare_states(ref, run_steps(resolve_choice(layout + suffix, "", 2), params, initial, steps), params.l0);
   };
-  return {run("_mixed"), run("_fp32")};
+  return {run("_mixed"), layout == "nlist_avx512" ? StateDifference{} : run("_fp32")};  // no nlist fp32
 }
 
 void print(const std::string& what, const StateDifference& d) {
@@ -59,6 +59,23 @@ TEST(Precision, MixedDoesNotDependOnWhereTheTankSits) {
     EXPECT_TRUE(within(near.fp32, CheckTolerances::for_steps(steps, "fp32"))) << layout;
     EXPECT_FALSE(within(far.fp32, CheckTolerances::for_steps(steps, "fp32"))) << layout;
   }
+}
+
+// nlist_avx512_mixed keeps float coordinates relative to the domain's corner, so it too must not
+// care where the tank sits.
+TEST(Precision, NlistMixedDoesNotDependOnWhereTheTankSits) {
+  if (!find_variant("nlist_avx512_mixed")->availability().available) GTEST_SKIP() << "no AVX-512";
+  const long steps = 40;
+  const Differences near = at_origin("nlist_avx512", 0.0, steps), far = at_origin("nlist_avx512", 1000.0, steps);
+  std::printf("nlist_avx512, against fp64 after %ld steps of dambreak_41352:\n", steps);
+  print("mixed at the origin", near.mixed);
+  print("mixed at 1,000 m", far.mixed);
+  const CheckTolerances tol = CheckTolerances::for_steps(steps, "mixed");
+  EXPECT_TRUE(within(near.mixed, tol));
+  EXPECT_TRUE(within(far.mixed, tol));
+  EXPECT_LT(far.mixed.position_l0, 2 * near.mixed.position_l0);
+  EXPECT_LT(far.mixed.velocity, 2 * near.mixed.velocity);
+  EXPECT_LT(far.mixed.pressure, 2 * near.mixed.pressure);
 }
 
 }  // namespace

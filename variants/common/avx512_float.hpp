@@ -67,6 +67,28 @@ inline void pressure_gradient_pair(__mmask16 m, __m512 dx, __m512 dy, __m512 dz,
   sz = add_product(sz, m, dz, w);
 }
 
+// 1/r from r^2: the 14-bit estimate (vrsqrt14ps) refined by one Newton step
+// y <- y (3/2 - (r^2/2) y y), 14 -> 28 correct bits, then float rounding: within 4 ulp of
+// 1/sqrt (tests/test_nlist.cpp), no square root or division.
+inline __m512 inverse_distance(__m512 dist2) {
+  const __m512 half = _mm512_mul_ps(dist2, _mm512_set1_ps(0.5f));
+  const __m512 y = _mm512_rsqrt14_ps(dist2);
+  return _mm512_mul_ps(y, _mm512_fnmadd_ps(_mm512_mul_ps(half, y), y, _mm512_set1_ps(1.5f)));
+}
+
+// The from-1/r forms of kernels/pair_interactions.hpp, lane by lane.
+inline __m512 weight_from_inverse(__mmask16 m, __m512 inv_dist, __m512 re) {
+  return _mm512_maskz_sub_ps(m, _mm512_mul_ps(re, inv_dist), _mm512_set1_ps(1.0f));
+}
+
+inline void viscosity_pair_from_inverse(__mmask16 m, __m512 inv_dist, __m512 re, __m512 du, __m512 dv,
+                                        __m512 dw, __m512& sx, __m512& sy, __m512& sz) {
+  const __m512 w = weight_from_inverse(m, inv_dist, re);
+  sx = add_product(sx, m, du, w);
+  sy = add_product(sy, m, dv, w);
+  sz = add_product(sz, m, dw, w);
+}
+
 inline __mmask16 tail_mask(int remaining) {
   return remaining >= 16 ? static_cast<__mmask16>(0xFFFF)
                          : static_cast<__mmask16>((1u << remaining) - 1);

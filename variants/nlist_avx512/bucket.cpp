@@ -28,6 +28,7 @@ void copy_back(const Array& from, Array& to, int lo, int hi) {
 }  // namespace
 
 void bucket(NlistState& s) {
+  s.fluid_density_ready = false;  // by sorted index
   const Params& p = s.params;
   const int n = static_cast<int>(s.size());
   // The range to sort, [first, n), and its keys, [key0, 2B]: walls' buckets, fluid's, ghosts.

@@ -1,6 +1,8 @@
 // nlist_avx512 collision (ChkCol): approaching listed pairs closer than rlim, 8 fluid particles
 // a step over the padded lists (velocities gathered only in the rare slots with such a pair);
-// new velocities staged in a[] as the textbook does, then committed.
+// new velocities staged in a[] as the textbook does, then committed. Pressure comes next and
+// sees the same positions, so the same walk sums the fluid's number density for it (in the
+// order pressure would: the same values).
 #include "variants/nlist_avx512/kernels.hpp"
 #include "variants/nlist_avx512/neighbours.hpp"
 
@@ -11,6 +13,7 @@ void collision(NlistState& s) {
   const Params& p = s.params;
   const int n = s.live, groups = (n + 7) / 8;
   const double mass = collision_mass(p.collision_coefficient, p.density, p.density);
+  s.fluid_density.resize(s.size());
 #pragma omp parallel
   {
 #pragma omp for schedule(runtime)
@@ -19,10 +22,14 @@ void collision(NlistState& s) {
       if (!fluid) continue;
       const int k0 = 8 * g;
       const __m512d rlim2 = _mm512_set1_pd(p.rlim2), cm = _mm512_set1_pd(mass);
+      const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
+      __m512d ni = _mm512_setzero_pd();
       const __m512d ui = _mm512_maskz_loadu_pd(fluid, s.u.data() + k0), vi = _mm512_maskz_loadu_pd(fluid, s.v.data() + k0),
                     wi = _mm512_maskz_loadu_pd(fluid, s.w.data() + k0);
       __m512d dvx = _mm512_setzero_pd(), dvy = dvx, dvz = dvx;
       for_each_slot(s, g, fluid, [&](const Block& b) {
+        const __mmask8 in_range = simd::below(b.live, b.dist2, re2);
+        ni = _mm512_mask_add_pd(ni, in_range, ni, simd::weight_from_inverse(in_range, simd::inverse_distance(b.dist2), re));
         const __mmask8 m = simd::below(b.live, b.dist2, rlim2);
         if (!m) return;
         simd::collision_pair(m, b.dx, b.dy, b.dz, b.dist2, _mm512_sub_pd(ui, gather(b, m, s.u.data())),
@@ -32,11 +39,13 @@ void collision(NlistState& s) {
       _mm512_mask_storeu_pd(s.ax.data() + k0, fluid, _mm512_sub_pd(ui, dvx));
       _mm512_mask_storeu_pd(s.ay.data() + k0, fluid, _mm512_sub_pd(vi, dvy));
       _mm512_mask_storeu_pd(s.az.data() + k0, fluid, _mm512_sub_pd(wi, dvz));
+      _mm512_mask_storeu_pd(s.fluid_density.data() + k0, fluid, ni);
     }
 #pragma omp for schedule(static)
     for (int k = s.walls(); k < n; ++k)
       if (s.type[k] == kFluid) s.u[k] = s.ax[k], s.v[k] = s.ay[k], s.w[k] = s.az[k];
   }
+  s.fluid_density_ready = true;
 }
 
 }  // namespace mps::nlist_avx512

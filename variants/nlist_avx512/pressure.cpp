@@ -1,6 +1,7 @@
 // nlist_avx512 pressure (MkPrs): number density over the padded lists, 8 particles a step, w
 // from a refined 1/r, a wall's starting from its fixed wall-wall part (its list holds only
-// fluid); walls the list build found dry (when the scene skips them) get P = 0 without a walk.
+// fluid); walls the list build found dry (when the scene skips them) get P = 0 without a walk;
+// the fluid's density taken from collision's walk when it has just summed it (collision.cpp).
 #include "variants/nlist_avx512/kernels.hpp"
 #include "variants/nlist_avx512/neighbours.hpp"
 
@@ -10,6 +11,8 @@ void pressure(NlistState& s) {
   ensure_list(s);
   const Params& p = s.params;
   const int groups = (s.live + 7) / 8;
+  const bool fluid_summed = s.fluid_density_ready;
+  s.fluid_density_ready = false;
 #pragma omp parallel for schedule(runtime)
   for (int g = 0; g < groups; ++g) {
     const __mmask8 present = group_targets(s, g, true);
@@ -20,7 +23,13 @@ void pressure(NlistState& s) {
     // The wall-wall part by particle id (0 for the fluid).
     const __m256i ids = _mm512_castsi512_si256(_mm512_maskz_loadu_epi32(wet, s.id.data() + 8 * g));
     __m512d ni = _mm512_mask_i32gather_pd(_mm512_setzero_pd(), wet, ids, s.wall_density.data(), 8);
-    for_each_slot(s, g, wet, [&](const Block& b) {
+    __mmask8 walk = wet;
+    if (fluid_summed) {
+      const __mmask8 fluid = group_targets(s, g, false);
+      ni = _mm512_mask_loadu_pd(ni, fluid, s.fluid_density.data() + 8 * g);
+      walk &= static_cast<__mmask8>(~fluid);
+    }
+    if (walk) for_each_slot(s, g, walk, [&](const Block& b) {
       const __mmask8 m = simd::below(b.live, b.dist2, re2);
       ni = _mm512_mask_add_pd(ni, m, ni, simd::weight_from_inverse(m, simd::inverse_distance(b.dist2), re));
     });

@@ -33,7 +33,7 @@ void NlistState::load(const ParticleSet& s) {
   live = static_cast<int>(n);
   bucket_start.assign(2 * params.buckets + 1, 0);
   wall_density.assign(n, 0.0);
-  walls_sorted = walls_prepared = false;
+  walls_sorted = walls_prepared = fluid_density_ready = false;
   ell.clear(), ell_offset.clear(), ell_length.clear();
   ell_used = 0;
   relisted_since_build = false;

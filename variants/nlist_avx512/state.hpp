@@ -45,6 +45,11 @@ struct NlistState {
   // Set once after the walls' sort: their wall-wall density, float coordinates and x0.
   bool walls_prepared = false;
   long static_wall_pairs = 0;  // (wall, wall) pairs within re, summed once
+  // Collision and pressure see the same positions (collision changes only velocities), so
+  // collision's walk also sums the fluid's number density (per sorted index) for pressure to
+  // take; ready from collision until pressure takes it or anything moves or sorts.
+  AlignedVector<double> fluid_density;
+  bool fluid_density_ready = false;
   AlignedVector<int> ell;
   std::vector<int> ell_offset, ell_length;
   std::size_t ell_used = 0;

@@ -19,6 +19,7 @@ void update1(NlistState& s) {
     if (outside_domain(p, s.x[k], s.y[k], s.z[k])) leave(s, k);
   }
   s.moved = true;
+  s.fluid_density_ready = false;
 }
 
 }  // namespace mps::nlist_avx512

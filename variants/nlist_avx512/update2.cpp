@@ -16,6 +16,7 @@ void update2(NlistState& s) {
     if (outside_domain(s.params, s.x[k], s.y[k], s.z[k])) leave(s, k);
   }
   s.moved = true;
+  s.fluid_density_ready = false;
 }
 
 }  // namespace mps::nlist_avx512
