@@ -1,6 +1,6 @@
 // nlist_avx512's neighbour list: complete whenever the bucket walk would find a pair in range,
-// including steps in which particles move further than half the skin (the list is rebuilt
-// mid-step then) and with particles leaving the domain mid-step.
+// including steps in which particles move further than half the skin (update1 re-lists them;
+// after update2, only the lists that can miss a pair) and with particles leaving the domain.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -35,12 +35,13 @@ double counter(const Solver& s, const std::string& name) {
   return -1;
 }
 
-TEST(NeighbourList, FastParticlesForceARebuildAndStayExact) {
+TEST(NeighbourList, FastParticlesStayExactAndAreListedWhereTheyMoved) {
   const VariantEntry* v = find_variant("nlist_avx512");
   ASSERT_NE(v, nullptr);
   if (!v->availability().available) GTEST_SKIP() << v->availability().reason;
-  // Up to 6.9 m/s with dt = 0.5 ms: up to 3.5 mm a step, beyond half the skin (2.1 mm), within
-  // the bucket margin (4.2 mm) that the bucket walk itself relies on.
+  // Up to 6.9 m/s with dt = 0.5 ms: up to 3.5 mm a step, far beyond the skin (0.02 re = 0.8
+  // mm), within the bucket margin (4.2 mm) that the bucket walk itself relies on: update1
+  // re-sorts and re-lists them where they are.
   const reference::Cloud cloud = reference::make_cloud({.jitter = 0.2, .speed = 4.0, .seed = 3});
   for (const KernelDifference& k : compare_steps_with_reference(*v, cloud, 2)) {
     EXPECT_LT(k.max_relative, kernel_tolerance("fp64")) << name(k.kernel) << " step " << k.step << " (" << k.field << ")";
@@ -48,50 +49,59 @@ TEST(NeighbourList, FastParticlesForceARebuildAndStayExact) {
   }
   auto solver = v->make(cloud.params, {});
   solver->load(cloud.state);
-  for (Kernel k : step_kernels(cloud.params)) solver->run(k);
-  EXPECT_GT(counter(*solver, "neighbour_list_rebuilds_mid_step"), 0);
+  for (int step = 0; step < 2; ++step)
+    for (Kernel k : step_kernels(cloud.params)) solver->run(k);
+  // One full build at the first step's start and one in each update1; any others are full
+  // rebuilds after update2 (its a dt^2 reached the skin here: the cloud's pressures are random).
+  const double full_rebuilds =
+      counter(*solver, "neighbour_list_rebuilds_mid_step") - counter(*solver, "neighbour_list_partial_rebuilds");
+  EXPECT_EQ(counter(*solver, "neighbour_list_builds") - full_rebuilds, 3);
+  EXPECT_GT(counter(*solver, "neighbour_list_entries_per_particle"), 10);
+}
 
-  // Slow particles never need one.
-  const reference::Cloud slow = reference::make_cloud({.jitter = 0.2, .speed = 0.5, .seed = 3});
-  auto calm = v->make(slow.params, {});
-  calm->load(slow.state);
-  for (Kernel k : step_kernels(slow.params)) calm->run(k);
-  EXPECT_EQ(counter(*calm, "neighbour_list_rebuilds_mid_step"), 0);
-  EXPECT_GT(counter(*calm, "neighbour_list_entries_per_particle"), 10);
+// Moves sorted particle k by d along x in update2 (x += a dt^2), nothing else moving.
+void move_in_update2(NlistState& s, const std::vector<std::pair<int, double>>& moves) {
+  const double dt = s.params.dt;
+  for (std::size_t k = 0; k < s.size(); ++k) s.ax[k] = s.ay[k] = s.az[k] = 0.0;
+  for (auto [k, d] : moves) s.ax[k] = d / (dt * dt);
+  nlist_avx512::update2(s);
 }
 
 // The invariant behind the rule: after the particles moved, every pair inside re is in the
 // list. Two particles approach head-on from just beyond the list radius (re + skin) and end
-// inside re after update1; ensure_list must rebuild before the next neighbour kernel.
+// inside re after update2; ensure_list must rebuild before the next neighbour kernel.
 TEST(NeighbourList, EveryPairInsideReIsListedAfterTheParticlesMove) {
   if (!find_variant("nlist_avx512")->availability().available) GTEST_SKIP() << "no AVX-512";
-  const double l0 = 0.02, dt = 5e-4, step = 0.12 * l0;
+  const double l0 = 0.02, dt = 5e-4;
   const Params params = make_params(Physics{}, l0, dt, {0.0, 0.0, 0.0}, {0.4, 0.4, 0.4});
-  const double gap = params.bucket_edge + 0.01 * l0;  // re + skin + 0.01 l0
+  NlistState s(params, {});
+  const double step = 0.6 * s.skin, gap = params.re + s.skin + 0.01 * s.skin;
   ASSERT_LT(gap - 2 * step, params.re);
   ParticleSet two;
   two.resize(2);
   for (int i = 0; i < 2; ++i) {
     two.type[i] = kFluid;
     two.pos[3 * i] = 0.1 + i * gap, two.pos[3 * i + 1] = two.pos[3 * i + 2] = 0.2;
-    two.vel[3 * i] = (i ? -step : step) / dt;
   }
-  NlistState s(params, {});
   s.load(two);
   nlist_avx512::bucket(s);
   nlist_avx512::relocate(s);
   auto listed = [&](int k, int j) {
     return padded_list_holds(s, k, j);
   };
-  EXPECT_FALSE(listed(0, 1));  // beyond re + skin at the build
+  // A step's update1 sorts and lists them (nothing moves: no velocity, no gravity).
+  s.params.gravity = {0.0, 0.0, 0.0};
   nlist_avx512::update1(s);
+  EXPECT_FALSE(listed(0, 1));  // beyond re + skin at the build
+  move_in_update2(s, {{0, step}, {1, -step}});
   const double r = std::abs(s.x[1] - s.x[0]);
   ASSERT_LT(r, params.re);  // now inside re
-  nlist_avx512::ensure_list(s);
+  // The next step: its bucket build and relocate must leave the list complete.
+  nlist_avx512::bucket(s);
+  nlist_avx512::relocate(s);
   EXPECT_TRUE(listed(0, 1) && listed(1, 0)) << "pair at " << r / l0 << " l0 missing from the list";
   EXPECT_EQ(s.list_rebuilds, 1);
 }
-
 
 // Partial rebuilds: a particle that moved a medium distance (less than skin / 2) and one that
 // moved a large one (more than skin / 2, less than skin) approach head-on from just beyond the
@@ -101,18 +111,17 @@ TEST(NeighbourList, PartialRebuildRelistsEveryListThatCanMissAPair) {
   if (!find_variant("nlist_avx512")->availability().available) GTEST_SKIP() << "no AVX-512";
   const double l0 = 0.02, dt = 5e-4;
   const Params params = make_params(Physics{}, l0, dt, {0.0, 0.0, 0.0}, {0.4, 0.4, 0.4});
-  const double skin = params.bucket_edge - params.re, medium = 0.4 * skin, fast = 0.7 * skin;
-  const double gap = params.bucket_edge + 0.01 * l0;  // re + skin + 0.01 l0
+  NlistState s(params, {});
+  const double medium = 0.4 * s.skin, fast = 0.7 * s.skin;
+  const double gap = params.re + s.skin + 0.01 * s.skin;
   ASSERT_LT(gap - medium - fast, params.re);
   ParticleSet three;
   three.resize(3);
-  const double x[3] = {0.1, 0.1 + gap, 0.3}, speed[3] = {medium / dt, -fast / dt, 0.0};
+  const double x[3] = {0.1, 0.1 + gap, 0.3};
   for (int i = 0; i < 3; ++i) {
     three.type[i] = kFluid;
     three.pos[3 * i] = x[i], three.pos[3 * i + 1] = three.pos[3 * i + 2] = 0.2;
-    three.vel[3 * i] = speed[i];
   }
-  NlistState s(params, {});
   s.load(three);
   nlist_avx512::bucket(s);
   nlist_avx512::relocate(s);
@@ -120,13 +129,13 @@ TEST(NeighbourList, PartialRebuildRelistsEveryListThatCanMissAPair) {
     const int k = s.where[i], m = s.where[j];
     return padded_list_holds(s, k, m);
   };
-  EXPECT_FALSE(listed(0, 1));
-  // Gravity would add g dt^2 to each displacement: the particles float for this test.
-  for (int i = 0; i < 3; ++i) s.ax[s.where[i]] = s.ay[s.where[i]] = s.az[s.where[i]] = 0.0;
   s.params.gravity = {0.0, 0.0, 0.0};
   nlist_avx512::update1(s);
+  EXPECT_FALSE(listed(0, 1));
+  move_in_update2(s, {{s.where[0], medium}, {s.where[1], -fast}});
   ASSERT_LT(std::abs(s.x[s.where[1]] - s.x[s.where[0]]), params.re);
-  nlist_avx512::ensure_list(s);
+  nlist_avx512::bucket(s);
+  nlist_avx512::relocate(s);
   EXPECT_TRUE(listed(0, 1)) << "the medium particle's list misses the fast one";
   EXPECT_TRUE(listed(1, 0)) << "the fast particle's list misses the medium one";
   EXPECT_EQ(s.list_partial_rebuilds, 1);

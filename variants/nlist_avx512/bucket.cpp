@@ -1,4 +1,5 @@
-// nlist_avx512 bucket build: a stable counting sort of the state by (kind, bucket): the walls in
+// nlist_avx512 bucket build (in a run, at the first step only: update1 sorts after moving the
+// fluid, see sort_by_bucket's callers): a stable counting sort of the state by (kind, bucket): the walls in
 // bucket order, then the fluid in bucket order, then the ghosts, so each bucket of a kind, and
 // each row of 3 neighbouring buckets, is one contiguous range. Walls never move: after the first
 // sort they keep their places and only the fluid and the ghosts after them are sorted. Every
@@ -28,6 +29,11 @@ void copy_back(const Array& from, Array& to, int lo, int hi) {
 }  // namespace
 
 void bucket(NlistState& s) {
+  s.fluid_density_ready = false;
+  if (!s.sorted_in_update1) sort_by_bucket(s);  // else only update2's a dt^2 moved them since
+}
+
+void sort_by_bucket(NlistState& s) {
   s.fluid_density_ready = false;  // by sorted index
   const Params& p = s.params;
   const int n = static_cast<int>(s.size());

@@ -10,6 +10,11 @@ namespace mps::nlist_avx512 {
 MPS_KERNELS(MPS_DECLARE_KERNEL)
 #undef MPS_DECLARE_KERNEL
 
+// The stable counting sort of the bucket kernel, and the full list build of relocate, at the
+// positions the particles have now (update1 runs both after moving them).
+void sort_by_bucket(NlistState& s);
+void build_lists(NlistState& s);
+
 // Rebuilds the list when some particle has moved skin / 2 or more since it was built (the
 // neighbour kernels call it after the updates moved particles).
 void ensure_list(NlistState& s);

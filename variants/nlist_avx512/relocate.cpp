@@ -6,8 +6,9 @@
 // fp64 cutoffs drop); kept with compress stores. Built group by group (8 consecutive particles,
 // the padded layout's unit) into a scratch that stays in cache, then transposed straight into
 // the padded (ELLPACK) lists the kernels read; each thread a contiguous range of groups in a
-// region sized by their candidates. Mid-step, only the groups holding a list that can have
-// missed a pair are rebuilt (ensure_list).
+// region sized by their candidates. In a run update1 builds it (build_lists) where the fluid
+// has moved to, and relocate only checks update2's moves; then, as after any move, only the
+// groups holding a list that can have missed a pair are rebuilt (ensure_list).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -418,7 +419,13 @@ void relist(NlistState& s, const std::vector<int>& which) {
 
 }  // namespace
 
-void relocate(NlistState& s) { build_list(s, true); }
+void build_lists(NlistState& s) { build_list(s, true); }
+
+void relocate(NlistState& s) {
+  if (!s.sorted_in_update1) return build_list(s, true);
+  s.sorted_in_update1 = false;
+  ensure_list(s);  // update2 moved the fluid by a dt^2 since
+}
 
 void ensure_list(NlistState& s) {
   if (!s.moved) return;

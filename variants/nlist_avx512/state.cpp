@@ -7,7 +7,7 @@
 namespace mps {
 
 NlistState::NlistState(const Params& prm, const SolverOptions&)
-    : params(prm), skin(prm.bucket_edge - prm.re), lane_mask(simd_lane_mask()) {
+    : params(prm), skin(kSkin * prm.re), lane_mask(simd_lane_mask()) {
   list_radius2 = (prm.re + skin) * (prm.re + skin);
 }
 
@@ -33,7 +33,7 @@ void NlistState::load(const ParticleSet& s) {
   live = static_cast<int>(n);
   bucket_start.assign(2 * params.buckets + 1, 0);
   wall_density.assign(n, 0.0);
-  walls_sorted = walls_prepared = fluid_density_ready = false;
+  walls_sorted = walls_prepared = fluid_density_ready = sorted_in_update1 = false;
   ell.clear(), ell_offset.clear(), ell_length.clear();
   ell_used = 0;
   relisted_since_build = false;

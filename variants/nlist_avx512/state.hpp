@@ -19,6 +19,9 @@ struct NlistState {
   // Where a ghost's coordinates point in x[], y[], z[]: any distance to it is +inf, so no
   // neighbour loop needs a type test (the position where it left is kept in left_at).
   static constexpr double kFarAway = 1e300;
+  // The lists' skin in units of re: lists are built where the particles are after update1 and
+  // must stay complete through update2's move, a dt^2 (ensure_list rebuilds those that may not).
+  static constexpr double kSkin = 0.02;
 
   Params params;
   // Sorted order: index k holds particle id[k]. Walls, then fluid, in bucket order, ghosts last.
@@ -30,6 +33,9 @@ struct NlistState {
   // walls() indices stay as they are.
   std::vector<int> bucket_start;
   bool walls_sorted = false;
+  // update1 sorted the state and built the lists after moving the fluid: the next step's bucket
+  // build has nothing to sort and relocate only checks update2's moves against the skin.
+  bool sorted_in_update1 = false;
   int walls() const { return bucket_start.empty() ? 0 : bucket_start[params.buckets]; }  // 0 until sorted
   int live = 0;                                // particles before the ghosts
   // The neighbour lists, padded (ELLPACK) as the kernels read them: group g holds the

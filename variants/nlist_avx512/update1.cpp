@@ -1,5 +1,5 @@
 // nlist_avx512 provisional update (UpPcl1): u += (a + g) dt; x += u dt; a = 0; out-of-domain
-// check. Positions moved: the next neighbour kernel checks the list is still complete.
+// check; then the state sorted by bucket and the lists built where the fluid now is.
 #include "variants/nlist_avx512/kernels.hpp"
 #include "variants/nlist_avx512/neighbours.hpp"
 
@@ -20,6 +20,11 @@ void update1(NlistState& s) {
   }
   s.moved = true;
   s.fluid_density_ready = false;
+  // Sorted and listed where collision, pressure and the gradient will see them: those walks need
+  // no skin, and the next step's viscosity sees them moved by update2's a dt^2 only.
+  sort_by_bucket(s);
+  build_lists(s);
+  s.sorted_in_update1 = true;
 }
 
 }  // namespace mps::nlist_avx512

@@ -12,9 +12,12 @@ std::vector<VariantEntry> nlist_avx512_entries() {
             "range read with plain loads; walls never move, so they are sorted once and each step "
             "sorts only the fluid, a wall's list holds only its fluid neighbours and the wall-wall "
             "part of its number density is summed once; one neighbour list per step shared by all "
-            "neighbour kernels (pairs within re + skin, skin = the bucket margin 0.1 re; when a "
-            "particle has moved skin/2, only the lists that can miss a pair are rebuilt: those with "
-            "d_i + max d >= skin), built on 16 float lanes from coordinates relative to the domain "
+            "neighbour kernels, sorted for and built where the particles are after update1, so "
+            "collision, pressure and the gradient see exactly the positions it was built at and the "
+            "next step's viscosity sees them moved by update2's a dt^2 only: the skin is 0.02 re, "
+            "not a step's travel (when a particle has moved skin/2, only the lists that can miss a "
+            "pair are rebuilt: those with d_i + max d >= skin); collision's walk also sums the "
+            "fluid's number density for pressure (the same positions); lists built on 16 float lanes from coordinates relative to the domain "
             "with a radius widened by the rounding bound, bucket by bucket (one candidate load "
             "serves a whole bucket), with compress stores, each thread a range of equal work; lists "
             "padded (ELLPACK) so each kernel runs 8 particles a step, one per lane, with no "
@@ -30,9 +33,11 @@ std::vector<VariantEntry> nlist_avx512_entries() {
 #undef MPS_FN
   };
   e.availability = avx512f_availability;
-  e.sharing[index(Kernel::bucket)] = "parallel stable counting sort of the fluid and ghosts (walls sorted once; per-thread histograms, two-level scan)";
-  e.sharing[index(Kernel::relocate)] = "builds the padded neighbour lists (parallel)";
-  e.sharing[index(Kernel::update1)] = "plain per-particle loop (no intrinsics needed)";
+  e.sharing[index(Kernel::bucket)] = "parallel stable counting sort of the fluid and ghosts (walls sorted once; per-thread histograms, two-level scan); in a run only at the first step: update1 sorts";
+  e.sharing[index(Kernel::relocate)] = "builds the padded neighbour lists (parallel); in a run only at the first step: update1 builds them, relocate checks update2's moves against the skin";
+  e.sharing[index(Kernel::update1)] = "plain per-particle loop, then the sort and the list build (parallel) where the fluid now is";
+  e.sharing[index(Kernel::collision)] = "one lane per particle over the padded lists; also sums the fluid's number density for pressure";
+  e.sharing[index(Kernel::pressure)] = "walls' lists only (the fluid's density comes from collision's walk), then the equation of state";
   e.sharing[index(Kernel::update2)] = "plain per-particle loop (no intrinsics needed)";
   e.sharing[index(Kernel::pressure_output)] = "same code as pressure";
   return {e};

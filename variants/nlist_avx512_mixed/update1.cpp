@@ -1,5 +1,5 @@
-// nlist_avx512_mixed provisional update (UpPcl1): nlist_avx512's in double, then the moved
-// fluid's float pairs for collision and pressure.
+// nlist_avx512_mixed provisional update (UpPcl1): nlist_avx512's in double (with its sort and
+// list build where the fluid now is), then the float pairs for collision and pressure.
 #include "variants/nlist_avx512/kernels.hpp"
 #include "variants/nlist_avx512_mixed/kernels.hpp"
 

@@ -24,9 +24,11 @@ std::vector<VariantEntry> nlist_avx512_mixed_entries() {
 #undef MPS_FN
   };
   e.availability = avx512f_availability;
-  e.sharing[index(Kernel::bucket)] = "nlist_avx512's parallel counting sort, then the float pairs written per particle";
-  e.sharing[index(Kernel::relocate)] = "nlist_avx512's padded neighbour lists (parallel)";
-  e.sharing[index(Kernel::update1)] = "plain per-particle loop, then the float pairs";
+  e.sharing[index(Kernel::bucket)] = "nlist_avx512's (a run sorts in update1), then the float pairs written per particle";
+  e.sharing[index(Kernel::relocate)] = "nlist_avx512's padded neighbour lists (a run builds them in update1)";
+  e.sharing[index(Kernel::update1)] = "plain per-particle loop, nlist_avx512's sort and list build, then the float pairs";
+  e.sharing[index(Kernel::collision)] = "two list slots a step on 16 lanes; also sums the fluid's number density for pressure";
+  e.sharing[index(Kernel::pressure)] = "walls' lists only (the fluid's density comes from collision's walk), then the equation of state";
   e.sharing[index(Kernel::update2)] = "plain per-particle loop (no intrinsics needed)";
   e.sharing[index(Kernel::pressure_output)] = "the float pairs, then the same code as pressure";
   return {e};
