@@ -52,6 +52,7 @@ bool NlistState::certainly_stable() const {
   const int n = static_cast<int>(size());
   bool doubtful = false;
   // A sum of non-finite parts is not finite; a non-finite speed^2 fails the comparison.
+#pragma omp parallel for schedule(static) reduction(|| : doubtful)
   for (int k = walls(); k < n; ++k) {
     if (type[k] == kFluid) {
       const double speed2 = u[k] * u[k] + v[k] * v[k] + w[k] * w[k];
