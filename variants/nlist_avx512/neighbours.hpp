@@ -32,6 +32,14 @@ inline __mmask8 group_targets(const NlistState& s, int g, bool all) {
   return static_cast<__mmask8>(m);
 }
 
+// The lanes of `present` whose pressure is computed: all but the dry walls (see dry_walls.hpp).
+inline __mmask8 without_dry_walls(const NlistState& s, int g, __mmask8 present) {
+  __mmask8 wet = present;
+  for (int lane = 0; lane < 8; ++lane)
+    if (((present >> lane) & 1) && s.dry[8 * g + lane]) wet &= static_cast<__mmask8>(~(1u << lane));
+  return wet;
+}
+
 // The first group holding fluid: the walls are sorted first (none before the first sort).
 inline int first_fluid_group(const NlistState& s) { return s.walls() / 8; }
 

@@ -16,9 +16,7 @@ void pressure(NlistState& s) {
 #pragma omp parallel for schedule(runtime)
   for (int g = 0; g < groups; ++g) {
     const __mmask8 present = group_targets(s, g, true);
-    __mmask8 wet = present;
-    for (int lane = 0; lane < 8; ++lane)
-      if (((present >> lane) & 1) && s.dry[8 * g + lane]) wet &= static_cast<__mmask8>(~(1u << lane));
+    const __mmask8 wet = without_dry_walls(s, g, present);
     const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
     // The wall-wall part by particle id (0 for the fluid).
     const __m256i ids = _mm512_castsi512_si256(_mm512_maskz_loadu_epi32(wet, s.id.data() + 8 * g));

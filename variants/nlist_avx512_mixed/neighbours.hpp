@@ -13,6 +13,7 @@ namespace {
 
 using nlist_avx512::first_fluid_group;
 using nlist_avx512::group_targets;
+using nlist_avx512::without_dry_walls;
 
 // The first and second floats of 16 pairs.
 struct Pair {

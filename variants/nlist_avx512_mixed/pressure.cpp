@@ -19,9 +19,7 @@ void pressure(NlistMixedState& s) {
 #pragma omp parallel for schedule(runtime)
   for (int g = 0; g < groups; ++g) {
     const __mmask8 present = group_targets(s, g, true);
-    __mmask8 wet = present;
-    for (int lane = 0; lane < 8; ++lane)
-      if (((present >> lane) & 1) && s.dry[8 * g + lane]) wet &= static_cast<__mmask8>(~(1u << lane));
+    const __mmask8 wet = without_dry_walls(s, g, present);
     const __m512 re = _mm512_set1_ps(static_cast<float>(p.re)), re2 = _mm512_set1_ps(static_cast<float>(p.re2));
     __m512 sum = _mm512_setzero_ps();
     const __mmask8 fluid = fluid_summed ? group_targets(s, g, false) : 0;
