@@ -120,6 +120,71 @@ inline void write_bucket_lists(const NlistState& s, __m512 radius2, int b, bool 
       }
 }
 
+// The candidates of the rows around a bucket copied into one run (coordinates and sorted
+// indices), so a bucket's members test them 16 at a time with one partial chunk at the end,
+// not one per row: 18 rows of about 35 fill 16-lane chunks only about 70 %. The order is the
+// rows' (the lists come out exactly as write_bucket_lists writes them).
+struct CandidateRun {
+  AlignedVector<float> x, y, z;
+  AlignedVector<int> idx;
+  int count = 0;
+  int self_lo = 0, self_hi = 0;  // where a member can meet itself (right after the sort)
+  void reserve(std::size_t n) { x.resize(n + 16), y.resize(n + 16), z.resize(n + 16), idx.resize(n + 16); }
+};
+
+// Fills run with the candidates of bucket b's rows (room for bucket_candidates + 16).
+inline void collect_candidates(const NlistState& s, int b, bool fluid, CandidateRun& run) {
+  const Params& p = s.params;
+  const int* start = s.bucket_start.data();
+  const __m512i lanes = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);
+  int at = 0;
+  for (int kind = 0; kind <= static_cast<int>(fluid); ++kind)
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int row = kind_base(p, kind) + b + dz * p.nbxy + dy * p.nbx - 1;
+        const int first = start[row], end = start[row + 3];
+        if (kind == 0 && dz == 0 && dy == 0) run.self_lo = at, run.self_hi = at + end - first;
+        for (int j = first; j < end; j += 16) {
+          // Whole registers stored: the next row's copy overwrites what lies past this one's end.
+          const int left = end - j;
+          const __mmask16 tail =
+              left >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << left) - 1);
+          _mm512_storeu_ps(run.x.data() + at, _mm512_maskz_loadu_ps(tail, s.xf.data() + j));
+          _mm512_storeu_ps(run.y.data() + at, _mm512_maskz_loadu_ps(tail, s.yf.data() + j));
+          _mm512_storeu_ps(run.z.data() + at, _mm512_maskz_loadu_ps(tail, s.zf.data() + j));
+          _mm512_storeu_si512(run.idx.data() + at, _mm512_add_epi32(_mm512_set1_epi32(j), lanes));
+          at += std::min(left, 16);
+        }
+      }
+  run.count = at;
+  if (!fluid) run.self_lo = run.self_hi = 0;
+}
+
+// As write_bucket_lists, for members that are all in bucket b as sorted, over its collected run.
+inline void write_bucket_lists_from_run(const NlistState& s, __m512 radius2, const CandidateRun& run,
+                                        const int* members, int m, int** outs) {
+  for (int j = 0; j < run.count; j += 16) {
+    const int left = run.count - j;
+    const __mmask16 tail = left >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << left) - 1);
+    const __m512 xj = _mm512_load_ps(run.x.data() + j);
+    const __m512 yj = _mm512_load_ps(run.y.data() + j);
+    const __m512 zj = _mm512_load_ps(run.z.data() + j);
+    const __m512i idx = _mm512_load_si512(run.idx.data() + j);
+    const bool may_meet_itself = j < run.self_hi && j + 16 > run.self_lo;
+    for (int q = 0; q < m; ++q) {
+      const int k = members[q];
+      const __m512 dx = _mm512_sub_ps(xj, _mm512_set1_ps(s.xf[k]));
+      const __m512 dy = _mm512_sub_ps(yj, _mm512_set1_ps(s.yf[k]));
+      const __m512 dz = _mm512_sub_ps(zj, _mm512_set1_ps(s.zf[k]));
+      const __m512 d2 = _mm512_fmadd_ps(dz, dz, _mm512_fmadd_ps(dy, dy, _mm512_mul_ps(dx, dx)));
+      const __mmask16 near = _mm512_mask_cmp_ps_mask(tail, d2, radius2, _CMP_LT_OQ);
+      const __mmask16 keep = may_meet_itself ? _mm512_mask_cmpneq_epi32_mask(near, idx, _mm512_set1_epi32(k)) : near;
+      _mm512_storeu_si512(outs[q], _mm512_maskz_compress_epi32(keep, idx));
+      outs[q] += __builtin_popcount(keep);
+    }
+  }
+}
+
 // Writes k's list, from the buckets around where it is now, at out (room for candidates(k) +
 // kOverrun) and returns its end.
 inline int* write_list(const NlistState& s, __m512 radius2, int k, int* out) {
@@ -279,6 +344,13 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
       const auto row = [&](int k) { return scratch.data() + static_cast<std::size_t>(k & wrap) * widest; };
       int members[512];
       int* outs[512];
+      CandidateRun run;
+      {
+        std::size_t most = 0;
+        for (int key = key_first; key <= key_last; ++key)
+          if (start[key] < start[key + 1]) most = std::max(most, candidates_of_key[key]);
+        run.reserve(most);
+      }
       int next_group = lo;
       for (int key = key_first; key <= key_last; ++key) {
         const int first = std::max(start[key], k_lo), end = std::min(start[key + 1], k_hi);
@@ -290,7 +362,8 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
             lengths[k & wrap] = 0;
             if (needs_list(s, wet, k)) members[m] = k, outs[m] = row(k), ++m;
           }
-          write_bucket_lists(s, radius2, fluid ? key - p.buckets : key, fluid, true, members, m, outs);
+          if (k0 == first) collect_candidates(s, fluid ? key - p.buckets : key, fluid, run);
+          write_bucket_lists_from_run(s, radius2, run, members, m, outs);
           for (int q = 0; q < m; ++q) lengths[members[q] & wrap] = static_cast<int>(outs[q] - row(members[q]));
         }
         // Pad every group whose particles are all built.
