@@ -2,6 +2,7 @@
 // including steps in which particles move further than half the skin (update1 re-lists them;
 // after update2, only the lists that can miss a pair) and with particles leaving the domain.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <array>
 #include <cmath>
@@ -143,48 +144,88 @@ TEST(NeighbourList, PartialRebuildRelistsEveryListThatCanMissAPair) {
 }
 
 
-// Walls never move: a wall's list holds only its fluid neighbours (all of them within re), and
-// the wall-wall part of its number density, summed once, equals the brute-force sum over every
-// other wall within re (long double). A fluid particle's list holds every neighbour, walls too.
-TEST(NeighbourList, WallListsHoldTheFluidAndTheWallPartIsSummedOnce) {
+// The walls' number densities, against brute force over the cloud (long double). Walls never
+// move: their wall-wall part is summed once and no wall lists a wall. In nlist_avx512 walls
+// have no lists at all: every fluid-wall pair inside re is in the fluid's list and the fluid's
+// walk adds it to the wall, in fixed point, so the walls' densities are the same bits for any
+// thread count and schedule. nlist_avx512_mixed keeps the walls' lists of their fluid.
+TEST(NeighbourList, WallDensitiesMatchBruteForceWithOrWithoutWallLists) {
   if (!find_variant("nlist_avx512")->availability().available) GTEST_SKIP() << "no AVX-512";
   const reference::Cloud cloud = reference::make_cloud({.wall_layers = 3, .jitter = 0.2, .seed = 5});
   const Params& p = cloud.params;
-  NlistState s(p, {});
-  s.load(cloud.state);
-  nlist_avx512::bucket(s);
-  nlist_avx512::relocate(s);
   const ParticleSet& c = cloud.state;
   const int n = static_cast<int>(c.size());
-  int wet_walls = 0;
-  for (int i = 0; i < n; ++i) {
-    if (c.type[i] == kGhost) continue;
-    const int k = s.where[i];
-    long double wall_part = 0;
-    bool has_fluid = false;
+  // Brute force: each particle's wall-wall part and whole number density, by id.
+  std::vector<long double> wall_part(n, 0), density(n, 0);
+  std::vector<char> wet(n, 0);
+  for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
-      if (j == i || c.type[j] == kGhost) continue;
+      if (j == i || c.type[i] == kGhost || c.type[j] == kGhost) continue;
       const double dx = c.pos[3 * j] - c.pos[3 * i], dy = c.pos[3 * j + 1] - c.pos[3 * i + 1],
                    dz = c.pos[3 * j + 2] - c.pos[3 * i + 2];
       const double d2 = separation2(dx, dy, dz, p.min_dist2);
-      const bool listed = padded_list_holds(s, k, s.where[j]);
-      if (c.type[i] == kWall && c.type[j] == kWall) {
-        EXPECT_FALSE(listed) << "wall " << i << " lists wall " << j;
-        if (d2 < p.re2) wall_part += number_density_pair(static_cast<long double>(d2), static_cast<long double>(p.re));
-        continue;
-      }
-      if (d2 < p.re2) {
-        EXPECT_TRUE(listed) << i << " misses " << j << " at " << std::sqrt(d2) / p.l0 << " l0";
-        has_fluid |= c.type[j] == kFluid;
-      }
+      if (d2 >= p.re2) continue;
+      const long double w = number_density_pair(static_cast<long double>(d2), static_cast<long double>(p.re));
+      density[i] += w;
+      if (c.type[i] == kWall && c.type[j] == kWall) wall_part[i] += w;
+      if (c.type[i] == kWall && c.type[j] == kFluid) wet[i] = 1;
     }
+  // Walls' whole densities from nlist_avx512's collision walk (or pressure's own walk), by id.
+  const auto densities_from_fluid_walk = [&](int threads, omp_sched_t schedule, bool collision) {
+    omp_set_num_threads(threads);
+    omp_set_schedule(schedule, 1);
+    NlistState s(p, {});
+    s.load(c);
+    nlist_avx512::bucket(s);
+    nlist_avx512::relocate(s);
+    if (collision) nlist_avx512::collision(s);
+    nlist_avx512::pressure(s);  // takes collision's sums, else walks the fluid itself
+    std::vector<double> by_id(n, 0.0);
+    for (int k = 0; k < s.walls(); ++k) by_id[s.id[k]] = s.fluid_density[k];
+    return std::make_pair(by_id, s.walls());
+  };
+  const auto [one_thread, walls] = densities_from_fluid_walk(1, omp_sched_static, true);
+  ASSERT_GT(walls, 0);
+  int wet_walls = 0;
+  for (int i = 0; i < n; ++i) {
     if (c.type[i] != kWall) continue;
-    wet_walls += has_fluid;
-    const double summed = s.wall_density[i];
-    EXPECT_GT(summed, 0.0) << "wall " << i;
-    EXPECT_NEAR(summed, static_cast<double>(wall_part), 1e-13 * static_cast<double>(wall_part)) << "wall " << i;
+    wet_walls += wet[i];
+    const double expected = static_cast<double>(density[i]);
+    EXPECT_NEAR(one_thread[i], expected, 1e-13 * expected) << "wall " << i << (wet[i] ? " (wet)" : " (dry)");
   }
   EXPECT_GT(wet_walls, 50);  // the cloud has walls in contact with the fluid
+  EXPECT_EQ(densities_from_fluid_walk(2, omp_sched_dynamic, true).first, one_thread);
+  EXPECT_EQ(densities_from_fluid_walk(2, omp_sched_static, false).first, one_thread);
+  omp_set_num_threads(1);
+
+  for (const bool wall_lists : {false, true}) {
+    SCOPED_TRACE(wall_lists ? "walls list their fluid (nlist_avx512_mixed)" : "walls have no lists (nlist_avx512)");
+    NlistState s(p, {});
+    s.walls_from_fluid_walk = !wall_lists;
+    s.load(c);
+    nlist_avx512::bucket(s);
+    nlist_avx512::relocate(s);
+    for (int i = 0; i < n; ++i) {
+      if (c.type[i] == kGhost) continue;
+      const int k = s.where[i];
+      for (int j = 0; j < n; ++j) {
+        if (j == i || c.type[j] == kGhost) continue;
+        const double dx = c.pos[3 * j] - c.pos[3 * i], dy = c.pos[3 * j + 1] - c.pos[3 * i + 1],
+                     dz = c.pos[3 * j + 2] - c.pos[3 * i + 2];
+        const bool listed = padded_list_holds(s, k, s.where[j]);
+        const bool in_range = separation2(dx, dy, dz, p.min_dist2) < p.re2;
+        if (c.type[i] == kWall && (c.type[j] == kWall || !wall_lists)) {
+          EXPECT_FALSE(listed) << "wall " << i << " lists " << j;
+        } else if (in_range) {
+          EXPECT_TRUE(listed) << i << " misses " << j;
+        }
+      }
+      if (c.type[i] != kWall) continue;
+      EXPECT_GT(s.wall_density[i], 0.0) << "wall " << i;
+      EXPECT_NEAR(s.wall_density[i], static_cast<double>(wall_part[i]), 1e-13 * static_cast<double>(wall_part[i]))
+          << "wall " << i;
+    }
+  }
 }
 
 // The guard's quick filter over the sorted arrays clears only states the generic guard clears:

@@ -2,7 +2,10 @@
 // a step over the padded lists (velocities gathered only in the rare slots with such a pair);
 // new velocities staged in a[] as the textbook does, then committed. Pressure comes next and
 // sees the same positions, so the same walk sums the fluid's number density for it (in the
-// order pressure would: the same values).
+// order pressure would: the same values) and adds each pair with a wall to that wall's sums
+// (walls have no lists: neighbours.hpp, add_to_walls).
+#include <omp.h>
+
 #include "variants/nlist_avx512/kernels.hpp"
 #include "variants/nlist_avx512/neighbours.hpp"
 
@@ -14,8 +17,12 @@ void collision(NlistState& s) {
   const int n = s.live, groups = (n + 7) / 8;
   const double mass = collision_mass(p.collision_coefficient, p.density, p.density);
   s.fluid_density.resize(s.size());
+  size_wall_sums(s, omp_get_max_threads());
 #pragma omp parallel
   {
+    const int threads = omp_get_num_threads(), thread = omp_get_thread_num();
+    WallSums mine;
+    attach_wall_sums(s, thread, mine);
 #pragma omp for schedule(runtime)
     for (int g = first_fluid_group(s); g < groups; ++g) {
       const __mmask8 fluid = group_targets(s, g, false);
@@ -28,8 +35,7 @@ void collision(NlistState& s) {
                     wi = _mm512_maskz_loadu_pd(fluid, s.w.data() + k0);
       __m512d dvx = _mm512_setzero_pd(), dvy = dvx, dvz = dvx;
       for_each_slot(s, g, fluid, [&](const Block& b) {
-        const __mmask8 in_range = simd::below(b.live, b.dist2, re2);
-        ni = _mm512_mask_add_pd(ni, in_range, ni, simd::weight_from_inverse(in_range, simd::inverse_distance(b.dist2), re));
+        add_number_density(s, mine, b, re, re2, ni);
         const __mmask8 m = simd::below(b.live, b.dist2, rlim2);
         if (!m) return;
         simd::collision_pair(m, b.dx, b.dy, b.dz, b.dist2, _mm512_sub_pd(ui, gather(b, m, s.u.data())),
@@ -41,9 +47,10 @@ void collision(NlistState& s) {
       _mm512_mask_storeu_pd(s.az.data() + k0, fluid, _mm512_sub_pd(wi, dvz));
       _mm512_mask_storeu_pd(s.fluid_density.data() + k0, fluid, ni);
     }
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
     for (int k = s.walls(); k < n; ++k)
       if (s.type[k] == kFluid) s.u[k] = s.ax[k], s.v[k] = s.ay[k], s.w[k] = s.az[k];
+    finish_wall_densities(s, mine, thread, threads);
   }
   s.fluid_density_ready = true;
 }

@@ -1,36 +1,54 @@
-// nlist_avx512 pressure (MkPrs): number density over the padded lists, 8 particles a step, w
-// from a refined 1/r, a wall's starting from its fixed wall-wall part (its list holds only
-// fluid); walls the list build found dry (when the scene skips them) get P = 0 without a walk;
-// the fluid's density taken from collision's walk when it has just summed it (collision.cpp).
+// nlist_avx512 pressure (MkPrs): the equation of state over 8 particles a step, from the number
+// densities collision's walk summed (the fluid's over their lists, each wall's fixed wall-wall
+// part plus what the fluid's walk added to it: walls have no lists); when collision did not
+// run on these positions (output steps, scenes without collision), the same walk without the
+// collision test first. Walls the list build found dry (when the scene skips them) get P = 0.
+#include <omp.h>
+
 #include "variants/nlist_avx512/kernels.hpp"
 #include "variants/nlist_avx512/neighbours.hpp"
 
 namespace mps::nlist_avx512 {
 
-void pressure(NlistState& s) {
-  ensure_list(s);
+namespace {
+
+// What collision's walk sums, alone.
+void sum_number_densities(NlistState& s) {
   const Params& p = s.params;
   const int groups = (s.live + 7) / 8;
-  const bool fluid_summed = s.fluid_density_ready;
+  s.fluid_density.resize(s.size());
+  size_wall_sums(s, omp_get_max_threads());
+#pragma omp parallel
+  {
+    const int threads = omp_get_num_threads(), thread = omp_get_thread_num();
+    WallSums mine;
+    attach_wall_sums(s, thread, mine);
+#pragma omp for schedule(runtime)
+    for (int g = first_fluid_group(s); g < groups; ++g) {
+      const __mmask8 fluid = group_targets(s, g, false);
+      if (!fluid) continue;
+      const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
+      __m512d ni = _mm512_setzero_pd();
+      for_each_slot(s, g, fluid, [&](const Block& b) { add_number_density(s, mine, b, re, re2, ni); });
+      _mm512_mask_storeu_pd(s.fluid_density.data() + 8 * g, fluid, ni);
+    }
+    finish_wall_densities(s, mine, thread, threads);
+  }
+}
+
+}  // namespace
+
+void pressure(NlistState& s) {
+  ensure_list(s);
+  if (!s.fluid_density_ready) sum_number_densities(s);
   s.fluid_density_ready = false;
-#pragma omp parallel for schedule(runtime)
+  const Params& p = s.params;
+  const int groups = (s.live + 7) / 8;
+#pragma omp parallel for schedule(static)
   for (int g = 0; g < groups; ++g) {
     const __mmask8 present = group_targets(s, g, true);
     const __mmask8 wet = without_dry_walls(s, g, present);
-    const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
-    // The wall-wall part by particle id (0 for the fluid).
-    const __m256i ids = _mm512_castsi512_si256(_mm512_maskz_loadu_epi32(wet, s.id.data() + 8 * g));
-    __m512d ni = _mm512_mask_i32gather_pd(_mm512_setzero_pd(), wet, ids, s.wall_density.data(), 8);
-    __mmask8 walk = wet;
-    if (fluid_summed) {
-      const __mmask8 fluid = group_targets(s, g, false);
-      ni = _mm512_mask_loadu_pd(ni, fluid, s.fluid_density.data() + 8 * g);
-      walk &= static_cast<__mmask8>(~fluid);
-    }
-    if (walk) for_each_slot(s, g, walk, [&](const Block& b) {
-      const __mmask8 m = simd::below(b.live, b.dist2, re2);
-      ni = _mm512_mask_add_pd(ni, m, ni, simd::weight_from_inverse(m, simd::inverse_distance(b.dist2), re));
-    });
+    const __m512d ni = _mm512_maskz_loadu_pd(wet, s.fluid_density.data() + 8 * g);
     // pressure_of lane by lane: (n - n0) A2 rho where n > n0, else 0 (and 0 for dry walls).
     const __m512d n0 = _mm512_set1_pd(p.n0);
     const __mmask8 compressed = _mm512_mask_cmp_pd_mask(wet, ni, n0, _CMP_GT_OQ);

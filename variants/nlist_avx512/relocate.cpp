@@ -1,6 +1,6 @@
 // nlist_avx512 neighbour list (in the table's relocate slot: the layout's per-step set-up):
-// for every particle the sorted indices within re + skin, from the 9 contiguous rows of its 27
-// buckets. The distance test runs on 16 float lanes, on coordinates taken relative to the
+// for every fluid particle (and wall, in nlist_avx512_mixed) the sorted indices within re +
+// skin, from the 9 contiguous rows of its 27 buckets (each bucket's rows copied into one run). The distance test runs on 16 float lanes, on coordinates taken relative to the
 // domain's corner in double before rounding, against a radius widened by the rounding bound,
 // so the list holds every pair the fp64 test would keep (and a few more, which the kernels'
 // fp64 cutoffs drop); kept with compress stores. Built group by group (8 consecutive particles,
@@ -58,7 +58,7 @@ __m512 float_list_radius2(const NlistState& s) {
 inline int kind_base(const Params& p, int kind) { return kind == 0 ? p.buckets : 0; }
 
 // Candidates of the 9 rows around bucket b: the fluid's, and for a fluid particle the walls'
-// too (a wall's list holds only fluid).
+// too (a wall's list, where walls have lists, holds only fluid).
 inline std::size_t bucket_candidates(const NlistState& s, int b, bool fluid) {
   const Params& p = s.params;
   const int* start = s.bucket_start.data();
@@ -230,19 +230,25 @@ inline void transpose_into(int g, const int* const (&from)[8], const int (&len)[
   }
 }
 
+// Whether a particle of this kind can have a list (walls none when their density comes from
+// the fluid's walk).
+inline bool kind_has_lists(const NlistState& s, int type) {
+  return type == kFluid || (type == kWall && !s.walls_from_fluid_walk);
+}
+
 // Whether lane k has a list: live, not a ghost (it may have left mid-step), not a dry wall.
 inline bool needs_list(NlistState& s, const std::vector<unsigned char>& wet, int k) {
   if (k >= s.live) return false;
   const bool ghost = s.type[k] == kGhost;
   s.dry[k] = !ghost && dry_wall(s.params, wet, s.type[k], s.x[k], s.y[k], s.z[k]);
-  return !ghost && !s.dry[k];
+  return !ghost && !s.dry[k] && kind_has_lists(s, s.type[k]);
 }
 
 // Room for one lane of group g: the most candidates any of its particles has, plus the overrun.
 inline std::size_t group_room(const NlistState& s, int g) {
   std::size_t most = 0;
   for (int k = 8 * g; k < std::min(8 * g + 8, s.live); ++k)
-    if (s.type[k] != kGhost) most = std::max(most, candidates(s, k));
+    if (kind_has_lists(s, s.type[k])) most = std::max(most, candidates(s, k));
   return most + kOverrun;
 }
 
@@ -271,7 +277,7 @@ inline int pad_group(NlistState& s, int g, const int (&len)[8], Row row, int* ou
 
 // Every group's padded lists, each thread a contiguous range of groups of about equal work (by
 // their rooms: a wall's list, from the fluid rows alone, is far cheaper than a fluid
-// particle's). Right after the sort (sorted_now) the lists are built bucket by bucket into a
+// particle's, and where walls have no lists they have no room). Right after the sort (sorted_now) the lists are built bucket by bucket into a
 // ring of scratch rows (one per particle, a multiple of 8 rows, so a group's rows are
 // contiguous), each group padded once its last particle is built; otherwise group by group,
 // each particle from where it is now.
@@ -293,8 +299,9 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
       // Each particle still lies in its bucket: candidates counted once a bucket.
 #pragma omp for schedule(static)
       for (int c = 0; c < 2 * p.buckets; ++c)
-        candidates_of_key[c] = start[c] == start[c + 1] ? 0
-                                                         : bucket_candidates(s, c % p.buckets, c >= p.buckets);
+        candidates_of_key[c] = start[c] == start[c + 1] || !kind_has_lists(s, c >= p.buckets ? kFluid : kWall)
+                                   ? 0
+                                   : bucket_candidates(s, c % p.buckets, c >= p.buckets);
     }
 #pragma omp for schedule(static)
     for (int g = 0; g < groups; ++g) {
@@ -356,13 +363,15 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
         const int first = std::max(start[key], k_lo), end = std::min(start[key + 1], k_hi);
         const bool fluid = key >= p.buckets;
         if (first >= end) continue;
+        bool collected = false;
         for (int k0 = first; k0 < end; k0 += 512) {  // a bucket of more than 512: in parts
           int m = 0;
           for (int k = k0; k < std::min(end, k0 + 512); ++k) {
             lengths[k & wrap] = 0;
             if (needs_list(s, wet, k)) members[m] = k, outs[m] = row(k), ++m;
           }
-          if (k0 == first) collect_candidates(s, fluid ? key - p.buckets : key, fluid, run);
+          if (m == 0) continue;
+          if (!collected) collect_candidates(s, fluid ? key - p.buckets : key, fluid, run), collected = true;
           write_bucket_lists_from_run(s, radius2, run, members, m, outs);
           for (int q = 0; q < m; ++q) lengths[members[q] & wrap] = static_cast<int>(outs[q] - row(members[q]));
         }
@@ -388,6 +397,7 @@ void sum_wall_density(NlistState& s) {
   const int* start = s.bucket_start.data();
   const __m512i lanes = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
   long pairs = 0;
+  s.wall_density_sorted.resize(s.walls());
 #pragma omp parallel for schedule(dynamic, 64) reduction(+ : pairs)
   for (int k = 0; k < s.walls(); ++k) {
     const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2), floor2 = _mm512_set1_pd(p.min_dist2);
@@ -410,7 +420,7 @@ void sum_wall_density(NlistState& s) {
           pairs += __builtin_popcount(m);
         }
       }
-    s.wall_density[s.id[k]] = _mm512_reduce_add_pd(n);
+    s.wall_density[s.id[k]] = s.wall_density_sorted[k] = _mm512_reduce_add_pd(n);
   }
   s.static_wall_pairs = pairs;
 }

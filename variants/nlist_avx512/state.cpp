@@ -33,6 +33,7 @@ void NlistState::load(const ParticleSet& s) {
   live = static_cast<int>(n);
   bucket_start.assign(2 * params.buckets + 1, 0);
   wall_density.assign(n, 0.0);
+  wall_sum.clear();  // laid out by the number of walls
   walls_sorted = walls_prepared = fluid_density_ready = sorted_in_update1 = false;
   ell.clear(), ell_offset.clear(), ell_length.clear();
   ell_used = 0;

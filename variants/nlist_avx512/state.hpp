@@ -40,14 +40,15 @@ struct NlistState {
   int live = 0;                                // particles before the ghosts
   // The neighbour lists, padded (ELLPACK) as the kernels read them: group g holds the
   // particles 8g .. 8g + 7, one SIMD lane each; slot t of lane l is ell[ell_offset[g] + 8 t + l],
-  // ell_length[g] slots, each lane's sorted indices (a wall's: only fluid ones) within
+  // ell_length[g] slots, each lane's sorted indices (a wall's, if walls have lists: only fluid) within
   // list_radius of it when its list was built (the 27 buckets' candidates in the walk order),
   // padded with its own index (no list holds its own particle). Groups rebuilt mid-step are appended after ell_used. x0/y0/z0: the
   // positions at the last full build. Valid while every particle has moved less than skin / 2
   // since: a pair inside re now was inside re + skin then (ensure_list).
   // Walls never move, so the wall-wall part of a wall's number density never changes: summed
-  // once (by particle id, 0 for the fluid), and a wall's list holds only its fluid neighbours.
+  // once (by particle id, 0 for the fluid), and no list of a wall holds a wall.
   std::vector<double> wall_density;
+  std::vector<double> wall_density_sorted;  // the same by sorted index (walls keep theirs)
   // Set once after the walls' sort: their wall-wall density, float coordinates and x0.
   bool walls_prepared = false;
   long static_wall_pairs = 0;  // (wall, wall) pairs within re, summed once
@@ -56,6 +57,14 @@ struct NlistState {
   // take; ready from collision until pressure takes it or anything moves or sorts.
   AlignedVector<double> fluid_density;
   bool fluid_density_ready = false;
+  // Walls get no lists (nlist_avx512): the fluid's walk adds each wall's fluid part to it, in
+  // fixed point (units of 2^-48, each thread its own array, [t * (walls() + 8) + k]), so the
+  // sums are the same for any thread count and schedule. Then fluid_density holds
+  // a wall's whole number density too. Off for nlist_avx512_mixed, whose pressure walks the
+  // walls' lists.
+  bool walls_from_fluid_walk = true;
+  std::vector<long long> wall_sum;
+  std::vector<int> wall_sum_span;  // per thread: the first and last wall its walk touched
   AlignedVector<int> ell;
   std::vector<int> ell_offset, ell_length;
   std::size_t ell_used = 0;
@@ -65,7 +74,7 @@ struct NlistState {
   AlignedVector<float> xf, yf, zf;  // the list build's coordinates (relocate.cpp)
   double skin = 0, list_radius2 = 0;
   bool moved = false;  // positions changed since the list was last checked
-  std::vector<unsigned char> dry;  // per sorted index: a wall whose pressure is 0 (no list)
+  std::vector<unsigned char> dry;  // per sorted index: a wall whose pressure is 0 (no list, no fluid near)
   std::vector<int> key, order;     // the sort's scratch
   std::vector<int> sorted_key;     // per sorted index: the key it was sorted by (walls' from the first sort)
   std::vector<AlignedVector<double>> sort_doubles;

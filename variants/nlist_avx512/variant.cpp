@@ -10,16 +10,18 @@ std::vector<VariantEntry> nlist_avx512_entries() {
             "Beyond the paper. Techniques: the state sorted by kind and bucket (a stable parallel "
             "counting sort, walls first, ghosts last), so the 3 buckets of a row are one contiguous "
             "range read with plain loads; walls never move, so they are sorted once and each step "
-            "sorts only the fluid, a wall's list holds only its fluid neighbours and the wall-wall "
-            "part of its number density is summed once; one neighbour list per step shared by all "
+            "sorts only the fluid, the wall-wall part of a wall's number density is summed once and "
+            "walls have no lists: collision's walk over the fluid's lists adds each fluid-wall "
+            "pair to the wall (compress-stored into a per-thread buffer, added as 2^-48 integers: "
+            "the same sums for any thread count or schedule); one neighbour list per step shared by all "
             "neighbour kernels, sorted for and built where the particles are after update1, so "
             "collision, pressure and the gradient see exactly the positions it was built at and the "
             "next step's viscosity sees them moved by update2's a dt^2 only: the skin is 0.02 re, "
             "not a step's travel (when a particle has moved skin/2, only the lists that can miss a "
             "pair are rebuilt: those with d_i + max d >= skin); collision's walk also sums the "
-            "fluid's number density for pressure (the same positions); lists built on 16 float lanes from coordinates relative to the domain "
+            "fluid's number density for pressure (the same positions), so pressure walks nothing; lists built on 16 float lanes from coordinates relative to the domain "
             "with a radius widened by the rounding bound, bucket by bucket (one candidate load "
-            "serves a whole bucket), with compress stores, each thread a range of equal work; lists "
+            "serves a whole bucket: its 18 rows copied into one run first), with compress stores, each thread a range of equal work; lists "
             "padded (ELLPACK) so each kernel runs 8 particles a step, one per lane, with no "
             "reduction or loop exit per particle; 1/r from a refined reciprocal square root "
             "(rsqrt14 + 2 Newton steps, within 4 ulp), no square root or division; the pressure "
@@ -36,8 +38,8 @@ std::vector<VariantEntry> nlist_avx512_entries() {
   e.sharing[index(Kernel::bucket)] = "parallel stable counting sort of the fluid and ghosts (walls sorted once; per-thread histograms, two-level scan); in a run only at the first step: update1 sorts";
   e.sharing[index(Kernel::relocate)] = "builds the padded neighbour lists (parallel); in a run only at the first step: update1 builds them, relocate checks update2's moves against the skin";
   e.sharing[index(Kernel::update1)] = "plain per-particle loop, then the sort and the list build (parallel) where the fluid now is";
-  e.sharing[index(Kernel::collision)] = "one lane per particle over the padded lists; also sums the fluid's number density for pressure";
-  e.sharing[index(Kernel::pressure)] = "walls' lists only (the fluid's density comes from collision's walk), then the equation of state";
+  e.sharing[index(Kernel::collision)] = "one lane per particle over the padded lists; also sums the number densities for pressure (the fluid's, and each wall's fluid part, per thread in fixed point)";
+  e.sharing[index(Kernel::pressure)] = "the equation of state on collision's densities (its walk without collision when collision did not run on these positions)";
   e.sharing[index(Kernel::update2)] = "plain per-particle loop (no intrinsics needed)";
   e.sharing[index(Kernel::pressure_output)] = "same code as pressure";
   return {e};

@@ -18,7 +18,7 @@ struct NlistMixedState : NlistState {
   // refresh them first, so any sequence of kernels sees the state it is given.
   bool positions_stale = true, velocities_stale = true, zp_stale = true;
 
-  using NlistState::NlistState;
+  NlistMixedState(const Params& prm, const SolverOptions& o) : NlistState(prm, o) { walls_from_fluid_walk = false; }
   void load(const ParticleSet& s) {
     NlistState::load(s);
     walls_packed = false;
