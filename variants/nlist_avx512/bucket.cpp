@@ -11,6 +11,7 @@
 #include <omp.h>
 
 #include "variants/nlist_avx512/kernels.hpp"
+#include "variants/nlist_avx512/neighbours.hpp"
 
 namespace mps::nlist_avx512 {
 
@@ -33,7 +34,7 @@ void bucket(NlistState& s) {
   if (!s.sorted_in_update1) sort_by_bucket(s);  // else only update2's a dt^2 moved them since
 }
 
-void sort_by_bucket(NlistState& s) {
+void sort_by_bucket(NlistState& s, bool move_fluid) {
   s.fluid_density_ready = false;  // by sorted index
   const Params& p = s.params;
   const int n = static_cast<int>(s.size());
@@ -73,6 +74,7 @@ void sort_by_bucket(NlistState& s) {
     int* const mine = count.data() + static_cast<std::size_t>(t) * keys;
     bool nonzero = false;  // any bit set: -0 and NaN count
     for (int k = lo; k < hi; ++k) {
+      if (move_fluid && s.type[k] == kFluid) provisional_move(s, k);
       const int key = s.type[k] == kGhost
                           ? 2 * p.buckets
                           : (s.type[k] == kWall ? 0 : p.buckets) + bucket_of(p, s.x[k], s.y[k], s.z[k]);

@@ -11,8 +11,9 @@ MPS_KERNELS(MPS_DECLARE_KERNEL)
 #undef MPS_DECLARE_KERNEL
 
 // The stable counting sort of the bucket kernel, and the full list build of relocate, at the
-// positions the particles have now (update1 runs both after moving them).
-void sort_by_bucket(NlistState& s);
+// positions the particles have now (update1 runs both after moving them). With move_fluid the
+// sort's first pass makes update1's move first (one pass over the state instead of two).
+void sort_by_bucket(NlistState& s, bool move_fluid = false);
 void build_lists(NlistState& s);
 
 // Rebuilds the list when some particle has moved skin / 2 or more since it was built (the

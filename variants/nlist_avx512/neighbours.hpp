@@ -177,6 +177,20 @@ inline void finish_wall_densities(NlistState& s, WallSums& mine, int thread, int
   }
 }
 
+inline void leave(NlistState& s, int k);
+
+// update1's move of fluid particle k (UpPcl1): u += (a + g) dt; x += u dt; a = 0; out-of-domain
+// check.
+inline void provisional_move(NlistState& s, int k) {
+  const Params& p = s.params;
+  const double dt = p.dt;
+  const double* g = p.gravity.data();
+  s.u[k] += (s.ax[k] + g[0]) * dt, s.v[k] += (s.ay[k] + g[1]) * dt, s.w[k] += (s.az[k] + g[2]) * dt;
+  s.x[k] += s.u[k] * dt, s.y[k] += s.v[k] * dt, s.z[k] += s.w[k] * dt;
+  s.ax[k] = s.ay[k] = s.az[k] = 0.0;
+  if (outside_domain(p, s.x[k], s.y[k], s.z[k])) leave(s, k);
+}
+
 // On leaving the domain: a ghost at rest, its position kept in left_at, its coordinates far
 // away for the neighbour loops.
 inline void leave(NlistState& s, int k) {
