@@ -4,8 +4,6 @@
 // sees the same positions, so the same walk sums the fluid's number density for it (in the
 // order pressure would: the same values) and adds each pair with a wall to that wall's sums
 // (walls have no lists: neighbours.hpp, add_to_walls).
-#include <omp.h>
-
 #include "variants/nlist_avx512/kernels.hpp"
 #include "variants/nlist_avx512/neighbours.hpp"
 
@@ -14,44 +12,37 @@ namespace mps::nlist_avx512 {
 void collision(NlistState& s) {
   ensure_list(s);
   const Params& p = s.params;
-  const int n = s.live, groups = (n + 7) / 8;
+  const int n = s.live;
   const double mass = collision_mass(p.collision_coefficient, p.density, p.density);
-  s.fluid_density.resize(s.size());
-  size_wall_sums(s, omp_get_max_threads());
-#pragma omp parallel
-  {
-    const int threads = omp_get_num_threads(), thread = omp_get_thread_num();
-    WallSums mine;
-    attach_wall_sums(s, thread, mine);
-#pragma omp for schedule(runtime)
-    for (int g = first_fluid_group(s); g < groups; ++g) {
-      const __mmask8 fluid = group_targets(s, g, false);
-      if (!fluid) continue;
-      const int k0 = 8 * g;
-      const __m512d rlim2 = _mm512_set1_pd(p.rlim2), cm = _mm512_set1_pd(mass);
-      const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
-      __m512d ni = _mm512_setzero_pd();
-      const __m512d ui = _mm512_maskz_loadu_pd(fluid, s.u.data() + k0), vi = _mm512_maskz_loadu_pd(fluid, s.v.data() + k0),
-                    wi = _mm512_maskz_loadu_pd(fluid, s.w.data() + k0);
-      __m512d dvx = _mm512_setzero_pd(), dvy = dvx, dvz = dvx;
-      for_each_slot(s, g, fluid, [&](const Block& b) {
-        add_number_density(s, mine, b, re, re2, ni);
-        const __mmask8 m = simd::below(b.live, b.dist2, rlim2);
-        if (!m) return;
-        simd::collision_pair(m, b.dx, b.dy, b.dz, b.dist2, _mm512_sub_pd(ui, gather(b, m, s.u.data())),
-                             _mm512_sub_pd(vi, gather(b, m, s.v.data())),
-                             _mm512_sub_pd(wi, gather(b, m, s.w.data())), cm, dvx, dvy, dvz);
-      });
-      _mm512_mask_storeu_pd(s.ax.data() + k0, fluid, _mm512_sub_pd(ui, dvx));
-      _mm512_mask_storeu_pd(s.ay.data() + k0, fluid, _mm512_sub_pd(vi, dvy));
-      _mm512_mask_storeu_pd(s.az.data() + k0, fluid, _mm512_sub_pd(wi, dvz));
-      _mm512_mask_storeu_pd(s.fluid_density.data() + k0, fluid, ni);
-    }
+  const __m512d rlim2 = _mm512_set1_pd(p.rlim2), cm = _mm512_set1_pd(mass);
+  const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
+  walk_fluid_summing_walls(
+      s,
+      [&](int g, __mmask8 fluid, WallSums& mine) {
+        const int k0 = 8 * g;
+        __m512d ni = _mm512_setzero_pd();
+        const __m512d ui = _mm512_maskz_loadu_pd(fluid, s.u.data() + k0),
+                      vi = _mm512_maskz_loadu_pd(fluid, s.v.data() + k0),
+                      wi = _mm512_maskz_loadu_pd(fluid, s.w.data() + k0);
+        __m512d dvx = _mm512_setzero_pd(), dvy = dvx, dvz = dvx;
+        for_each_slot(s, g, fluid, [&](const Block& b) {
+          add_number_density(s, mine, b, re, re2, ni);
+          const __mmask8 m = simd::below(b.live, b.dist2, rlim2);
+          if (!m) return;
+          simd::collision_pair(m, b.dx, b.dy, b.dz, b.dist2, _mm512_sub_pd(ui, gather(b, m, s.u.data())),
+                               _mm512_sub_pd(vi, gather(b, m, s.v.data())),
+                               _mm512_sub_pd(wi, gather(b, m, s.w.data())), cm, dvx, dvy, dvz);
+        });
+        _mm512_mask_storeu_pd(s.ax.data() + k0, fluid, _mm512_sub_pd(ui, dvx));
+        _mm512_mask_storeu_pd(s.ay.data() + k0, fluid, _mm512_sub_pd(vi, dvy));
+        _mm512_mask_storeu_pd(s.az.data() + k0, fluid, _mm512_sub_pd(wi, dvz));
+        _mm512_mask_storeu_pd(s.fluid_density.data() + k0, fluid, ni);
+      },
+      [&] {  // the staged velocities committed once every group has read the old ones
 #pragma omp for schedule(static) nowait
-    for (int k = s.walls(); k < n; ++k)
-      if (s.type[k] == kFluid) s.u[k] = s.ax[k], s.v[k] = s.ay[k], s.w[k] = s.az[k];
-    finish_wall_densities(s, mine, thread, threads);
-  }
+        for (int k = s.walls(); k < n; ++k)
+          if (s.type[k] == kFluid) s.u[k] = s.ax[k], s.v[k] = s.ay[k], s.w[k] = s.az[k];
+      });
   s.fluid_density_ready = true;
 }
 

@@ -5,6 +5,8 @@
 // translation units only.
 #pragma once
 
+#include <omp.h>
+
 #include <algorithm>
 #include <limits>
 
@@ -189,6 +191,29 @@ inline void provisional_move(NlistState& s, int k) {
   s.x[k] += s.u[k] * dt, s.y[k] += s.v[k] * dt, s.z[k] += s.w[k] * dt;
   s.ax[k] = s.ay[k] = s.az[k] = 0.0;
   if (outside_domain(p, s.x[k], s.y[k], s.z[k])) leave(s, k);
+}
+
+// The fluid's groups over the tuning's schedule, each thread adding to its own wall sums:
+// body(g, fluid lanes, sums) for each group holding fluid; then after() on every thread (it
+// may hold work-shared loops) and the walls' whole densities.
+template <class Body, class After>
+inline void walk_fluid_summing_walls(NlistState& s, Body&& body, After&& after) {
+  const int groups = (s.live + 7) / 8;
+  s.fluid_density.resize(s.size());
+  size_wall_sums(s, omp_get_max_threads());
+#pragma omp parallel
+  {
+    const int threads = omp_get_num_threads(), thread = omp_get_thread_num();
+    WallSums mine;
+    attach_wall_sums(s, thread, mine);
+#pragma omp for schedule(runtime)
+    for (int g = first_fluid_group(s); g < groups; ++g) {
+      const __mmask8 fluid = group_targets(s, g, false);
+      if (fluid) body(g, fluid, mine);
+    }
+    after();
+    finish_wall_densities(s, mine, thread, threads);
+  }
 }
 
 // On leaving the domain: a ghost at rest, its position kept in left_at, its coordinates far

@@ -3,8 +3,6 @@
 // part plus what the fluid's walk added to it: walls have no lists); when collision did not
 // run on these positions (output steps, scenes without collision), the same walk without the
 // collision test first. Walls the list build found dry (when the scene skips them) get P = 0.
-#include <omp.h>
-
 #include "variants/nlist_avx512/kernels.hpp"
 #include "variants/nlist_avx512/neighbours.hpp"
 
@@ -14,26 +12,15 @@ namespace {
 
 // What collision's walk sums, alone.
 void sum_number_densities(NlistState& s) {
-  const Params& p = s.params;
-  const int groups = (s.live + 7) / 8;
-  s.fluid_density.resize(s.size());
-  size_wall_sums(s, omp_get_max_threads());
-#pragma omp parallel
-  {
-    const int threads = omp_get_num_threads(), thread = omp_get_thread_num();
-    WallSums mine;
-    attach_wall_sums(s, thread, mine);
-#pragma omp for schedule(runtime)
-    for (int g = first_fluid_group(s); g < groups; ++g) {
-      const __mmask8 fluid = group_targets(s, g, false);
-      if (!fluid) continue;
-      const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
-      __m512d ni = _mm512_setzero_pd();
-      for_each_slot(s, g, fluid, [&](const Block& b) { add_number_density(s, mine, b, re, re2, ni); });
-      _mm512_mask_storeu_pd(s.fluid_density.data() + 8 * g, fluid, ni);
-    }
-    finish_wall_densities(s, mine, thread, threads);
-  }
+  const __m512d re = _mm512_set1_pd(s.params.re), re2 = _mm512_set1_pd(s.params.re2);
+  walk_fluid_summing_walls(
+      s,
+      [&](int g, __mmask8 fluid, WallSums& mine) {
+        __m512d ni = _mm512_setzero_pd();
+        for_each_slot(s, g, fluid, [&](const Block& b) { add_number_density(s, mine, b, re, re2, ni); });
+        _mm512_mask_storeu_pd(s.fluid_density.data() + 8 * g, fluid, ni);
+      },
+      [] {});
 }
 
 }  // namespace

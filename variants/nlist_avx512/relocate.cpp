@@ -77,49 +77,6 @@ inline std::size_t candidates(const NlistState& s, int k) {
   return bucket_candidates(s, bucket_of(s.params, s.x[k], s.y[k], s.z[k]), s.type[k] == kFluid);
 }
 
-// The lists of m particles of one kind (fluid or wall) that lie in bucket b, at once: one load
-// of 16 candidates serves all of them, and the loop exits that mispredict are paid once per
-// bucket, not once per particle. Right after the sort a member can meet itself only in its own
-// row of its own kind; after particles moved (sorted_now = false), anywhere. members[q]'s list
-// goes to outs[q] (room for its candidates + kOverrun), advanced past its end.
-inline void write_bucket_lists(const NlistState& s, __m512 radius2, int b, bool fluid, bool sorted_now,
-                               const int* members, int m, int** outs) {
-  const Params& p = s.params;
-  const int* start = s.bucket_start.data();
-  const __m512i lanes = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);
-  for (int kind = 0; kind <= static_cast<int>(fluid); ++kind)  // the fluid's rows, then the walls'
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int row = kind_base(p, kind) + b + dz * p.nbxy + dy * p.nbx - 1;
-        const int first = start[row], end = start[row + 3];
-        const bool may_meet_itself = !sorted_now || (fluid && kind == 0 && dz == 0 && dy == 0);
-        for (int j = first; j < end; j += 16) {
-          const int left = end - j;
-          const __mmask16 tail =
-              left >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << left) - 1);
-          const __m512 xj = _mm512_maskz_loadu_ps(tail, s.xf.data() + j);
-          const __m512 yj = _mm512_maskz_loadu_ps(tail, s.yf.data() + j);
-          const __m512 zj = _mm512_maskz_loadu_ps(tail, s.zf.data() + j);
-          const __m512i idx = _mm512_add_epi32(_mm512_set1_epi32(j), lanes);
-          for (int q = 0; q < m; ++q) {
-            const int k = members[q];
-            const __m512 dx = _mm512_sub_ps(xj, _mm512_set1_ps(s.xf[k]));
-            const __m512 dy2 = _mm512_sub_ps(yj, _mm512_set1_ps(s.yf[k]));
-            const __m512 dz2 = _mm512_sub_ps(zj, _mm512_set1_ps(s.zf[k]));
-            // Fused multiply-adds: this test only has to keep a superset (the radius is widened).
-            const __m512 d2 = _mm512_fmadd_ps(dz2, dz2, _mm512_fmadd_ps(dy2, dy2, _mm512_mul_ps(dx, dx)));
-            const __mmask16 near = _mm512_mask_cmp_ps_mask(tail, d2, radius2, _CMP_LT_OQ);
-            const __mmask16 keep =
-                may_meet_itself ? _mm512_mask_cmpneq_epi32_mask(near, idx, _mm512_set1_epi32(k)) : near;
-            // Compress in a register and store all 16 lanes (the room allows it): a compress
-            // straight to memory is several times slower.
-            _mm512_storeu_si512(outs[q], _mm512_maskz_compress_epi32(keep, idx));
-            outs[q] += __builtin_popcount(keep);
-          }
-        }
-      }
-}
-
 // The candidates of the rows around a bucket copied into one run (coordinates and sorted
 // indices), so a bucket's members test them 16 at a time with one partial chunk at the end,
 // not one per row: 18 rows of about 35 fill 16-lane chunks only about 70 %. The order is the
@@ -129,7 +86,9 @@ struct CandidateRun {
   AlignedVector<int> idx;
   int count = 0;
   int self_lo = 0, self_hi = 0;  // where a member can meet itself (right after the sort)
-  void reserve(std::size_t n) { x.resize(n + 16), y.resize(n + 16), z.resize(n + 16), idx.resize(n + 16); }
+  void reserve(std::size_t n) {
+    if (x.size() < n + 16) x.resize(n + 16), y.resize(n + 16), z.resize(n + 16), idx.resize(n + 16);
+  }
 };
 
 // Fills run with the candidates of bucket b's rows (room for bucket_candidates + 16).
@@ -160,7 +119,10 @@ inline void collect_candidates(const NlistState& s, int b, bool fluid, Candidate
   if (!fluid) run.self_lo = run.self_hi = 0;
 }
 
-// As write_bucket_lists, for members that are all in bucket b as sorted, over its collected run.
+// The lists of m particles of one kind (fluid or wall) around one bucket, at once, from its
+// collected run: one load of 16 candidates serves all of them, and the loop exits that
+// mispredict are paid once per bucket, not once per particle. members[q]'s list goes to outs[q]
+// (room for its candidates + kOverrun), advanced past its end.
 inline void write_bucket_lists_from_run(const NlistState& s, __m512 radius2, const CandidateRun& run,
                                         const int* members, int m, int** outs) {
   for (int j = 0; j < run.count; j += 16) {
@@ -176,9 +138,12 @@ inline void write_bucket_lists_from_run(const NlistState& s, __m512 radius2, con
       const __m512 dx = _mm512_sub_ps(xj, _mm512_set1_ps(s.xf[k]));
       const __m512 dy = _mm512_sub_ps(yj, _mm512_set1_ps(s.yf[k]));
       const __m512 dz = _mm512_sub_ps(zj, _mm512_set1_ps(s.zf[k]));
+      // Fused multiply-adds: this test only has to keep a superset (the radius is widened).
       const __m512 d2 = _mm512_fmadd_ps(dz, dz, _mm512_fmadd_ps(dy, dy, _mm512_mul_ps(dx, dx)));
       const __mmask16 near = _mm512_mask_cmp_ps_mask(tail, d2, radius2, _CMP_LT_OQ);
       const __mmask16 keep = may_meet_itself ? _mm512_mask_cmpneq_epi32_mask(near, idx, _mm512_set1_epi32(k)) : near;
+      // Compress in a register and store all 16 lanes (the room allows it): a compress straight
+      // to memory is several times slower.
       _mm512_storeu_si512(outs[q], _mm512_maskz_compress_epi32(keep, idx));
       outs[q] += __builtin_popcount(keep);
     }
@@ -186,11 +151,14 @@ inline void write_bucket_lists_from_run(const NlistState& s, __m512 radius2, con
 }
 
 // Writes k's list, from the buckets around where it is now, at out (room for candidates(k) +
-// kOverrun) and returns its end.
-inline int* write_list(const NlistState& s, __m512 radius2, int k, int* out) {
+// kOverrun) and returns its end. It has moved since the sort: it may meet itself anywhere.
+inline int* write_list(const NlistState& s, __m512 radius2, int k, int* out, CandidateRun& run) {
+  const bool fluid = s.type[k] == kFluid;
+  run.reserve(candidates(s, k));
+  collect_candidates(s, bucket_of(s.params, s.x[k], s.y[k], s.z[k]), fluid, run);
+  run.self_lo = 0, run.self_hi = run.count;
   int* outs[1] = {out};
-  write_bucket_lists(s, radius2, bucket_of(s.params, s.x[k], s.y[k], s.z[k]), s.type[k] == kFluid, false, &k, 1,
-                     outs);
+  write_bucket_lists_from_run(s, radius2, run, &k, 1, outs);
   return outs[0];
 }
 
@@ -255,11 +223,11 @@ inline std::size_t group_room(const NlistState& s, int g) {
 // The lists of group g into scratch (lane l at scratch + l room), each particle's from the
 // buckets around where it is now (after particles moved); their lengths into len.
 inline void build_group(NlistState& s, const std::vector<unsigned char>& wet, __m512 radius2, int g, int* scratch,
-                        std::size_t room, int (&len)[8]) {
+                        std::size_t room, CandidateRun& run, int (&len)[8]) {
   for (int lane = 0; lane < 8; ++lane) {
     const int k = 8 * g + lane;
     int* mine = scratch + lane * room;
-    len[lane] = needs_list(s, wet, k) ? static_cast<int>(write_list(s, radius2, k, mine) - mine) : 0;
+    len[lane] = needs_list(s, wet, k) ? static_cast<int>(write_list(s, radius2, k, mine, run) - mine) : 0;
   }
 }
 
@@ -334,8 +302,9 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
     int len[8];
     if (!by_bucket) {
       AlignedVector<int> scratch(8 * widest);
+      CandidateRun run;
       for (int g = lo; g < hi; ++g) {
-        build_group(s, wet, radius2, g, scratch.data(), widest, len);
+        build_group(s, wet, radius2, g, scratch.data(), widest, run, len);
         s.ell_offset[g] = static_cast<int>(at);
         at += 8 * static_cast<std::size_t>(pad_group(s, g, len, [&](int k) { return scratch.data() + (k - 8 * g) * widest; }, base + at));
       }
@@ -472,6 +441,7 @@ void relist(NlistState& s, const std::vector<int>& which) {
 #pragma omp parallel
   {
     AlignedVector<int> scratch;
+    CandidateRun run;
 #pragma omp for schedule(dynamic, 4)
     for (int q = 0; q < m; ++q) {
       const int g = groups[q];
@@ -484,7 +454,7 @@ void relist(NlistState& s, const std::vector<int>& which) {
         int* mine = scratch.data() + lane * room[q];
         from[lane] = mine;
         if (relisted[8 * q + lane]) {
-          len[lane] = static_cast<int>(write_list(s, radius2, k, mine) - mine);
+          len[lane] = static_cast<int>(write_list(s, radius2, k, mine, run) - mine);
           continue;
         }
         int t = 0;
