@@ -73,9 +73,10 @@ inline void for_each_slot(const NlistState& s, int g, __mmask8 targets, F&& f) {
 }
 
 // The walls' fluid densities from the fluid's walk (NlistState::walls_from_fluid_walk), added
-// as integers in units of 2^-48 (each weight rounded once, to 1.8e-15 of n0 / 14), so a wall's
-// sum does not depend on which thread or in what order its pairs come. A thread's sum for one
-// wall overflows only past 2^15 (2,000 n0, far beyond any state the guard lets run). The walk
+// as integers in units of 2^-48 (each weight rounded once, by at most 2^-49 = 1.8e-15, about
+// 1e-16 of n0: the size of fp64's own rounding of such sums), so a wall's sum does not depend
+// on which thread or in what order its pairs come. A thread's sum for one wall overflows only
+// past 2^15 (2,000 n0, far beyond any state the guard lets run). The walk
 // only appends (wall, weight) to a small buffer with compress stores; the buffer is added to
 // the sums when full and after the walk, away from the gathers (scattered adds among them cost
 // several times more). The sums stay zero between walks: each thread notes the span of walls
