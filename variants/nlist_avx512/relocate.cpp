@@ -245,10 +245,10 @@ inline int pad_group(NlistState& s, int g, const int (&len)[8], Row row, int* ou
 
 // Every group's padded lists, each thread a contiguous range of groups of about equal work (by
 // their rooms: a wall's list, from the fluid rows alone, is far cheaper than a fluid
-// particle's, and where walls have no lists they have no room). Right after the sort (sorted_now) the lists are built bucket by bucket into a
-// ring of scratch rows (one per particle, a multiple of 8 rows, so a group's rows are
-// contiguous), each group padded once its last particle is built; otherwise group by group,
-// each particle from where it is now.
+// particle's, and where walls have no lists they have no room). Right after the sort
+// (sorted_now) the lists are built bucket by bucket into a ring of scratch rows (one per
+// particle, a multiple of 8 rows, so a group's rows are contiguous), each group padded once its
+// last particle is built; otherwise group by group, each particle from where it is now.
 void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 radius2, bool sorted_now) {
   const Params& p = s.params;
   const int live = s.live, groups = (live + 7) / 8;
