@@ -5,7 +5,8 @@
 // sort they keep their places and only the fluid and the ghosts after them are sorted. Every
 // part runs in parallel: per-thread histograms over contiguous ranges of particles, a two-level
 // scan over (bucket, thread), the scatter, then every array permuted in one parallel region (the
-// accelerations only when some bit of them is set: at a step's start they are all +0).
+// accelerations only when some bit of them is set: at a step's start they are all +0), the
+// coordinates copied back with the list build's float and reference copies alongside.
 #include <algorithm>
 #include <cmath>
 #include <omp.h>
@@ -25,6 +26,16 @@ void permute_into(const Array& from, Array& to, const std::vector<int>& order, i
 template <class Array>
 void copy_back(const Array& from, Array& to, int lo, int hi) {
   std::copy(from.begin() + lo, from.begin() + hi, to.begin() + lo);
+}
+
+// A coordinate copied back, and with it the list build's: relative to the domain's corner in
+// float (ghosts at +inf), and the position the lists will date from (relocate.cpp).
+void copy_back_coordinate(const AlignedVector<double>& from, AlignedVector<double>& to, AlignedVector<float>& as_float,
+                          AlignedVector<double>& at_build, double corner, int lo, int hi) {
+  for (int j = lo; j < hi; ++j) {
+    to[j] = at_build[j] = from[j];
+    as_float[j] = static_cast<float>(from[j] - corner);
+  }
 }
 
 }  // namespace
@@ -60,6 +71,9 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
   s.sort_doubles.resize(kDoubles);
   for (int a = 0; a < kDoubles; ++a) s.sort_doubles[a].resize(n);
   s.sort_type.resize(n), s.sort_id.resize(n);
+  AlignedVector<float>* as_float[] = {&s.xf, &s.yf, &s.zf};
+  AlignedVector<double>* at_build[] = {&s.x0, &s.y0, &s.z0};
+  for (int a = 0; a < 3; ++a) as_float[a]->resize(n), at_build[a]->resize(n);
 #pragma omp parallel
   {
     const int threads = omp_get_num_threads(), t = omp_get_thread_num();
@@ -72,18 +86,33 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
     const int lo = first + static_cast<int>(static_cast<long>(sorted) * t / threads);
     const int hi = first + static_cast<int>(static_cast<long>(sorted) * (t + 1) / threads);
     int* const mine = count.data() + static_cast<std::size_t>(t) * keys;
-    bool nonzero = false;  // any bit set: -0 and NaN count
-    for (int k = lo; k < hi; ++k) {
-      if (move_fluid && s.type[k] == kFluid) provisional_move(s, k);
-      const int key = s.type[k] == kGhost
-                          ? 2 * p.buckets
-                          : (s.type[k] == kWall ? 0 : p.buckets) + bucket_of(p, s.x[k], s.y[k], s.z[k]);
-      s.key[k] = key - key0;
-      ++mine[key - key0];
-      nonzero |= s.ax[k] != 0.0 || s.ay[k] != 0.0 || s.az[k] != 0.0 || std::signbit(s.ax[k]) ||
-                 std::signbit(s.ay[k]) || std::signbit(s.az[k]);
+    // 8 particles at a time: the move (provisional_move lane by lane), each key (a wall's
+    // bucket, the fluid's after the walls', the ghosts' last), then the counts one by one.
+    __m512i bits = _mm512_setzero_si512();  // the accelerations' bits: -0 and NaN count
+    alignas(64) int lane_key[16];
+    for (int k = lo; k < hi; k += 8) {
+      const __mmask8 m = simd::tail_mask(hi - k);
+      const __mmask16 m16 = m;
+      const auto lanes_of = [&](int type) {
+        return static_cast<__mmask8>(_mm512_mask_cmpeq_epi32_mask(m16, _mm512_maskz_loadu_epi32(m16, s.type.data() + k),
+                                                                  _mm512_set1_epi32(type)));
+      };
+      if (move_fluid)
+        if (const __mmask8 fluid = lanes_of(kFluid)) provisional_move_lanes(s, k, fluid);
+      const __mmask8 wall = lanes_of(kWall), ghost = lanes_of(kGhost);  // after any leave
+      const __m512i bucket = _mm512_zextsi256_si512(bucket_of_lanes(p, _mm512_maskz_loadu_pd(m, s.x.data() + k),
+                                                                    _mm512_maskz_loadu_pd(m, s.y.data() + k),
+                                                                    _mm512_maskz_loadu_pd(m, s.z.data() + k)));
+      __m512i key = _mm512_mask_add_epi32(bucket, static_cast<__mmask16>(m & ~wall), bucket, _mm512_set1_epi32(p.buckets));
+      key = _mm512_mask_mov_epi32(key, ghost, _mm512_set1_epi32(2 * p.buckets));
+      key = _mm512_sub_epi32(key, _mm512_set1_epi32(key0));
+      _mm512_mask_storeu_epi32(s.key.data() + k, m16, key);
+      _mm512_store_si512(lane_key, key);
+      for (int l = 0; l < std::min(8, hi - k); ++l) ++mine[lane_key[l]];
+      for (const double* a : {s.ax.data(), s.ay.data(), s.az.data()})
+        bits = _mm512_or_si512(bits, _mm512_castpd_si512(_mm512_maskz_loadu_pd(m, a + k)));
     }
-    accelerations[t] = nonzero;
+    accelerations[t] = _mm512_test_epi64_mask(bits, bits) != 0;
 #pragma omp barrier
 #pragma omp single
     move_accelerations = std::find(accelerations.begin(), accelerations.end(), 1) != accelerations.end();
@@ -122,13 +151,18 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
       s.sorted_key[j] = s.key[s.order[j]] + key0;
     }
 #pragma omp barrier
-    for (int a = 0; a < kDoubles; ++a)
+    for (int a = 0; a < 3; ++a)
+      copy_back_coordinate(s.sort_doubles[a], *doubles[a], *as_float[a], *at_build[a], p.domain_min[a], lo, hi);
+    for (int a = 3; a < kDoubles; ++a)
       if (move_accelerations || !is_acceleration(a)) copy_back(s.sort_doubles[a], *doubles[a], lo, hi);
     copy_back(s.sort_type, s.type, lo, hi);
     copy_back(s.sort_id, s.id, lo, hi);
   }
   std::copy(start.begin(), start.end() - 1, s.bucket_start.begin() + key0);
   s.live = start[keys - 1];
+  // The walls' list coordinates are written once, by the first sort or build.
+  s.list_coordinates_fresh = first == 0 || s.walls_prepared;
+  s.moves_measured = false;
   s.walls_sorted = true;
 }
 

@@ -8,6 +8,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "variants/common/avx512.hpp"
@@ -70,6 +71,30 @@ inline void for_each_slot(const NlistState& s, int g, __mmask8 targets, F&& f) {
     b.dist2 = simd::separation2(b.dx, b.dy, b.dz, floor2);
     f(b);
   }
+}
+
+// outside_domain lane by lane: the lanes of m whose point lies outside the domain box (NaN
+// counts as outside).
+inline __mmask8 outside_domain_lanes(const Params& p, __mmask8 m, __m512d x, __m512d y, __m512d z) {
+  const __m512d* axes[3] = {&x, &y, &z};
+  __mmask8 inside = m;
+  for (int a = 0; a < 3; ++a) {
+    inside = _mm512_mask_cmp_pd_mask(inside, *axes[a], _mm512_set1_pd(p.domain_max[a]), _CMP_LE_OQ);
+    inside = _mm512_mask_cmp_pd_mask(inside, *axes[a], _mm512_set1_pd(p.domain_min[a]), _CMP_GE_OQ);
+  }
+  return static_cast<__mmask8>(m & ~inside);
+}
+
+// bucket_of lane by lane (inside the domain the truncation is a floor).
+inline __m256i bucket_of_lanes(const Params& p, __m512d x, __m512d y, __m512d z) {
+  const __m512d inv_edge = _mm512_set1_pd(p.bucket_edge_inv);
+  const auto coord = [&](__m512d v, int a) {
+    const __m256i c = _mm512_cvttpd_epi32(_mm512_mul_pd(_mm512_sub_pd(v, _mm512_set1_pd(p.domain_min[a])), inv_edge));
+    return _mm256_add_epi32(c, _mm256_set1_epi32(1));
+  };
+  return _mm256_add_epi32(_mm256_add_epi32(_mm256_mullo_epi32(coord(z, 2), _mm256_set1_epi32(p.nbxy)),
+                                           _mm256_mullo_epi32(coord(y, 1), _mm256_set1_epi32(p.nbx))),
+                          coord(x, 0));
 }
 
 // The walls' fluid densities from the fluid's walk (NlistState::walls_from_fluid_walk), added
@@ -182,6 +207,12 @@ inline void finish_wall_densities(NlistState& s, WallSums& mine, int thread, int
 
 inline void leave(NlistState& s, int k);
 
+// How far fluid particle k is from where its list was built.
+inline double moved_since_list(const NlistState& s, int k) {
+  const double dx = s.x[k] - s.x0[k], dy = s.y[k] - s.y0[k], dz = s.z[k] - s.z0[k];
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
 // update1's move of fluid particle k (UpPcl1): u += (a + g) dt; x += u dt; a = 0; out-of-domain
 // check.
 inline void provisional_move(NlistState& s, int k) {
@@ -192,6 +223,30 @@ inline void provisional_move(NlistState& s, int k) {
   s.x[k] += s.u[k] * dt, s.y[k] += s.v[k] * dt, s.z[k] += s.w[k] * dt;
   s.ax[k] = s.ay[k] = s.az[k] = 0.0;
   if (outside_domain(p, s.x[k], s.y[k], s.z[k])) leave(s, k);
+}
+
+// provisional_move lane by lane, for the `fluid` lanes of the 8 particles from k (the same
+// operations in the same order, so the same bits); those that leave become ghosts.
+inline void provisional_move_lanes(NlistState& s, int k, __mmask8 fluid) {
+  const Params& p = s.params;
+  const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd();
+  double* const velocity[3] = {s.u.data() + k, s.v.data() + k, s.w.data() + k};
+  double* const position[3] = {s.x.data() + k, s.y.data() + k, s.z.data() + k};
+  double* const acceleration[3] = {s.ax.data() + k, s.ay.data() + k, s.az.data() + k};
+  __m512d moved[3];
+  for (int a = 0; a < 3; ++a) {
+    const __m512d gained = _mm512_mul_pd(_mm512_add_pd(_mm512_maskz_loadu_pd(fluid, acceleration[a]),
+                                                       _mm512_set1_pd(p.gravity[a])),
+                                         dt);
+    const __m512d u = _mm512_add_pd(_mm512_maskz_loadu_pd(fluid, velocity[a]), gained);
+    moved[a] = _mm512_add_pd(_mm512_maskz_loadu_pd(fluid, position[a]), _mm512_mul_pd(u, dt));
+    _mm512_mask_storeu_pd(velocity[a], fluid, u);
+    _mm512_mask_storeu_pd(position[a], fluid, moved[a]);
+    _mm512_mask_storeu_pd(acceleration[a], fluid, zero);
+  }
+  for (__mmask8 leaving = outside_domain_lanes(p, fluid, moved[0], moved[1], moved[2]); leaving;
+       leaving &= static_cast<__mmask8>(leaving - 1))
+    leave(s, k + __builtin_ctz(leaving));
 }
 
 // The fluid's groups over the tuning's schedule, each thread adding to its own wall sums:

@@ -243,26 +243,111 @@ inline int pad_group(NlistState& s, int g, const int (&len)[8], Row row, int* ou
   return slots;
 }
 
-// Every group's padded lists, each thread a contiguous range of groups of about equal work (by
-// their rooms: a wall's list, from the fluid rows alone, is far cheaper than a fluid
-// particle's, and where walls have no lists they have no room). Right after the sort
-// (sorted_now) the lists are built bucket by bucket into a ring of scratch rows (one per
-// particle, a multiple of 8 rows, so a group's rows are contiguous), each group padded once its
-// last particle is built; otherwise group by group, each particle from where it is now.
+// Scratch a thread keeps across the ranges of groups it builds.
+struct RangeScratch {
+  AlignedVector<int> rows;
+  std::vector<int> lengths;
+  CandidateRun run;
+};
+
+// The padded lists of groups [lo, hi), written from 8 room_before[lo] on. Right after the sort
+// (sorted_now) they are built bucket by bucket into a ring of scratch rows (one per particle, a
+// multiple of 8 rows, so a group's rows are contiguous), each group padded once its last
+// particle is built; otherwise group by group, each particle from where it is now.
+void build_range(NlistState& s, const std::vector<unsigned char>& wet, __m512 radius2, bool sorted_now,
+                 const std::vector<std::size_t>& candidates_of_key, const std::vector<std::size_t>& room_before,
+                 int lo, int hi, RangeScratch& scratch) {
+  const Params& p = s.params;
+  const int live = s.live;
+  const int* start = s.bucket_start.data();
+  const int* key = s.sorted_key.data();
+  const int k_lo = 8 * lo, k_hi = std::min(8 * hi, live);
+  const bool by_bucket = sorted_now && k_lo < k_hi;
+  const int key_first = by_bucket ? key[k_lo] : 0, key_last = by_bucket ? key[k_hi - 1] : -1;
+  std::size_t widest = 0;
+  for (int g = lo; g < hi; ++g) widest = std::max(widest, room_before[g + 1] - room_before[g]);
+  int* const base = s.ell.data();
+  std::size_t at = 8 * room_before[lo];
+  int len[8];
+  CandidateRun& run = scratch.run;
+  if (!by_bucket) {
+    if (scratch.rows.size() < 8 * widest) scratch.rows.resize(8 * widest);
+    int* const rows = scratch.rows.data();
+    for (int g = lo; g < hi; ++g) {
+      build_group(s, wet, radius2, g, rows, widest, run, len);
+      s.ell_offset[g] = static_cast<int>(at);
+      at += 8 * static_cast<std::size_t>(pad_group(s, g, len, [&](int k) { return rows + (k - 8 * g) * widest; }, base + at));
+    }
+    return;
+  }
+  int biggest = 0;
+  for (int c = key_first; c <= key_last; ++c) biggest = std::max(biggest, start[c + 1] - start[c]);
+  // A power of two (k % rows as a mask), at least a bucket and two groups.
+  int rows = 16;
+  while (rows < biggest + 16) rows *= 2;
+  const int wrap = rows - 1;
+  if (scratch.rows.size() < static_cast<std::size_t>(rows) * widest) scratch.rows.resize(static_cast<std::size_t>(rows) * widest);
+  if (scratch.lengths.size() < static_cast<std::size_t>(rows)) scratch.lengths.resize(rows);
+  int* const ring = scratch.rows.data();
+  int* const lengths = scratch.lengths.data();  // every particle's is set before its group is padded
+  const auto row = [&](int k) { return ring + static_cast<std::size_t>(k & wrap) * widest; };
+  int members[512];
+  int* outs[512];
+  {
+    std::size_t most = 0;
+    for (int c = key_first; c <= key_last; ++c)
+      if (start[c] < start[c + 1]) most = std::max(most, candidates_of_key[c]);
+    run.reserve(most);
+  }
+  int next_group = lo;
+  for (int c = key_first; c <= key_last; ++c) {
+    const int first = std::max(start[c], k_lo), end = std::min(start[c + 1], k_hi);
+    const bool fluid = c >= p.buckets;
+    if (first >= end) continue;
+    bool collected = false;
+    for (int k0 = first; k0 < end; k0 += 512) {  // a bucket of more than 512: in parts
+      int m = 0;
+      for (int k = k0; k < std::min(end, k0 + 512); ++k) {
+        lengths[k & wrap] = 0;
+        if (needs_list(s, wet, k)) members[m] = k, outs[m] = row(k), ++m;
+      }
+      if (m == 0) continue;
+      if (!collected) collect_candidates(s, fluid ? c - p.buckets : c, fluid, run), collected = true;
+      write_bucket_lists_from_run(s, radius2, run, members, m, outs);
+      for (int q = 0; q < m; ++q) lengths[members[q] & wrap] = static_cast<int>(outs[q] - row(members[q]));
+    }
+    // Pad every group whose particles are all built.
+    for (; next_group < hi && std::min(8 * next_group + 8, k_hi) <= end; ++next_group) {
+      for (int lane = 0; lane < 8; ++lane) {
+        const int k = 8 * next_group + lane;
+        len[lane] = k < k_hi ? lengths[k & wrap] : 0;
+      }
+      s.ell_offset[next_group] = static_cast<int>(at);
+      at += 8 * static_cast<std::size_t>(pad_group(s, next_group, len, row, base + at));
+    }
+  }
+}
+
+// Every group's padded lists, in contiguous ranges of groups of about equal work (by their
+// rooms: a wall's list, from the fluid rows alone, is far cheaper than a fluid particle's, and
+// where walls have no lists they have no room), several a thread, taken dynamically: a thread
+// slowed down (this step's lists, or the host) leaves its last ranges to the others. Each
+// range writes its own part of the padded lists, so ranges are independent.
 void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 radius2, bool sorted_now) {
+  constexpr int kRangesPerThread = 8;
   const Params& p = s.params;
   const int live = s.live, groups = (live + 7) / 8;
   const int* start = s.bucket_start.data();
   const int* key = s.sorted_key.data();
   s.ell_offset.resize(groups);
   s.ell_length.resize(groups);
-  // room_before[g]: the rooms of the groups before g, and where each thread's range starts.
+  // room_before[g]: the rooms of the groups before g, and where each range starts.
   std::vector<std::size_t> candidates_of_key, room_before(groups + 1, 0);
   std::vector<int> cut;
   if (sorted_now) candidates_of_key.resize(2 * p.buckets);
 #pragma omp parallel
   {
-    const int threads = omp_get_num_threads(), t = omp_get_thread_num();
+    const int threads = omp_get_num_threads();
     if (sorted_now) {
       // Each particle still lies in its bucket: candidates counted once a bucket.
 #pragma omp for schedule(static)
@@ -284,77 +369,18 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
 #pragma omp single
     {
       for (int g = 0; g < groups; ++g) room_before[g + 1] += room_before[g];
-      cut.assign(threads + 1, groups);
-      for (int q = 0; q < threads; ++q)
+      const int ranges = threads > 1 ? kRangesPerThread * threads : 1;
+      cut.assign(ranges + 1, groups);
+      for (int q = 0; q < ranges; ++q)
         cut[q] = static_cast<int>(std::lower_bound(room_before.begin(), room_before.end() - 1,
-                                                   room_before[groups] * q / threads) -
+                                                   room_before[groups] * q / ranges) -
                                   room_before.begin());
       if (s.ell.size() < 8 * room_before[groups]) s.ell.resize(10 * room_before[groups]);
     }
-    const int lo = cut[t], hi = cut[t + 1];
-    const int k_lo = 8 * lo, k_hi = std::min(8 * hi, live);
-    const bool by_bucket = sorted_now && k_lo < k_hi;
-    const int key_first = by_bucket ? key[k_lo] : 0, key_last = by_bucket ? key[k_hi - 1] : -1;
-    std::size_t widest = 0;
-    for (int g = lo; g < hi; ++g) widest = std::max(widest, room_before[g + 1] - room_before[g]);
-    int* const base = s.ell.data();
-    std::size_t at = 8 * room_before[lo];
-    int len[8];
-    if (!by_bucket) {
-      AlignedVector<int> scratch(8 * widest);
-      CandidateRun run;
-      for (int g = lo; g < hi; ++g) {
-        build_group(s, wet, radius2, g, scratch.data(), widest, run, len);
-        s.ell_offset[g] = static_cast<int>(at);
-        at += 8 * static_cast<std::size_t>(pad_group(s, g, len, [&](int k) { return scratch.data() + (k - 8 * g) * widest; }, base + at));
-      }
-    } else {
-      int biggest = 0;
-      for (int key = key_first; key <= key_last; ++key) biggest = std::max(biggest, start[key + 1] - start[key]);
-      // A power of two (k % rows as a mask), at least a bucket and two groups.
-      int rows = 16;
-      while (rows < biggest + 16) rows *= 2;
-      const int wrap = rows - 1;
-      AlignedVector<int> scratch(static_cast<std::size_t>(rows) * widest);
-      std::vector<int> lengths(rows, 0);
-      const auto row = [&](int k) { return scratch.data() + static_cast<std::size_t>(k & wrap) * widest; };
-      int members[512];
-      int* outs[512];
-      CandidateRun run;
-      {
-        std::size_t most = 0;
-        for (int key = key_first; key <= key_last; ++key)
-          if (start[key] < start[key + 1]) most = std::max(most, candidates_of_key[key]);
-        run.reserve(most);
-      }
-      int next_group = lo;
-      for (int key = key_first; key <= key_last; ++key) {
-        const int first = std::max(start[key], k_lo), end = std::min(start[key + 1], k_hi);
-        const bool fluid = key >= p.buckets;
-        if (first >= end) continue;
-        bool collected = false;
-        for (int k0 = first; k0 < end; k0 += 512) {  // a bucket of more than 512: in parts
-          int m = 0;
-          for (int k = k0; k < std::min(end, k0 + 512); ++k) {
-            lengths[k & wrap] = 0;
-            if (needs_list(s, wet, k)) members[m] = k, outs[m] = row(k), ++m;
-          }
-          if (m == 0) continue;
-          if (!collected) collect_candidates(s, fluid ? key - p.buckets : key, fluid, run), collected = true;
-          write_bucket_lists_from_run(s, radius2, run, members, m, outs);
-          for (int q = 0; q < m; ++q) lengths[members[q] & wrap] = static_cast<int>(outs[q] - row(members[q]));
-        }
-        // Pad every group whose particles are all built.
-        for (; next_group < hi && std::min(8 * next_group + 8, k_hi) <= end; ++next_group) {
-          for (int lane = 0; lane < 8; ++lane) {
-            const int k = 8 * next_group + lane;
-            len[lane] = k < k_hi ? lengths[k & wrap] : 0;
-          }
-          s.ell_offset[next_group] = static_cast<int>(at);
-          at += 8 * static_cast<std::size_t>(pad_group(s, next_group, len, row, base + at));
-        }
-      }
-    }
+    RangeScratch scratch;
+#pragma omp for schedule(dynamic, 1)
+    for (int q = 0; q < static_cast<int>(cut.size()) - 1; ++q)
+      build_range(s, wet, radius2, sorted_now, candidates_of_key, room_before, cut[q], cut[q + 1], scratch);
   }
   s.ell_used = 8 * room_before[groups];
 }
@@ -406,7 +432,8 @@ void build_list(NlistState& s, bool sorted_now) {
   // Once the walls have their places (before the first sort there is nothing to prepare).
   const bool prepare_walls = s.walls_sorted && !s.walls_prepared;
   if (prepare_walls) sum_wall_density(s);
-  refresh_float_coordinates(s, true);
+  if (!s.list_coordinates_fresh) refresh_float_coordinates(s, true);
+  s.list_coordinates_fresh = s.moves_measured = false;
   s.walls_prepared = s.walls_prepared || prepare_walls;
   build_groups(s, wet, float_list_radius2(s), sorted_now);
   s.moved = false;
@@ -491,18 +518,20 @@ void ensure_list(NlistState& s) {
     return;
   }
   const int live = s.live;
-  s.moved_by.resize(live);
   double worst = 0.0;
+  if (s.moves_measured) {
+    worst = s.worst_move;  // update2 measured the fluid's moves as it made them
+  } else {
+    s.moved_by.resize(live);
 #pragma omp parallel for schedule(static) reduction(max : worst)
-  for (int k = 0; k < live; ++k) {
-    double d = 0.0;  // walls do not move; ghosts are far away on purpose and have no list
-    if (s.type[k] == kFluid) {
-      const double dx = s.x[k] - s.x0[k], dy = s.y[k] - s.y0[k], dz = s.z[k] - s.z0[k];
-      d = std::sqrt(dx * dx + dy * dy + dz * dz);
+    for (int k = 0; k < live; ++k) {
+      // Walls do not move; ghosts are far away on purpose and have no list.
+      const double d = s.type[k] == kFluid ? moved_since_list(s, k) : 0.0;
+      s.moved_by[k] = d;
+      worst = std::max(worst, d);
     }
-    s.moved_by[k] = d;
-    worst = std::max(worst, d);
   }
+  s.moves_measured = false;
   // A pair (i, j) missing from i's list was at least re + skin apart at the build; it can be
   // inside re now only if d_i + d_j > skin, so only when d_i + max d > skin. Every list is
   // complete while 2 max d < skin; past that, the lists with d_i + max d >= skin are rebuilt

@@ -39,7 +39,7 @@ void NlistState::load(const ParticleSet& s) {
   ell_used = 0;
   relisted_since_build = false;
   x0.assign(n, 0.0), y0.assign(n, 0.0), z0.assign(n, 0.0);
-  moved = false;
+  moved = moves_measured = list_coordinates_fresh = false;
 }
 
 ParticleView NlistState::view(std::size_t i) const {

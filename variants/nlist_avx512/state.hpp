@@ -70,6 +70,13 @@ struct NlistState {
   std::size_t ell_used = 0;
   AlignedVector<double> x0, y0, z0;
   std::vector<double> moved_by;  // distance from x0 at the last check
+  // update2 measured every fluid particle's distance from x0 as it moved them (moved_by,
+  // worst_move): the next list check takes them instead of reading every position again.
+  bool moves_measured = false;
+  double worst_move = 0;
+  // The sort wrote xf/yf/zf and x0/y0/z0 for what it sorted (the list build's coordinates):
+  // the build that follows need not (cleared by any move).
+  bool list_coordinates_fresh = false;
   bool relisted_since_build = false;
   AlignedVector<float> xf, yf, zf;  // the list build's coordinates (relocate.cpp)
   double skin = 0, list_radius2 = 0;

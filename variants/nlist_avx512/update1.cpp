@@ -8,6 +8,7 @@ namespace mps::nlist_avx512 {
 
 void update1(NlistState& s) {
   s.moved = true;
+  s.moves_measured = false;
   s.fluid_density_ready = false;
   // Sorted and listed where collision, pressure and the gradient will see them: those walks need
   // no skin, and the next step's viscosity sees them moved by update2's a dt^2 only.
