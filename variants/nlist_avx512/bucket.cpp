@@ -60,7 +60,7 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
   // count[t * keys + key]: thread t's particles in a key, then its offsets (one flat array: a
   // vector of vectors would instantiate weak library code in this AVX-512 object).
   std::vector<int> count;
-  std::vector<int> start(keys + 1, 0), block_total;
+  std::vector<int> start(keys + 1, 0), block_total, lowest, highest;
   // Accelerations are all +0 at a step's start (update2 clears them): then they need no moving.
   std::vector<unsigned char> accelerations;
   bool move_accelerations = true;
@@ -82,6 +82,7 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
       count.assign(static_cast<std::size_t>(threads) * keys, 0);
       block_total.assign(threads + 1, 0);
       accelerations.assign(threads, 0);
+      lowest.assign(threads, keys), highest.assign(threads, -1);
     }
     const int lo = first + static_cast<int>(static_cast<long>(sorted) * t / threads);
     const int hi = first + static_cast<int>(static_cast<long>(sorted) * (t + 1) / threads);
@@ -89,6 +90,9 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
     // 8 particles at a time: the move (provisional_move lane by lane), each key (a wall's
     // bucket, the fluid's after the walls', the ghosts' last), then the counts one by one.
     __m512i bits = _mm512_setzero_si512();  // the accelerations' bits: -0 and NaN count
+    // The lowest and highest key of a non-ghost: the scan covers only the keys between (and
+    // the ghosts').
+    __m512i key_min = _mm512_set1_epi32(keys), key_max = _mm512_set1_epi32(-1);
     alignas(64) int lane_key[16];
     for (int k = lo; k < hi; k += 8) {
       const __mmask8 m = simd::tail_mask(hi - k);
@@ -107,27 +111,43 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
       key = _mm512_mask_mov_epi32(key, ghost, _mm512_set1_epi32(2 * p.buckets));
       key = _mm512_sub_epi32(key, _mm512_set1_epi32(key0));
       _mm512_mask_storeu_epi32(s.key.data() + k, m16, key);
+      const __mmask16 placed = static_cast<__mmask16>(m & ~ghost);
+      key_min = _mm512_mask_min_epi32(key_min, placed, key_min, key);
+      key_max = _mm512_mask_max_epi32(key_max, placed, key_max, key);
       _mm512_store_si512(lane_key, key);
       for (int l = 0; l < std::min(8, hi - k); ++l) ++mine[lane_key[l]];
       for (const double* a : {s.ax.data(), s.ay.data(), s.az.data()})
         bits = _mm512_or_si512(bits, _mm512_castpd_si512(_mm512_maskz_loadu_pd(m, a + k)));
     }
     accelerations[t] = _mm512_test_epi64_mask(bits, bits) != 0;
+    {
+      alignas(64) int lane_min[16], lane_max[16];
+      _mm512_store_si512(lane_min, key_min), _mm512_store_si512(lane_max, key_max);
+      lowest[t] = *std::min_element(lane_min, lane_min + 8);
+      highest[t] = *std::max_element(lane_max, lane_max + 8);
+    }
 #pragma omp barrier
 #pragma omp single
     move_accelerations = std::find(accelerations.begin(), accelerations.end(), 1) != accelerations.end();
+    // The keys scanned: [low, high] then the ghosts' (keys - 1), `span` of them; no particle has
+    // any other key.
+    const int low = *std::min_element(lowest.begin(), lowest.end());
+    const int high = *std::max_element(highest.begin(), highest.end());
+    const int span = std::max(high - low + 1, 0) + 1;
+    const auto key_at = [&](int v) { return v < span - 1 ? low + v : keys - 1; };
     // Scan over (key, thread) in key-major order, each thread a range of keys: its local sums
     // first, then the offsets of the earlier ranges.
-    const int key_lo = static_cast<int>(static_cast<long>(keys) * t / threads);
-    const int key_hi = static_cast<int>(static_cast<long>(keys) * (t + 1) / threads);
+    const int key_lo = static_cast<int>(static_cast<long>(span) * t / threads);
+    const int key_hi = static_cast<int>(static_cast<long>(span) * (t + 1) / threads);
     int running = 0;
-    for (int b = key_lo; b < key_hi; ++b)
-      for (int q = 0; q < threads; ++q) running += count[static_cast<std::size_t>(q) * keys + b];
+    for (int v = key_lo; v < key_hi; ++v)
+      for (int q = 0; q < threads; ++q) running += count[static_cast<std::size_t>(q) * keys + key_at(v)];
     block_total[t + 1] = running;
 #pragma omp barrier
     int offset = first;
     for (int q = 0; q < t; ++q) offset += block_total[q + 1];
-    for (int b = key_lo; b < key_hi; ++b) {
+    for (int v = key_lo; v < key_hi; ++v) {
+      const int b = key_at(v);
       start[b] = offset;
       for (int q = 0; q < threads; ++q) {
         int& c_ref = count[static_cast<std::size_t>(q) * keys + b];
@@ -139,6 +159,10 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
     if (t == threads - 1) start[keys] = n;
 #pragma omp barrier
     for (int k = lo; k < hi; ++k) s.order[mine[s.key[k]]++] = k;
+    // The empty buckets outside the scanned keys start where the next scanned key does.
+#pragma omp for schedule(static) nowait
+    for (int b = 0; b < keys - 1; ++b)
+      if (b < low || b > high) start[b] = b < low ? first : start[keys - 1];
 #pragma omp barrier
     // Every array in sorted order, each thread a contiguous range of destinations.
     for (int a = 0; a < kDoubles; ++a)

@@ -329,14 +329,16 @@ void build_range(NlistState& s, const std::vector<unsigned char>& wet, __m512 ra
 }
 
 // Every group's padded lists, in contiguous ranges of groups of about equal work (by their
-// rooms: a wall's list, from the fluid rows alone, is far cheaper than a fluid particle's, and
-// where walls have no lists they have no room), several a thread, taken dynamically: a thread
-// slowed down (this step's lists, or the host) leaves its last ranges to the others. Each
-// range writes its own part of the padded lists, so ranges are independent.
+// rooms: a wall's list, from the fluid rows alone, is far cheaper than a fluid particle's),
+// several a thread, taken dynamically: a thread slowed down (this step's lists, or the host)
+// leaves its last ranges to the others. Each range writes its own part of the padded lists, so
+// ranges are independent. Where walls have no lists, the groups of walls only are skipped
+// (their dry flags still set).
 void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 radius2, bool sorted_now) {
   constexpr int kRangesPerThread = 8;
   const Params& p = s.params;
   const int live = s.live, groups = (live + 7) / 8;
+  const int listless = kind_has_lists(s, kWall) ? 0 : std::min(groups, s.walls() / 8);
   const int* start = s.bucket_start.data();
   const int* key = s.sorted_key.data();
   s.ell_offset.resize(groups);
@@ -345,19 +347,26 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
   std::vector<std::size_t> candidates_of_key, room_before(groups + 1, 0);
   std::vector<int> cut;
   if (sorted_now) candidates_of_key.resize(2 * p.buckets);
+  // The keys whose buckets can hold a list: the walls' only if walls have lists.
+  const int key_lo = listless > 0 ? p.buckets : 0;
 #pragma omp parallel
   {
     const int threads = omp_get_num_threads();
+#pragma omp for schedule(static) nowait
+    for (int g = 0; g < listless; ++g) {
+      s.ell_offset[g] = s.ell_length[g] = 0;
+      for (int k = 8 * g; k < 8 * g + 8; ++k) s.dry[k] = dry_wall(p, wet, kWall, s.x[k], s.y[k], s.z[k]);
+    }
     if (sorted_now) {
       // Each particle still lies in its bucket: candidates counted once a bucket.
 #pragma omp for schedule(static)
-      for (int c = 0; c < 2 * p.buckets; ++c)
+      for (int c = key_lo; c < 2 * p.buckets; ++c)
         candidates_of_key[c] = start[c] == start[c + 1] || !kind_has_lists(s, c >= p.buckets ? kFluid : kWall)
                                    ? 0
                                    : bucket_candidates(s, c % p.buckets, c >= p.buckets);
     }
 #pragma omp for schedule(static)
-    for (int g = 0; g < groups; ++g) {
+    for (int g = listless; g < groups; ++g) {
       if (!sorted_now) {
         room_before[g + 1] = group_room(s, g);
         continue;
@@ -368,11 +377,11 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
     }
 #pragma omp single
     {
-      for (int g = 0; g < groups; ++g) room_before[g + 1] += room_before[g];
+      for (int g = listless; g < groups; ++g) room_before[g + 1] += room_before[g];
       const int ranges = threads > 1 ? kRangesPerThread * threads : 1;
       cut.assign(ranges + 1, groups);
       for (int q = 0; q < ranges; ++q)
-        cut[q] = static_cast<int>(std::lower_bound(room_before.begin(), room_before.end() - 1,
+        cut[q] = static_cast<int>(std::lower_bound(room_before.begin() + listless, room_before.end() - 1,
                                                    room_before[groups] * q / ranges) -
                                   room_before.begin());
       if (s.ell.size() < 8 * room_before[groups]) s.ell.resize(10 * room_before[groups]);
