@@ -125,6 +125,11 @@ inline void collect_candidates(const NlistState& s, int b, bool fluid, Candidate
 // (room for its candidates + kOverrun), advanced past its end.
 inline void write_bucket_lists_from_run(const NlistState& s, __m512 radius2, const CandidateRun& run,
                                         const int* members, int m, int** outs) {
+  // The members' coordinates in local arrays: the whole-register stores below may alias any
+  // memory, so values read through the state would be reloaded every time.
+  constexpr int kMost = 512;
+  alignas(64) float mx[kMost], my[kMost], mz[kMost];
+  for (int q = 0; q < m; ++q) mx[q] = s.xf[members[q]], my[q] = s.yf[members[q]], mz[q] = s.zf[members[q]];
   for (int j = 0; j < run.count; j += 16) {
     const int left = run.count - j;
     const __mmask16 tail = left >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << left) - 1);
@@ -134,14 +139,14 @@ inline void write_bucket_lists_from_run(const NlistState& s, __m512 radius2, con
     const __m512i idx = _mm512_load_si512(run.idx.data() + j);
     const bool may_meet_itself = j < run.self_hi && j + 16 > run.self_lo;
     for (int q = 0; q < m; ++q) {
-      const int k = members[q];
-      const __m512 dx = _mm512_sub_ps(xj, _mm512_set1_ps(s.xf[k]));
-      const __m512 dy = _mm512_sub_ps(yj, _mm512_set1_ps(s.yf[k]));
-      const __m512 dz = _mm512_sub_ps(zj, _mm512_set1_ps(s.zf[k]));
+      const __m512 dx = _mm512_sub_ps(xj, _mm512_set1_ps(mx[q]));
+      const __m512 dy = _mm512_sub_ps(yj, _mm512_set1_ps(my[q]));
+      const __m512 dz = _mm512_sub_ps(zj, _mm512_set1_ps(mz[q]));
       // Fused multiply-adds: this test only has to keep a superset (the radius is widened).
       const __m512 d2 = _mm512_fmadd_ps(dz, dz, _mm512_fmadd_ps(dy, dy, _mm512_mul_ps(dx, dx)));
       const __mmask16 near = _mm512_mask_cmp_ps_mask(tail, d2, radius2, _CMP_LT_OQ);
-      const __mmask16 keep = may_meet_itself ? _mm512_mask_cmpneq_epi32_mask(near, idx, _mm512_set1_epi32(k)) : near;
+      const __mmask16 keep =
+          may_meet_itself ? _mm512_mask_cmpneq_epi32_mask(near, idx, _mm512_set1_epi32(members[q])) : near;
       // Compress in a register and store all 16 lanes (the room allows it): a compress straight
       // to memory is several times slower.
       _mm512_storeu_si512(outs[q], _mm512_maskz_compress_epi32(keep, idx));
