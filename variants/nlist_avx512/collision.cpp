@@ -25,13 +25,14 @@ void collision(NlistState& s) {
                       vi = _mm512_maskz_loadu_pd(fluid, s.v.data() + k0),
                       wi = _mm512_maskz_loadu_pd(fluid, s.w.data() + k0);
         __m512d dvx = _mm512_setzero_pd(), dvy = dvx, dvz = dvx;
+        const double *const u = s.u.data(), *const v = s.v.data(), *const w = s.w.data();  // see for_each_slot
         for_each_slot(s, g, fluid, [&](const Block& b) {
-          add_number_density(s, mine, b, re, re2, ni);
+          add_number_density(mine, b, re, re2, ni);
           const __mmask8 m = simd::below(b.live, b.dist2, rlim2);
           if (!m) return;
-          simd::collision_pair(m, b.dx, b.dy, b.dz, b.dist2, _mm512_sub_pd(ui, gather(b, m, s.u.data())),
-                               _mm512_sub_pd(vi, gather(b, m, s.v.data())),
-                               _mm512_sub_pd(wi, gather(b, m, s.w.data())), cm, dvx, dvy, dvz);
+          simd::collision_pair(m, b.dx, b.dy, b.dz, b.dist2, _mm512_sub_pd(ui, gather(b, m, u)),
+                               _mm512_sub_pd(vi, gather(b, m, v)), _mm512_sub_pd(wi, gather(b, m, w)), cm, dvx, dvy,
+                               dvz);
         });
         _mm512_mask_storeu_pd(s.ax.data() + k0, fluid, _mm512_sub_pd(ui, dvx));
         _mm512_mask_storeu_pd(s.ay.data() + k0, fluid, _mm512_sub_pd(vi, dvy));

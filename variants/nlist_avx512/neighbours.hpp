@@ -61,13 +61,15 @@ inline void for_each_slot(const NlistState& s, int g, __mmask8 targets, F&& f) {
   const __m512d floor2 = _mm512_set1_pd(s.params.min_dist2);
   const int* slot = s.ell.data() + s.ell_offset[g];
   const __mmask8 lanes = targets & s.lane_mask;
+  // Local copies: a body's whole-register stores may alias anything, and would force reloads.
+  const double *const x = s.x.data(), *const y = s.y.data(), *const z = s.z.data();
   for (int t = 0, slots = s.ell_length[g]; t < slots; ++t, slot += 8) {
     Block b;
     b.idx = _mm256_load_si256(reinterpret_cast<const __m256i*>(slot));
     b.live = static_cast<__mmask8>(_mm512_mask_cmpneq_epi32_mask(lanes, _mm512_castsi256_si512(b.idx), self));
-    b.dx = _mm512_sub_pd(gather(b, b.live, s.x.data()), xi);
-    b.dy = _mm512_sub_pd(gather(b, b.live, s.y.data()), yi);
-    b.dz = _mm512_sub_pd(gather(b, b.live, s.z.data()), zi);
+    b.dx = _mm512_sub_pd(gather(b, b.live, x), xi);
+    b.dy = _mm512_sub_pd(gather(b, b.live, y), yi);
+    b.dz = _mm512_sub_pd(gather(b, b.live, z), zi);
     b.dist2 = simd::separation2(b.dx, b.dy, b.dz, floor2);
     f(b);
   }
@@ -109,6 +111,7 @@ inline __m256i bucket_of_lanes(const Params& p, __m512d x, __m512d y, __m512d z)
 struct WallSums {
   static constexpr int kCapacity = 512;
   long long* sum;
+  int walls;  // NlistState::walls(), kept here: the walk's stores may alias the state
   int first = std::numeric_limits<int>::max(), last = -1;  // the walls touched
   int count = 0;
   alignas(64) int wall[kCapacity + 16];
@@ -135,12 +138,13 @@ inline void size_wall_sums(NlistState& s, int threads) {
 // Points a thread's WallSums at its array (inside the parallel region).
 inline void attach_wall_sums(NlistState& s, int thread, WallSums& mine) {
   mine.sum = s.wall_sum.data() + thread * static_cast<std::size_t>(s.walls());
+  mine.walls = s.walls();
 }
 
 // Appends the in-range weights w of slot b whose neighbour is a wall.
-inline void add_to_walls(const NlistState& s, WallSums& mine, const Block& b, __mmask8 in_range, __m512d w) {
+inline void add_to_walls(WallSums& mine, const Block& b, __mmask8 in_range, __m512d w) {
   const __m512i idx = _mm512_zextsi256_si512(b.idx);
-  const __mmask16 to_walls = _mm512_mask_cmplt_epi32_mask(in_range, idx, _mm512_set1_epi32(s.walls()));
+  const __mmask16 to_walls = _mm512_mask_cmplt_epi32_mask(in_range, idx, _mm512_set1_epi32(mine.walls));
   if (!to_walls) return;
   // Compress in registers and store whole registers (the room allows it).
   _mm512_storeu_si512(mine.wall + mine.count, _mm512_maskz_compress_epi32(to_walls, idx));
@@ -151,11 +155,11 @@ inline void add_to_walls(const NlistState& s, WallSums& mine, const Block& b, __
 }
 
 // One slot's number-density terms: into ni for the lanes' particles, and to their walls.
-inline void add_number_density(const NlistState& s, WallSums& mine, const Block& b, __m512d re, __m512d re2, __m512d& ni) {
+inline void add_number_density(WallSums& mine, const Block& b, __m512d re, __m512d re2, __m512d& ni) {
   const __mmask8 in_range = simd::below(b.live, b.dist2, re2);
   const __m512d w = simd::weight_from_inverse(in_range, simd::inverse_distance(b.dist2), re);
   ni = _mm512_mask_add_pd(ni, in_range, ni, w);
-  add_to_walls(s, mine, b, in_range, w);
+  add_to_walls(mine, b, in_range, w);
 }
 
 // Each wall's whole number density into fluid_density: its wall-wall part plus the fluid part

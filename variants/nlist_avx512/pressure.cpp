@@ -17,7 +17,7 @@ void sum_number_densities(NlistState& s) {
       s,
       [&](int g, __mmask8 fluid, WallSums& mine) {
         __m512d ni = _mm512_setzero_pd();
-        for_each_slot(s, g, fluid, [&](const Block& b) { add_number_density(s, mine, b, re, re2, ni); });
+        for_each_slot(s, g, fluid, [&](const Block& b) { add_number_density(mine, b, re, re2, ni); });
         _mm512_mask_storeu_pd(s.fluid_density.data() + 8 * g, fluid, ni);
       },
       [] {});
