@@ -1,14 +1,16 @@
 // nlist_avx512 neighbour list (in the table's relocate slot: the layout's per-step set-up):
 // for every fluid particle (and wall, in nlist_avx512_mixed) the sorted indices within re +
-// skin, from the 9 contiguous rows of its 27 buckets (each bucket's rows copied into one run). The distance test runs on 16 float lanes, on coordinates taken relative to the
-// domain's corner in double before rounding, against a radius widened by the rounding bound,
-// so the list holds every pair the fp64 test would keep (and a few more, which the kernels'
-// fp64 cutoffs drop); kept with compress stores. Built group by group (8 consecutive particles,
-// the padded layout's unit) into a scratch that stays in cache, then transposed straight into
-// the padded (ELLPACK) lists the kernels read; each thread a contiguous range of groups in a
-// region sized by their candidates. In a run update1 builds it (build_lists) where the fluid
-// has moved to, and relocate only checks update2's moves; then, as after any move, only the
-// groups holding a list that can have missed a pair are rebuilt (ensure_list).
+// skin, from the 9 contiguous rows of its 27 buckets (each bucket's rows copied into one run).
+// The distance test runs on 16 float lanes, on coordinates taken relative to the domain's
+// corner in double before rounding, against a radius widened by the rounding bound, so the
+// list holds every pair the fp64 test would keep (and a few more, which the kernels' fp64
+// cutoffs drop); kept with compress stores. Built bucket by bucket into a scratch that stays
+// in cache, then transposed group by group (8 consecutive particles, the padded layout's unit)
+// straight into the padded (ELLPACK) lists the kernels read; contiguous ranges of groups, each
+// in a region sized by their candidates, taken dynamically by the threads. In a run update1
+// builds it (build_lists) where the fluid has moved to, and relocate only checks update2's
+// moves (update2 measured them); then, as after any move, only the groups holding a list that
+// can have missed a pair are rebuilt (ensure_list).
 #include <algorithm>
 #include <cmath>
 #include <limits>
