@@ -87,7 +87,7 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
     const int lo = first + static_cast<int>(static_cast<long>(sorted) * t / threads);
     const int hi = first + static_cast<int>(static_cast<long>(sorted) * (t + 1) / threads);
     int* const mine = count.data() + static_cast<std::size_t>(t) * keys;
-    // 8 particles at a time: the move (provisional_move lane by lane), each key (a wall's
+    // 8 particles at a time: the move (provisional_move_lanes), each key (a wall's
     // bucket, the fluid's after the walls', the ghosts' last), then the counts one by one.
     __m512i bits = _mm512_setzero_si512();  // the accelerations' bits: -0 and NaN count
     // The lowest and highest key of a non-ghost: the scan covers only the keys between (and

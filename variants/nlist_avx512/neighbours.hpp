@@ -217,20 +217,9 @@ inline double moved_since_list(const NlistState& s, int k) {
   return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
-// update1's move of fluid particle k (UpPcl1): u += (a + g) dt; x += u dt; a = 0; out-of-domain
-// check.
-inline void provisional_move(NlistState& s, int k) {
-  const Params& p = s.params;
-  const double dt = p.dt;
-  const double* g = p.gravity.data();
-  s.u[k] += (s.ax[k] + g[0]) * dt, s.v[k] += (s.ay[k] + g[1]) * dt, s.w[k] += (s.az[k] + g[2]) * dt;
-  s.x[k] += s.u[k] * dt, s.y[k] += s.v[k] * dt, s.z[k] += s.w[k] * dt;
-  s.ax[k] = s.ay[k] = s.az[k] = 0.0;
-  if (outside_domain(p, s.x[k], s.y[k], s.z[k])) leave(s, k);
-}
-
-// provisional_move lane by lane, for the `fluid` lanes of the 8 particles from k (the same
-// operations in the same order, so the same bits); those that leave become ghosts.
+// update1's move (UpPcl1) of the `fluid` lanes of the 8 particles from k: u += (a + g) dt;
+// x += u dt; a = 0, the reference's operations (kernels/reference.cpp) lane by lane in the same
+// order, so the same bits; those that leave the domain become ghosts.
 inline void provisional_move_lanes(NlistState& s, int k, __mmask8 fluid) {
   const Params& p = s.params;
   const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd();

@@ -12,14 +12,9 @@ void update1(NlistState& s) {
   s.fluid_density_ready = false;
   // Sorted and listed where collision, pressure and the gradient will see them: those walks need
   // no skin, and the next step's viscosity sees them moved by update2's a dt^2 only.
-  if (s.walls_sorted) {
-    sort_by_bucket(s, true);  // walls never move: the sort's range is the fluid and the ghosts
-  } else {
-#pragma omp parallel for schedule(static)
-    for (int k = 0; k < s.live; ++k)
-      if (s.type[k] == kFluid) provisional_move(s, k);
-    sort_by_bucket(s);
-  }
+  // The move is made in the sort's first pass (over every particle before the walls' first sort,
+  // over the fluid and the ghosts after it: walls never move).
+  sort_by_bucket(s, true);
   build_lists(s);
   s.sorted_in_update1 = true;
 }
