@@ -114,8 +114,17 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
       const __mmask16 placed = static_cast<__mmask16>(m & ~ghost);
       key_min = _mm512_mask_min_epi32(key_min, placed, key_min, key);
       key_max = _mm512_mask_max_epi32(key_max, placed, key_max, key);
+      // Counted a run of equal keys at a time (the particles come sorted from the last step):
+      // one increment per run, not a chain of increments of one count.
       _mm512_store_si512(lane_key, key);
-      for (int l = 0; l < std::min(8, hi - k); ++l) ++mine[lane_key[l]];
+      const __mmask16 next_differs = _mm512_mask_cmpneq_epi32_mask(
+          static_cast<__mmask16>(m >> 1), key, _mm512_alignr_epi32(key, key, 1));  // lane l vs l + 1
+      unsigned run_ends = (next_differs & 0x7Fu) | (1u << (std::min(8, hi - k) - 1));
+      for (int from = 0; run_ends; run_ends &= run_ends - 1) {
+        const int end = __builtin_ctz(run_ends);
+        mine[lane_key[end]] += end + 1 - from;
+        from = end + 1;
+      }
       for (const double* a : {s.ax.data(), s.ay.data(), s.az.data()})
         bits = _mm512_or_si512(bits, _mm512_castpd_si512(_mm512_maskz_loadu_pd(m, a + k)));
     }
@@ -161,8 +170,9 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
     for (int k = lo; k < hi; ++k) s.order[mine[s.key[k]]++] = k;
     // The empty buckets outside the scanned keys start where the next scanned key does.
 #pragma omp for schedule(static) nowait
-    for (int b = 0; b < keys - 1; ++b)
-      if (b < low || b > high) start[b] = b < low ? first : start[keys - 1];
+    for (int b = 0; b < std::min(low, keys - 1); ++b) start[b] = first;
+#pragma omp for schedule(static) nowait
+    for (int b = std::max(high + 1, low); b < keys - 1; ++b) start[b] = start[keys - 1];
 #pragma omp barrier
     // Every array in sorted order, each thread a contiguous range of destinations.
     for (int a = 0; a < kDoubles; ++a)

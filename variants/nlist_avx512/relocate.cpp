@@ -74,6 +74,21 @@ inline std::size_t bucket_candidates(const NlistState& s, int b, bool fluid) {
   return total;
 }
 
+// bucket_candidates of buckets b0, b0 + 1, ... (the lanes of `lanes`), 16 at a time.
+inline __m512i bucket_candidates_lanes(const NlistState& s, int b0, __mmask16 lanes, bool fluid) {
+  const Params& p = s.params;
+  const int* start = s.bucket_start.data();
+  __m512i total = _mm512_setzero_si512();
+  for (int kind = 0; kind <= static_cast<int>(fluid); ++kind)
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int* row = start + kind_base(p, kind) + b0 + dz * p.nbxy + dy * p.nbx - 1;
+        total = _mm512_add_epi32(total, _mm512_sub_epi32(_mm512_maskz_loadu_epi32(lanes, row + 3),
+                                                         _mm512_maskz_loadu_epi32(lanes, row)));
+      }
+  return total;
+}
+
 // How long k's list can be: the candidates around where it is now.
 inline std::size_t candidates(const NlistState& s, int k) {
   return bucket_candidates(s, bucket_of(s.params, s.x[k], s.y[k], s.z[k]), s.type[k] == kFluid);
@@ -262,7 +277,7 @@ struct RangeScratch {
 // multiple of 8 rows, so a group's rows are contiguous), each group padded once its last
 // particle is built; otherwise group by group, each particle from where it is now.
 void build_range(NlistState& s, const std::vector<unsigned char>& wet, __m512 radius2, bool sorted_now,
-                 const std::vector<std::size_t>& candidates_of_key, const std::vector<std::size_t>& room_before,
+                 const std::vector<std::size_t>& room_before,
                  int lo, int hi, RangeScratch& scratch) {
   const Params& p = s.params;
   const int live = s.live;
@@ -300,12 +315,7 @@ void build_range(NlistState& s, const std::vector<unsigned char>& wet, __m512 ra
   const auto row = [&](int k) { return ring + static_cast<std::size_t>(k & wrap) * widest; };
   int members[512];
   int* outs[512];
-  {
-    std::size_t most = 0;
-    for (int c = key_first; c <= key_last; ++c)
-      if (start[c] < start[c + 1]) most = std::max(most, candidates_of_key[c]);
-    run.reserve(most);
-  }
+  run.reserve(widest);  // a group's room is at least each of its lists' candidates
   int next_group = lo;
   for (int c = key_first; c <= key_last; ++c) {
     const int first = std::max(start[c], k_lo), end = std::min(start[c + 1], k_hi);
@@ -340,63 +350,102 @@ void build_range(NlistState& s, const std::vector<unsigned char>& wet, __m512 ra
 // several a thread, taken dynamically: a thread slowed down (this step's lists, or the host)
 // leaves its last ranges to the others. Each range writes its own part of the padded lists, so
 // ranges are independent. Where walls have no lists, the groups of walls only are skipped
-// (their dry flags still set).
+// (their dry flags still set). The rooms are summed by a two-level scan, each thread over its
+// own groups, in the same parallel region as the build.
 void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 radius2, bool sorted_now) {
-  constexpr int kRangesPerThread = 8;
   const Params& p = s.params;
   const int live = s.live, groups = (live + 7) / 8;
   const int listless = kind_has_lists(s, kWall) ? 0 : std::min(groups, s.walls() / 8);
-  const int* start = s.bucket_start.data();
   const int* key = s.sorted_key.data();
   s.ell_offset.resize(groups);
   s.ell_length.resize(groups);
   // room_before[g]: the rooms of the groups before g, and where each range starts.
-  std::vector<std::size_t> candidates_of_key, room_before(groups + 1, 0);
-  std::vector<int> cut;
-  if (sorted_now) candidates_of_key.resize(2 * p.buckets);
-  // The keys whose buckets can hold a list: the walls' only if walls have lists.
-  const int key_lo = listless > 0 ? p.buckets : 0;
+  std::vector<std::size_t> room_before(groups + 1, 0), thread_room;
+  // Each thread's candidates by key, for the keys its groups hold (its own slice).
+  const std::size_t slice = (2 * static_cast<std::size_t>(p.buckets) + 32) / 16 * 16;
+  if (sorted_now && s.candidates_scratch.size() < slice * omp_get_max_threads())
+    s.candidates_scratch.resize(slice * omp_get_max_threads());
+  const std::size_t ell_size = s.ell.size();
 #pragma omp parallel
   {
-    const int threads = omp_get_num_threads();
+    const int threads = omp_get_num_threads(), t = omp_get_thread_num();
+#pragma omp single
+    thread_room.assign(threads + 1, 0);
 #pragma omp for schedule(static) nowait
     for (int g = 0; g < listless; ++g) {
       s.ell_offset[g] = s.ell_length[g] = 0;
-      for (int k = 8 * g; k < 8 * g + 8; ++k) s.dry[k] = dry_wall(p, wet, kWall, s.x[k], s.y[k], s.z[k]);
-    }
-    if (sorted_now) {
-      // Each particle still lies in its bucket: candidates counted once a bucket.
-#pragma omp for schedule(static)
-      for (int c = key_lo; c < 2 * p.buckets; ++c)
-        candidates_of_key[c] = start[c] == start[c + 1] || !kind_has_lists(s, c >= p.buckets ? kFluid : kWall)
-                                   ? 0
-                                   : bucket_candidates(s, c % p.buckets, c >= p.buckets);
-    }
-#pragma omp for schedule(static)
-    for (int g = listless; g < groups; ++g) {
-      if (!sorted_now) {
-        room_before[g + 1] = group_room(s, g);
+      unsigned char* const dry = s.dry.data() + 8 * g;  // a byte's store may alias anything
+      if (wet.empty()) {
+        std::fill(dry, dry + 8, 0);
         continue;
       }
-      std::size_t most = 0;
-      for (int k = 8 * g; k < std::min(8 * g + 8, live); ++k) most = std::max(most, candidates_of_key[key[k]]);
-      room_before[g + 1] = most + kOverrun;
+      const double *x = s.x.data() + 8 * g, *y = s.y.data() + 8 * g, *z = s.z.data() + 8 * g;
+      for (int l = 0; l < 8; ++l) dry[l] = dry_wall(p, wet, kWall, x[l], y[l], z[l]);
     }
+    // Each thread's groups: their rooms, then (once every thread's total is known) their sums.
+    const int g_lo = listless + static_cast<int>(static_cast<long>(groups - listless) * t / threads);
+    const int g_hi = listless + static_cast<int>(static_cast<long>(groups - listless) * (t + 1) / threads);
+    std::size_t total = 0;
+    if (!sorted_now) {
+      for (int g = g_lo; g < g_hi; ++g) total += room_before[g + 1] = group_room(s, g);
+    } else if (g_lo < g_hi) {
+      // Each particle still lies in the bucket it was sorted into: candidates counted once a
+      // bucket, 16 buckets at a time, over the keys these groups hold (ascending).
+      const int key_first = key[8 * g_lo], key_last = key[std::min(8 * g_hi, live) - 1];
+      int* const of_key = s.candidates_scratch.data() + slice * t;
+      for (int c = key_first; c <= key_last; c += 16) {
+        // Keys below the fluid's are walls': 0 where walls have no lists.
+        const bool fluid = c >= p.buckets;
+        const int end = fluid ? key_last + 1 : std::min(key_last + 1, p.buckets);
+        const int left = std::min(end - c, 16);
+        const __mmask16 lanes = static_cast<__mmask16>((1u << left) - 1);
+        const __m512i n = fluid || kind_has_lists(s, kWall) ? bucket_candidates_lanes(s, c % p.buckets, lanes, fluid)
+                                                            : _mm512_setzero_si512();
+        _mm512_storeu_si512(of_key + (c - key_first), n);
+        c -= 16 - left;  // a chunk of walls' keys stops at the fluid's first
+      }
+      const int* const candidates_at = of_key - key_first;
+      for (int g = g_lo; g < g_hi; ++g) {
+        int most = 0;
+        for (int k = 8 * g; k < std::min(8 * g + 8, live); ++k) most = std::max(most, candidates_at[key[k]]);
+        total += room_before[g + 1] = static_cast<std::size_t>(most) + kOverrun;
+      }
+    }
+    thread_room[t + 1] = total;
+#pragma omp barrier
+    std::size_t sum = 0;
+    for (int q = 0; q <= t; ++q) sum += thread_room[q];
+    for (int g = g_lo; g < g_hi; ++g) room_before[g + 1] = sum += room_before[g + 1];
+#pragma omp barrier
+    // Every thread cuts the same ranges; the padded lists grow (rarely) before any is written.
+    const std::size_t rooms = room_before[groups];
+    if (ell_size < 8 * rooms) {
 #pragma omp single
-    {
-      for (int g = listless; g < groups; ++g) room_before[g + 1] += room_before[g];
-      const int ranges = threads > 1 ? kRangesPerThread * threads : 1;
-      cut.assign(ranges + 1, groups);
-      for (int q = 0; q < ranges; ++q)
-        cut[q] = static_cast<int>(std::lower_bound(room_before.begin() + listless, room_before.end() - 1,
-                                                   room_before[groups] * q / ranges) -
-                                  room_before.begin());
-      if (s.ell.size() < 8 * room_before[groups]) s.ell.resize(10 * room_before[groups]);
+      s.ell.resize(10 * rooms);
+    }
+    // The ranges shrink with the work left (each half a thread's share of it, down to a 64th
+    // of a thread's share of the whole), so the threads end close together without paying
+    // for many small ranges throughout (about 20 ranges at 2 threads). Every thread cuts the
+    // same ones.
+    std::vector<int> cut{listless};
+    if (threads == 1) {
+      cut.push_back(groups);
+    } else {
+      const std::size_t smallest = std::max<std::size_t>(rooms / (64 * threads), 1);
+      for (std::size_t done = 0; done < rooms;) {
+        done = std::min(rooms, done + std::max((rooms - done) / (2 * threads), smallest));
+        const int end = done == rooms ? groups
+                                      : static_cast<int>(std::lower_bound(room_before.begin() + listless,
+                                                                          room_before.end() - 1, done) -
+                                                         room_before.begin());
+        if (end > cut.back()) cut.push_back(end);
+      }
+      if (cut.back() < groups) cut.push_back(groups);
     }
     RangeScratch scratch;
 #pragma omp for schedule(dynamic, 1)
     for (int q = 0; q < static_cast<int>(cut.size()) - 1; ++q)
-      build_range(s, wet, radius2, sorted_now, candidates_of_key, room_before, cut[q], cut[q + 1], scratch);
+      build_range(s, wet, radius2, sorted_now, room_before, cut[q], cut[q + 1], scratch);
   }
   s.ell_used = 8 * room_before[groups];
 }

@@ -84,6 +84,7 @@ struct NlistState {
   std::vector<unsigned char> dry;  // per sorted index: a wall whose pressure is 0 (no list, no fluid near)
   std::vector<int> key, order;     // the sort's scratch
   std::vector<int> sorted_key;     // per sorted index: the key it was sorted by (walls' from the first sort)
+  AlignedVector<int> candidates_scratch;  // the list build's candidates by key, a slice a thread
   std::vector<AlignedVector<double>> sort_doubles;
   std::vector<int> sort_type, sort_id;
   long list_builds = 0, list_rebuilds = 0, list_partial_rebuilds = 0, particles_relisted = 0;
