@@ -113,11 +113,16 @@ inline void collect_candidates(const NlistState& s, int b, bool fluid, Candidate
   const Params& p = s.params;
   const int* start = s.bucket_start.data();
   const __m512i lanes = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);
+  // Pointers held locally: the whole-register stores may alias the state's.
+  const float *xf = s.xf.data(), *yf = s.yf.data(), *zf = s.zf.data();
+  float *rx = run.x.data(), *ry = run.y.data(), *rz = run.z.data();
+  int* ridx = run.idx.data();
+  const int nbx = p.nbx, nbxy = p.nbxy;
   int at = 0;
   for (int kind = 0; kind <= static_cast<int>(fluid); ++kind)
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy) {
-        const int row = kind_base(p, kind) + b + dz * p.nbxy + dy * p.nbx - 1;
+        const int row = kind_base(p, kind) + b + dz * nbxy + dy * nbx - 1;
         const int first = start[row], end = start[row + 3];
         if (kind == 0 && dz == 0 && dy == 0) run.self_lo = at, run.self_hi = at + end - first;
         for (int j = first; j < end; j += 16) {
@@ -125,10 +130,10 @@ inline void collect_candidates(const NlistState& s, int b, bool fluid, Candidate
           const int left = end - j;
           const __mmask16 tail =
               left >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << left) - 1);
-          _mm512_storeu_ps(run.x.data() + at, _mm512_maskz_loadu_ps(tail, s.xf.data() + j));
-          _mm512_storeu_ps(run.y.data() + at, _mm512_maskz_loadu_ps(tail, s.yf.data() + j));
-          _mm512_storeu_ps(run.z.data() + at, _mm512_maskz_loadu_ps(tail, s.zf.data() + j));
-          _mm512_storeu_si512(run.idx.data() + at, _mm512_add_epi32(_mm512_set1_epi32(j), lanes));
+          _mm512_storeu_ps(rx + at, _mm512_maskz_loadu_ps(tail, xf + j));
+          _mm512_storeu_ps(ry + at, _mm512_maskz_loadu_ps(tail, yf + j));
+          _mm512_storeu_ps(rz + at, _mm512_maskz_loadu_ps(tail, zf + j));
+          _mm512_storeu_si512(ridx + at, _mm512_add_epi32(_mm512_set1_epi32(j), lanes));
           at += std::min(left, 16);
         }
       }
