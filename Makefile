@@ -67,7 +67,8 @@ validate: build
 # The paper reproduction on dambreak_41352: aos_serial at 1 thread, every other variant at
 # 1, 2, 4, ... and all cores with its default tuning, 2,000 steps, 3 repeats (medians and CVs);
 # then the kernel benchmarks over all tunings, 3 repetitions (and the machine's ceilings);
-# then figures and REPORT.md. BENCH_PROFILE=quick: 200 steps, one run, default tunings only;
+# then the machine's own scaling from 1 thread to all cores (SCALING_PAIRS alternating pairs
+# of likwid-bench runs, 0 to skip); then figures and REPORT.md. BENCH_PROFILE=quick: 200 steps, one run, default tunings only;
 # BENCH_PROFILE=full: every tuning in the full runs too. VARIANTS=a,b
 # THREADS=1,2 STEPS=N REPEAT=R narrow or widen it; OUT=DIR names the results directory;
 # LIKWID=1 adds likwid-perfctr counters where the machine has them.
@@ -85,6 +86,7 @@ KERNEL_REPETITIONS ?= 3
 KERNEL_MIN_TIME ?= 0.2
 KERNEL_FILTER ?= .
 LIKWID ?= 0
+SCALING_PAIRS ?= 5
 OUT ?= results/$(STAMP)
 BENCH_ARGS = --steps $(STEPS) --repeat $(REPEAT) $(if $(VARIANTS),--variants $(VARIANTS)) \
   $(if $(THREADS),--threads $(THREADS)) $(if $(filter full,$(BENCH_PROFILE)),--tunings all)
@@ -92,6 +94,7 @@ bench: build venv
 	@case "$(BENCH_PROFILE)" in default|quick|full) ;; *) echo "BENCH_PROFILE must be default, quick or full"; exit 2;; esac
 	$(BUILD)/mps bench $(BENCH_ARGS) --out $(OUT)
 	BUILD=$(BUILD) VENV_PYTHON=$(VENV)/bin/python harness/kernel_benchmarks.sh $(OUT) $(KERNEL_MIN_TIME) $(LIKWID) '$(KERNEL_FILTER)' $(KERNEL_REPETITIONS)
+	VENV_PYTHON=$(VENV)/bin/python harness/scaling_ceiling.sh $(OUT) $(SCALING_PAIRS)
 	$(VENV)/bin/python -m analysis.schema $(OUT)
 	$(VENV)/bin/python -m analysis report $(OUT)
 
@@ -125,6 +128,7 @@ bench-smoke: build venv
 	MPS_NO_PROGRESS=1 $(BUILD)/mps bench --steps 50 --threads 2 --out $$dir && \
 	MPS_NO_PROGRESS=1 $(BUILD)/mps bench --steps 50 --threads 1 --variants aos_serial --resume $$dir && \
 	BUILD=$(BUILD) VENV_PYTHON=$(VENV)/bin/python harness/kernel_benchmarks.sh $$dir 0.005 0 '/(none|dynamic,64)/' && \
+	VENV_PYTHON=$(VENV)/bin/python harness/scaling_ceiling.sh $$dir 1 && \
 	$(VENV)/bin/python -m analysis.schema $$dir && \
 	$(VENV)/bin/python -m analysis report $$dir
 

@@ -217,6 +217,20 @@ def figure_scaling(results: Results, summary: pd.DataFrame, out: pathlib.Path):
         label = f"{variant}/{tuning}" + (f" ({scene})" if rows["scene"].nunique() > 1 else "")
         ax_s.plot(line["threads"], line["vs_one_thread"], "o-", color=colours[variant], label=label)
         ax_e.plot(line["threads"], line["efficiency"], "o-", color=colours[variant], label=label)
+    # Each repeat pair's efficiency (1 thread and this count in the same round), a dot beside
+    # the line: the spread is the host's.
+    pairs = stats.repeat_pairs(results)
+    pairs = pairs.merge(rows[["scene", "variant", "tuning", "threads"]].drop_duplicates(),
+                        on=["scene", "variant", "tuning", "threads"])
+    variants = list(dict.fromkeys(rows["variant"]))
+    for (variant, t), dots in pairs.groupby(["variant", "threads"], sort=False):
+        offset = 0.04 * t * (variants.index(variant) - (len(variants) - 1) / 2)
+        ax_e.plot(np.full(len(dots), t + offset), dots["efficiency"], ".", color=colours[variant], alpha=0.5,
+                  ms=5)
+    # The machine's own efficiency on all cores (likwid-bench), where measured.
+    for (name, m), marker in zip(stats.machine_scaling(results).items(), ("_", "x", "+")):
+        ax_e.plot([m["threads"]], [m["median_efficiency"]], marker, color="k", ms=14, mew=2,
+                  label=f"machine: {name.replace('_', ' ')} ({m['median_efficiency']:.2f})")
     ax_s.plot(threads, threads, ":", color="0.4", label="ideal")
     ax_e.axhline(1.0, ls=":", color="0.4", label="ideal")
     ax_s.set_ylabel("speed-up over the same variant at 1 thread")
@@ -227,7 +241,8 @@ def figure_scaling(results: Results, summary: pd.DataFrame, out: pathlib.Path):
     for ax in (ax_s, ax_e):
         _thread_axis(ax, threads)
         ax.legend(fontsize=8)
-    return _finish(fig, results, out, "Strong scaling of the full run (fixed problem, more threads)")
+    return _finish(fig, results, out, "Strong scaling of the full run (fixed problem, more threads; dots: "
+                   "each repeat pair; black: the machine's own efficiency on all cores)")
 
 
 def _grouped_bars(ax, frame, groups, series, colours, value):

@@ -128,6 +128,36 @@ def speedup_section(results: Results, summary: pd.DataFrame) -> str:
             + table(["scene", "variant", "tuning", "threads", "whole step"] + kernels, rows))
 
 
+def scaling_section(results: Results, summary: pd.DataFrame) -> str:
+    rows_df = stats.scaling(results, summary)
+    if rows_df.empty:
+        return "## Parallel scaling\n\nNo configuration ran at more than 1 thread."
+    kernels = [k for k in results.kernels if rows_df[f"speedup_{k}"].notna().any()]
+    rows = [[r["scene"], r["variant"], r["tuning"], r["threads"], _fmt(r["efficiency"], ".2f"),
+             f"{_fmt(r['pair_median'], '.2f')} ({_fmt(r['pair_min'], '.2f')}-{_fmt(r['pair_max'], '.2f')}, "
+             f"{r['pairs']} pairs)"] + [_fmt(r[f"speedup_{k}"], ".2f", "x") for k in kernels]
+            for _, r in rows_df.sort_values(["scene", "threads", "efficiency"]).iterrows()]
+    text = ("## Parallel scaling against the machine's own\n\nEfficiency = speed-up over the same variant "
+            "and tuning at 1 thread / threads: over the medians, and per repeat pair (the runs at 1 thread "
+            "and at this count in the same round of the round-robin, minutes apart); each kernel's speed-up "
+            "over its own median at 1 thread (kernels above 1 % of the step).\n\n"
+            + table(["scene", "variant", "tuning", "threads", "efficiency (medians)", "per pair: median (range)"]
+                    + kernels, rows))
+    machine = stats.machine_scaling(results)
+    if not machine:
+        return text + ("\n\nThe machine's own scaling was not measured (harness/scaling_ceiling.sh writes it "
+                       "into context.json).")
+    mrows = [[name.replace("_", " "), m["test"], m["threads"], _fmt(m["median_speedup"], ".2f", "x"),
+              _fmt(m["median_efficiency"], ".2f"),
+              f"{min(m['speedups']):.2f}-{max(m['speedups']):.2f}x ({len(m['speedups'])} "
+              f"pair{'s' if len(m['speedups']) != 1 else ''})"]
+             for name, m in machine.items()]
+    return (text + "\n\nThe machine's own scaling (likwid-bench at 1 thread and on all cores, alternating; "
+            "harness/scaling_ceiling.sh, run after the full runs): what a code bound by arithmetic, by "
+            "its caches or by memory gains from the extra cores on this host, none of them sharing data.\n\n"
+            + table(["bound by", "test", "threads", "median speed-up", "efficiency", "range"], mrows))
+
+
 def tuning_section(results: Results) -> str:
     kb = results.kernel_benchmarks
     if kb.empty:
@@ -245,7 +275,7 @@ def write(results: Results, summary: pd.DataFrame, written: dict[str, pathlib.Pa
     if not summary.empty or stats.sweep_points(results).empty:
         parts += [paper_section(results, summary), runs_section(results, summary), failed_section(results),
                   breakdown_section(results, summary), speedup_section(results, summary),
-                  tuning_section(results), throughput_section(results, summary), roofline_section(results)]
+                  scaling_section(results, summary), tuning_section(results), throughput_section(results, summary), roofline_section(results)]
     if not stats.sweep_points(results).empty:
         parts.append(sweep_section(results))
     parts.append("## Figures\n\n" + inline)

@@ -91,6 +91,53 @@ def kernel_speedups(results: Results, summary: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def repeat_pairs(results: Results) -> pd.DataFrame:
+    """Each completed run at more than 1 thread beside the same configuration's run at 1 thread
+    in the same repeat (mps bench runs the repeats round-robin, so the two ran minutes apart at
+    most): its speed-up (seconds at 1 thread over seconds here) and efficiency (over threads)."""
+    ok = results.runs[(results.runs["status"] == "ok") & (results.runs["sweep_kind"] == "")]
+    same = ["scene", "variant", "tuning", "precision", "steps", "repeat"]
+    columns = same + ["threads", "speedup", "efficiency"]
+    one = ok[ok["threads"] == 1].set_index(same)["seconds"].rename("one_thread_seconds")
+    many = ok[ok["threads"] > 1].join(one, on=same, how="inner")
+    if many.empty:
+        return pd.DataFrame(columns=columns)
+    many = many.assign(speedup=many["one_thread_seconds"] / many["seconds"])
+    return many.assign(efficiency=many["speedup"] / many["threads"])[columns].reset_index(drop=True)
+
+
+def scaling(results: Results, summary: pd.DataFrame) -> pd.DataFrame:
+    """Per configuration at more than 1 thread (default tunings): the efficiency over the
+    medians, the median, lowest and highest of its repeat pairs' (repeat_pairs), and each
+    kernel's speed-up over its own median at 1 thread (kernels above 1 % of the step)."""
+    rows = with_speedups(default_tunings(results, summary))
+    rows = rows[rows["threads"] > 1]
+    pairs = repeat_pairs(results)
+    key = ["scene", "variant", "tuning", "precision", "steps", "threads"]
+    out = []
+    for r in rows.itertuples():
+        mine = pairs[(pairs[key] == pd.Series({k: getattr(r, k) for k in key})).all(axis=1)]["efficiency"]
+        one = summary[(summary["scene"] == r.scene) & (summary["variant"] == r.variant)
+                      & (summary["tuning"] == r.tuning) & (summary["steps"] == r.steps) & (summary["threads"] == 1)]
+        row = {k: getattr(r, k) for k in key}
+        row.update(efficiency=r.efficiency, pairs=len(mine), pair_median=mine.median() if len(mine) else np.nan,
+                   pair_min=mine.min() if len(mine) else np.nan, pair_max=mine.max() if len(mine) else np.nan)
+        for k in results.kernels:
+            at_one = one[f"step_{k}"].iloc[0] if not one.empty else np.nan
+            share = at_one / one["seconds_per_step"].iloc[0] if not one.empty else np.nan
+            row[f"speedup_{k}"] = at_one / getattr(r, f"step_{k}") if share > 0.01 else np.nan
+        out.append(row)
+    return pd.DataFrame(out)
+
+
+def machine_scaling(results: Results) -> dict[str, dict]:
+    """The machine's own speed-ups from 1 thread to all cores (harness/scaling_ceiling.sh):
+    {test: {"median_speedup", "median_efficiency", "speedups", "threads", "test"}}, or {}."""
+    c = results.context.get("ceilings", {}).get("scaling", {})
+    return {name: {**c[name], "threads": c.get("threads"), "test": c.get("tests", {}).get(name, name)}
+            for name in ("peak_flops", "cache_copy", "memory_copy") if c.get(name, {}).get("median_speedup")}
+
+
 def sweep_points(results: Results) -> pd.DataFrame:
     """The runs of mps sweep, every status, in the order they ran, with the wall-time ratio
     to their group's reference (the group's first run): > 1 means faster than the reference."""

@@ -237,3 +237,35 @@ def test_report_copes_with_sparse_results(results_dir):
     assert all((results_dir / "figures" / name).stat().st_size > 10_000 for name in figures.FIGURES)
     paper = markdown_table(text, "Against the paper")
     assert paper[0]["ours, 1 thread"] == "-" and paper[0]["ours, most threads"].startswith("5.0 s")
+
+
+def test_repeat_pairs_and_scaling_against_hand_computed_values():
+    r = load(FIXTURE)
+    pairs = stats.repeat_pairs(r)
+    omp = pairs[(pairs["variant"] == "aos_omp") & (pairs["tuning"] == "dynamic,64")].sort_values("repeat")
+    # 1 thread 9.0, 9.2, 8.9 s against 2 threads 5.0, 5.1, 4.9 s, repeat by repeat
+    assert list(omp["efficiency"]) == pytest.approx([9.0 / 10.0, 9.2 / 10.2, 8.9 / 9.8])
+    # the unstable soa_avx512 run and static (no 1-thread run) make no pair
+    assert set(zip(pairs["variant"], pairs["tuning"])) == {("aos_omp", "dynamic,64"), ("aosoa_avx512", "dynamic,64")}
+    table = stats.scaling(r, stats.summarize(r))
+    row = table[table["variant"] == "aos_omp"].iloc[0]
+    assert row["efficiency"] == pytest.approx(0.9) and row["pairs"] == 3
+    assert (row["pair_median"], row["pair_min"], row["pair_max"]) == (
+        pytest.approx(9.2 / 10.2), pytest.approx(0.9), pytest.approx(8.9 / 9.8))
+    assert row["speedup_pressure"] == pytest.approx(2.55 / 1.35)  # medians of the kernel's seconds
+    assert math.isnan(row["speedup_relocate"])  # no time at 1 thread: no ratio
+    assert stats.machine_scaling(r) == {}  # the fixture's context has no scaling measured
+
+
+def test_report_shows_the_machines_own_scaling(results_dir):
+    ctx = json.loads((results_dir / "context.json").read_text())
+    ctx["ceilings"]["scaling"] = {
+        "threads": 2, "tests": {"peak_flops": "peakflops_avx512_fma, 16 kB a thread"},
+        "peak_flops": {"speedups": [1.9, 2.0, 1.7], "median_speedup": 1.9, "median_efficiency": 0.95}}
+    (results_dir / "context.json").write_text(json.dumps(ctx))
+    r = load(results_dir)
+    assert stats.machine_scaling(r)["peak_flops"]["median_efficiency"] == pytest.approx(0.95)
+    text = report.report(r).read_text()
+    section = text.split("## Parallel scaling against the machine's own")[1].split("\n## ")[0]
+    assert "| peak flops | peakflops_avx512_fma, 16 kB a thread | 2 | 1.90x | 0.95 | 1.70-2.00x (3 pairs) |" in section
+    assert "| dambreak_41352 | aos_omp | dynamic,64 | 2 | 0.90 | 0.90 (0.90-0.91, 3 pairs) |" in section
