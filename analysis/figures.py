@@ -228,21 +228,24 @@ def figure_scaling(results: Results, summary: pd.DataFrame, out: pathlib.Path):
         ax_e.plot(np.full(len(dots), t + offset), dots["efficiency"], ".", color=colours[variant], alpha=0.5,
                   ms=5)
     # The machine's own efficiency on all cores (likwid-bench), where measured.
-    for (name, m), marker in zip(stats.machine_scaling(results).items(), ("_", "x", "+")):
-        ax_e.plot([m["threads"]], [m["median_efficiency"]], marker, color="k", ms=14, mew=2,
-                  label=f"machine: {name.replace('_', ' ')} ({m['median_efficiency']:.2f})")
+    # The machine's own efficiency on all cores (likwid-bench), where measured: to the right.
+    lowest = min([1.0] + list(rows["efficiency"].dropna()) + list(pairs["efficiency"].dropna()))
+    for i, ((name, m), marker) in enumerate(zip(stats.machine_scaling(results).items(), ("s", "D", "^"))):
+        ax_e.plot([m["threads"] * (1.08 + 0.04 * i)], [m["median_efficiency"]], marker, color="k", ms=6,
+                  mfc="none", label=f"machine: {name.replace('_', ' ')} ({m['median_efficiency']:.2f})")
+        lowest = min(lowest, m["median_efficiency"])
     ax_s.plot(threads, threads, ":", color="0.4", label="ideal")
     ax_e.axhline(1.0, ls=":", color="0.4", label="ideal")
     ax_s.set_ylabel("speed-up over the same variant at 1 thread")
     ax_e.set_ylabel("parallel efficiency (speed-up / threads)")
-    ax_e.set_ylim(0, 1.1)
+    ax_e.set_ylim(max(0.0, lowest - 0.1), 1.1)
     ax_s.set_title("speed-up")
     ax_e.set_title("parallel efficiency")
     for ax in (ax_s, ax_e):
         _thread_axis(ax, threads)
         ax.legend(fontsize=8)
-    return _finish(fig, results, out, "Strong scaling of the full run (fixed problem, more threads; dots: "
-                   "each repeat pair; black: the machine's own efficiency on all cores)")
+    return _finish(fig, results, out, "Strong scaling of the full run (dots: repeat pairs; black: the "
+                   "machine's own)")
 
 
 def _grouped_bars(ax, frame, groups, series, colours, value):
