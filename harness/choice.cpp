@@ -19,7 +19,10 @@ std::string SolverChoice::label() const {
 
 std::vector<Tuning> tunings_of(const VariantEntry& v) {
   if (!v.info.tunable) return {kSerialTuning};
-  return {kTunings.begin(), kTunings.end()};
+  std::vector<Tuning> out;
+  for (const Tuning& t : kTunings)
+    if (t.schedule != Schedule::affinity || v.info.affinity) out.push_back(t);
+  return out;
 }
 
 SolverChoice resolve_choice(const std::string& variant, const std::string& tuning, int threads) {
@@ -31,7 +34,7 @@ SolverChoice resolve_choice(const std::string& variant, const std::string& tunin
   }
   if (Availability a = v->availability(); !a.available)
     throw BadInput("variant '" + variant + "' cannot run on this machine: " + a.reason);
-  Tuning t = v->info.tunable ? kDefaultTuning : kSerialTuning;
+  Tuning t = default_tuning_of(v->info);
   if (!tuning.empty()) {
     auto parsed = tuning_from_name(tuning);
     const auto allowed = tunings_of(*v);

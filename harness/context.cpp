@@ -150,7 +150,7 @@ nlohmann::json catalogue_json() {
                              {"parallelism", v.info.parallelism}, {"isa", v.info.isa},
                              {"precision", v.info.precision}, {"description", v.info.description},
                              {"available", a.available}, {"reason", a.reason},
-                             {"tunings", tunings}, {"default_tuning", v.info.tunable ? kDefaultTuning.name() : kSerialTuning.name()},
+                             {"tunings", tunings}, {"default_tuning", default_tuning_of(v.info).name()},
                              {"kernels", sharing}});
   }
   for (const Tuning& t : kTunings) j["tunings"].push_back(t.name());

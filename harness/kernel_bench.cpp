@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
       if (!v.availability().available) continue;
       // Tunings steer only the neighbour loops; the others run with the default.
       std::vector<Tuning> tunings = tunings_of(v);
-      if (!neighbour_kernel(k.id)) tunings = {v.info.tunable ? kDefaultTuning : kSerialTuning};
+      if (!neighbour_kernel(k.id)) tunings = {default_tuning_of(v.info)};
       for (const Tuning& t : tunings)
         for (int n : threads) {
           if (!v.info.tunable && n > 1) continue;

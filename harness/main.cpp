@@ -346,7 +346,7 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "run a scene and print the timing summary");
   run->add_option("--scene", run_args.scene, "scene name (in scenes/) or path")->required();
   run->add_option("--variant", run_args.variant, "variant (default aos_serial; see mps list)");
-  run->add_option("--tuning", run_args.tuning, "OpenMP schedule of the neighbour loops (default dynamic,64)");
+  run->add_option("--tuning", run_args.tuning, "OpenMP schedule of the neighbour loops (default: the variant's, see mps list)");
   run->add_option("--threads", run_args.threads, "OpenMP threads (default 1)")->check(kPositive);
   run->add_option("--bucket-capacity", run_args.bucket_capacity,
                   "AoSoA slots per bucket to start with (default: from the initial state)")

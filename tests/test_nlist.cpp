@@ -15,6 +15,8 @@
 #include "kernels/pair_interactions.hpp"
 #include "kernels/params.hpp"
 #include "kernels/reference.hpp"
+#include "kernels/scene.hpp"
+#include "tests/test_helpers.hpp"
 #include "variants/nlist_avx512/kernels.hpp"
 #include "variants/nlist_avx512_mixed/kernels.hpp"
 #include "variants/registry.hpp"
@@ -149,6 +151,24 @@ TEST(NeighbourList, PartialRebuildRelistsEveryListThatCanMissAPair) {
 // have no lists at all: every fluid-wall pair inside re is in the fluid's list and the fluid's
 // walk adds it to the wall, in fixed point, so the walls' densities are the same bits for any
 // thread count and schedule. nlist_avx512_mixed keeps the walls' lists of their fluid.
+// The affinity schedule gives every group to exactly one thread in each kernel (its share's
+// front, or a thief at the back): the same bits as the runtime's schedule at any thread count,
+// including 3 threads (two victims to steal from) and more threads than cores. A chunk skipped
+// leaves stale accelerations; one walked twice adds its fluid-wall pairs to the walls twice.
+TEST(NeighbourList, AffinityScheduleGivesTheSameBitsForAnyThreadCount) {
+  if (!find_variant("nlist_avx512")->availability().available) GTEST_SKIP() << "no AVX-512";
+  const Scene scene = test::reference_scene("textbook_19136");
+  const Params params = make_params(scene);
+  const ParticleSet initial = generate_particles(scene);
+  const long steps = 12;
+  const ParticleSet reference = run_steps(resolve_choice("nlist_avx512", "dynamic,64", 1), params, initial, steps);
+  for (int threads : {1, 2, 3, 4}) {
+    const SolverChoice c = resolve_choice("nlist_avx512", "affinity", threads);
+    EXPECT_EQ(checksum(run_steps(c, params, initial, steps)), checksum(reference)) << c.label();
+  }
+  omp_set_num_threads(1);
+}
+
 TEST(NeighbourList, WallDensitiesMatchBruteForceWithOrWithoutWallLists) {
   if (!find_variant("nlist_avx512")->availability().available) GTEST_SKIP() << "no AVX-512";
   const reference::Cloud cloud = reference::make_cloud({.wall_layers = 3, .jitter = 0.2, .seed = 5});

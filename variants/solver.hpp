@@ -57,7 +57,12 @@ struct VariantInfo {
   std::string_view precision;    // fp64
   std::string_view description;  // what it is and the techniques it uses
   bool tunable;                  // takes the OpenMP tunings (else only "none")
+  bool affinity = false;         // implements the affinity schedule (else not offered)
+  Tuning default_tuning = kDefaultTuning;  // what a tunable variant runs when not told
 };
+
+// The tuning a variant runs when none is asked for: "none" for serial ones.
+inline Tuning default_tuning_of(const VariantInfo& v) { return v.tunable ? v.default_tuning : kSerialTuning; }
 
 using SolverFactory = std::unique_ptr<Solver> (*)(const Params&, const SolverOptions&);
 

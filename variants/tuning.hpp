@@ -8,7 +8,10 @@
 
 namespace mps {
 
-enum class Schedule { none, static_, dynamic, guided };
+// affinity: each thread the same share of the particles in every kernel of a step (by the
+// lists' work), taken in chunks, the others' last chunks stolen once its own are done; only
+// variants that implement it take it (VariantInfo::affinity), the rest of the table any.
+enum class Schedule { none, static_, dynamic, guided, affinity };
 
 struct Tuning {
   Schedule schedule = Schedule::none;
@@ -19,6 +22,7 @@ struct Tuning {
       case Schedule::none: return "none";
       case Schedule::static_: return "static";
       case Schedule::guided: return "guided";
+      case Schedule::affinity: return "affinity";
       case Schedule::dynamic: return "dynamic," + std::to_string(chunk);
     }
     return "?";
@@ -33,7 +37,7 @@ inline constexpr std::array kTunings = {
     Tuning{Schedule::static_, 0},    Tuning{Schedule::dynamic, 1},   Tuning{Schedule::dynamic, 8},
     Tuning{Schedule::dynamic, 16},   Tuning{Schedule::dynamic, 32},  Tuning{Schedule::dynamic, 64},
     Tuning{Schedule::dynamic, 128},  Tuning{Schedule::dynamic, 256}, Tuning{Schedule::dynamic, 512},
-    Tuning{Schedule::guided, 0},
+    Tuning{Schedule::guided, 0},     Tuning{Schedule::affinity, 0},
 };
 
 inline std::optional<Tuning> tuning_from_name(std::string_view s) {

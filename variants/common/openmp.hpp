@@ -14,6 +14,8 @@ inline void apply_openmp(int threads, const Tuning& t) {
     case Schedule::static_: omp_set_schedule(omp_sched_static, 0); break;
     case Schedule::dynamic: omp_set_schedule(omp_sched_dynamic, t.chunk); break;
     case Schedule::guided: omp_set_schedule(omp_sched_guided, 0); break;
+    // The variant partitions its own loops; any loop left to the runtime keeps its iterations.
+    case Schedule::affinity: omp_set_schedule(omp_sched_static, 0); break;
     case Schedule::none: break;
   }
 }

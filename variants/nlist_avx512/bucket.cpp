@@ -53,7 +53,6 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
   const int first = s.walls_sorted ? s.walls() : 0;
   const int key0 = s.walls_sorted ? p.buckets : 0;
   const int keys = 2 * p.buckets + 1 - key0;  // counted from key0
-  const int sorted = n - first;
   s.key.resize(n);
   s.order.resize(n);
   s.sorted_key.resize(n);
@@ -84,8 +83,9 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
       accelerations.assign(threads, 0);
       lowest.assign(threads, keys), highest.assign(threads, -1);
     }
-    const int lo = first + static_cast<int>(static_cast<long>(sorted) * t / threads);
-    const int hi = first + static_cast<int>(static_cast<long>(sorted) * (t + 1) / threads);
+    // Each thread a contiguous range of particles (of destinations when permuting): under the
+    // affinity schedule its share from the last list build (particles barely move in a step).
+    const auto [lo, hi] = my_part(s, first, n, 8, t, threads);
     int* const mine = count.data() + static_cast<std::size_t>(t) * keys;
     // 8 particles at a time: the move (provisional_move_lanes), each key (a wall's
     // bucket, the fluid's after the walls', the ghosts' last), then the counts one by one.

@@ -40,8 +40,8 @@ void collision(NlistState& s) {
         _mm512_mask_storeu_pd(s.fluid_density.data() + k0, fluid, ni);
       },
       [&] {  // the staged velocities committed once every group has read the old ones
-#pragma omp for schedule(static) nowait
-        for (int k = s.walls(); k < n; ++k)
+        const auto [lo, hi] = my_part(s, s.walls(), n, 8, omp_get_thread_num(), omp_get_num_threads());
+        for (int k = lo; k < hi; ++k)
           if (s.type[k] == kFluid) s.u[k] = s.ax[k], s.v[k] = s.ay[k], s.w[k] = s.az[k];
       });
   s.fluid_density_ready = true;

@@ -12,10 +12,11 @@ void pressure_gradient(NlistState& s) {
   const Params& p = s.params;
   const int groups = (s.live + 7) / 8;
   const double inv_density = 1.0 / p.density;
-#pragma omp parallel for schedule(runtime)
-  for (int g = first_fluid_group(s); g < groups; ++g) {
+  prepare_claims(s, omp_get_max_threads());
+#pragma omp parallel
+  for_groups(s, first_fluid_group(s), groups, [&](int g) {
     const __mmask8 fluid = group_targets(s, g, false);
-    if (!fluid) continue;
+    if (!fluid) return;
     const int k0 = 8 * g;
     const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
     __m512d lowest = _mm512_maskz_loadu_pd(fluid, s.p.data() + k0);
@@ -39,7 +40,7 @@ void pressure_gradient(NlistState& s) {
     _mm512_mask_storeu_pd(s.ax.data() + k0, fluid, finish(ax, bx));
     _mm512_mask_storeu_pd(s.ay.data() + k0, fluid, finish(ay, by));
     _mm512_mask_storeu_pd(s.az.data() + k0, fluid, finish(az, bz));
-  }
+  });
 }
 
 }  // namespace mps::nlist_avx512

@@ -371,6 +371,7 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
   if (sorted_now && s.candidates_scratch.size() < slice * omp_get_max_threads())
     s.candidates_scratch.resize(slice * omp_get_max_threads());
   const std::size_t ell_size = s.ell.size();
+  prepare_claims(s, omp_get_max_threads());
 #pragma omp parallel
   {
     const int threads = omp_get_num_threads(), t = omp_get_thread_num();
@@ -448,9 +449,25 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
       if (cut.back() < groups) cut.push_back(groups);
     }
     RangeScratch scratch;
+    if (s.affinity) {
+      // The affinity schedule: this build's shares (equal rooms), for every kernel until the
+      // next; each built in chunks of 32 groups, the last ones stolen.
+#pragma omp single
+      {
+        s.share.assign(threads + 1, groups);
+        for (int q = 0; q < threads; ++q)
+          s.share[q] = static_cast<int>(std::lower_bound(room_before.begin() + listless, room_before.end() - 1,
+                                                         rooms * q / threads) -
+                                        room_before.begin());
+      }
+      claim_chunks(s, listless, groups, 32, [&](int g0, int g1) {
+        build_range(s, wet, radius2, sorted_now, room_before, g0, g1, scratch);
+      });
+    } else {
 #pragma omp for schedule(dynamic, 1)
-    for (int q = 0; q < static_cast<int>(cut.size()) - 1; ++q)
-      build_range(s, wet, radius2, sorted_now, room_before, cut[q], cut[q + 1], scratch);
+      for (int q = 0; q < static_cast<int>(cut.size()) - 1; ++q)
+        build_range(s, wet, radius2, sorted_now, room_before, cut[q], cut[q + 1], scratch);
+    }
   }
   s.ell_used = 8 * room_before[groups];
 }

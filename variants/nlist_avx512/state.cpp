@@ -6,8 +6,8 @@
 
 namespace mps {
 
-NlistState::NlistState(const Params& prm, const SolverOptions&)
-    : params(prm), skin(kSkin * prm.re), lane_mask(simd_lane_mask()) {
+NlistState::NlistState(const Params& prm, const SolverOptions& o)
+    : params(prm), affinity(o.tuning.schedule == Schedule::affinity), skin(kSkin * prm.re), lane_mask(simd_lane_mask()) {
   list_radius2 = (prm.re + skin) * (prm.re + skin);
 }
 
@@ -37,6 +37,7 @@ void NlistState::load(const ParticleSet& s) {
   walls_sorted = walls_prepared = fluid_density_ready = sorted_in_update1 = false;
   ell.clear(), ell_offset.clear(), ell_length.clear();
   ell_used = 0;
+  share.clear();
   relisted_since_build = false;
   x0.assign(n, 0.0), y0.assign(n, 0.0), z0.assign(n, 0.0);
   moved = moves_measured = list_coordinates_fresh = false;

@@ -5,6 +5,9 @@
 #pragma once
 
 #include <array>
+#include <atomic>
+#include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "kernels/params.hpp"
@@ -85,6 +88,28 @@ struct NlistState {
   std::vector<int> key, order;     // the sort's scratch
   std::vector<int> sorted_key;     // per sorted index: the key it was sorted by (walls' from the first sort)
   AlignedVector<int> candidates_scratch;  // the list build's candidates by key, a slice a thread
+  // The affinity schedule (the tuning "affinity"): thread t's share of the groups, [share[t],
+  // share[t + 1]), of about equal list work, the same in every kernel of a step (so each core
+  // finds in its own cache what it wrote), set by each list build for its thread count. A
+  // share's cursor packs the walk it counts for (walk) and the chunks of the share left,
+  // [front, back): its thread takes the front, the others the back once theirs are done.
+  bool affinity = false;
+  std::vector<int> share;
+  // Scratch, not state: a copy starts with none (and so counts no walk of the original's).
+  struct ShareCursors {
+    struct alignas(64) Cursor {
+      std::atomic<std::uint64_t> left{0};  // walk << 32 | front << 16 | back (walk 0: none)
+    };
+    std::unique_ptr<Cursor[]> at;
+    int count = 0;
+    ShareCursors() = default;
+    ShareCursors(const ShareCursors&) {}
+    ShareCursors& operator=(const ShareCursors&) {
+      at.reset(), count = 0;
+      return *this;
+    }
+  } cursors;
+  std::uint32_t walk = 0;
   std::vector<AlignedVector<double>> sort_doubles;
   std::vector<int> sort_type, sort_id;
   long list_builds = 0, list_rebuilds = 0, list_partial_rebuilds = 0, particles_relisted = 0;

@@ -11,18 +11,17 @@ void update2(NlistState& s) {
   const double dt = s.params.dt;
   const int n = s.live;
   const int first = s.walls();  // walls never move: sorted first
-  const int blocks = (n - first + 7) / 8;
   s.moved_by.resize(n);
   double worst = 0.0;  // ensure_list's measure, the same bits (it reads only the fluid's)
 #pragma omp parallel reduction(max : worst)
   {
     __m512d farthest = _mm512_setzero_pd();
     // 8 particles at a time, the scalar correction's operations lane by lane (the same bits):
-    // u += a dt; x += (a dt) dt; a = 0; then the distance from the list's position.
-#pragma omp for schedule(static) nowait
-    for (int q = 0; q < blocks; ++q) {
-      const int k = first + 8 * q;
-      const __mmask16 m16 = simd::tail_mask(n - k);
+    // u += a dt; x += (a dt) dt; a = 0; then the distance from the list's position. Each
+    // thread its share of the particles (an equal part unless the affinity schedule applies).
+    const auto [lo, hi] = my_part(s, first, n, 8, omp_get_thread_num(), omp_get_num_threads());
+    for (int k = lo; k < hi; k += 8) {
+      const __mmask16 m16 = simd::tail_mask(hi - k);
       const __mmask8 fluid = static_cast<__mmask8>(_mm512_mask_cmpeq_epi32_mask(
           m16, _mm512_maskz_loadu_epi32(m16, s.type.data() + k), _mm512_set1_epi32(kFluid)));
       if (!fluid) continue;

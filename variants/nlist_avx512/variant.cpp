@@ -27,8 +27,15 @@ std::vector<VariantEntry> nlist_avx512_entries() {
             "(rsqrt14 + 2 Newton steps, within 4 ulp), no square root or division; the pressure "
             "gradient's minimum and sums in one walk (sum P_j d q - Pmin sum d q); ghosts at +inf "
             "instead of type tests; dry walls skipped when the scene asks; 8 doubles a register, "
-            "OpenMP over groups of 8 particles with the tuning.",
+            "OpenMP over groups of 8 particles with the tuning; by default the affinity schedule: "
+            "each thread the same share of the particles (equal list work, from each list build) in "
+            "the sort, the list build, every walk and the updates, so a core mostly reads what it "
+            "wrote itself, each share taken in chunks and the others' last chunks stolen.",
             true};
+  // Measured side by side (results/20261215-vm-issue7-affinity): the same at 1 thread, about
+  // 6 % faster at 2 (efficiency 0.96 against 0.91 over the medians).
+  e.info.affinity = true;
+  e.info.default_tuning = Tuning{Schedule::affinity, 0};
   e.make = [](const Params& p, const SolverOptions& o) -> std::unique_ptr<Solver> {
 #define MPS_FN(id, ...) &nlist_avx512::id,
     return make_table_solver<NlistState>(p, o, true, {MPS_KERNELS(MPS_FN)});

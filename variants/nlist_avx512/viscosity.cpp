@@ -8,10 +8,11 @@ namespace mps::nlist_avx512 {
 void viscosity(NlistState& s) {
   const Params& p = s.params;
   const int groups = (s.live + 7) / 8;
-#pragma omp parallel for schedule(runtime)
-  for (int g = first_fluid_group(s); g < groups; ++g) {
+  prepare_claims(s, omp_get_max_threads());
+#pragma omp parallel
+  for_groups(s, first_fluid_group(s), groups, [&](int g) {
     const __mmask8 fluid = group_targets(s, g, false);
-    if (!fluid) continue;
+    if (!fluid) return;
     const int k0 = 8 * g;
     const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
     const __m512d ui = _mm512_maskz_loadu_pd(fluid, s.u.data() + k0), vi = _mm512_maskz_loadu_pd(fluid, s.v.data() + k0),
@@ -27,7 +28,7 @@ void viscosity(NlistState& s) {
     _mm512_mask_storeu_pd(s.ax.data() + k0, fluid, _mm512_mul_pd(sx, a1));
     _mm512_mask_storeu_pd(s.ay.data() + k0, fluid, _mm512_mul_pd(sy, a1));
     _mm512_mask_storeu_pd(s.az.data() + k0, fluid, _mm512_mul_pd(sz, a1));
-  }
+  });
 }
 
 }  // namespace mps::nlist_avx512
