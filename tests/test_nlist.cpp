@@ -161,10 +161,12 @@ TEST(NeighbourList, AffinityScheduleGivesTheSameBitsForAnyThreadCount) {
   const Params params = make_params(scene);
   const ParticleSet initial = generate_particles(scene);
   const long steps = 12;
-  const ParticleSet reference = run_steps(resolve_choice("nlist_avx512", "dynamic,64", 1), params, initial, steps);
-  for (int threads : {1, 2, 3, 4}) {
-    const SolverChoice c = resolve_choice("nlist_avx512", "affinity", threads);
-    EXPECT_EQ(checksum(run_steps(c, params, initial, steps)), checksum(reference)) << c.label();
+  for (const char* variant : {"nlist_avx512", "nlist_avx512_mixed"}) {
+    const ParticleSet reference = run_steps(resolve_choice(variant, "dynamic,64", 1), params, initial, steps);
+    for (int threads : {1, 2, 3, 4}) {
+      const SolverChoice c = resolve_choice(variant, "affinity", threads);
+      EXPECT_EQ(checksum(run_steps(c, params, initial, steps)), checksum(reference)) << c.label();
+    }
   }
   omp_set_num_threads(1);
 }

@@ -15,12 +15,12 @@ void collision(NlistMixedState& s) {
   const int n = s.live, groups = (n + 7) / 8;
   const float mass = static_cast<float>(collision_mass(p.collision_coefficient, p.density, p.density));
   s.fluid_density.resize(s.size());
+  prepare_claims(s, omp_get_max_threads());
 #pragma omp parallel
   {
-#pragma omp for schedule(runtime)
-    for (int g = first_fluid_group(s); g < groups; ++g) {
+    for_groups(s, first_fluid_group(s), groups, [&](int g) {
       const __mmask8 fluid = group_targets(s, g, false);
-      if (!fluid) continue;
+      if (!fluid) return;
       const int k0 = 8 * g;
       const __m512 rlim2 = _mm512_set1_ps(static_cast<float>(p.rlim2)), cm = _mm512_set1_ps(mass);
       const Pair uv = own_pairs(s.uv.data(), k0);
@@ -42,9 +42,11 @@ void collision(NlistMixedState& s) {
       };
       stage(s.ax.data(), s.u.data(), dvx), stage(s.ay.data(), s.v.data(), dvy), stage(s.az.data(), s.w.data(), dvz);
       _mm512_mask_storeu_pd(s.fluid_density.data() + k0, fluid, fold_to_double(ni));
-    }
-#pragma omp for schedule(static)
-    for (int k = s.walls(); k < n; ++k)
+    });
+    // The staged velocities committed once every group has read the old ones.
+#pragma omp barrier
+    const auto [lo, hi] = my_part(s, s.walls(), n, 8, omp_get_thread_num(), omp_get_num_threads());
+    for (int k = lo; k < hi; ++k)
       if (s.type[k] == kFluid) s.u[k] = s.ax[k], s.v[k] = s.ay[k], s.w[k] = s.az[k];
   }
   s.fluid_density_ready = true;

@@ -14,6 +14,9 @@ namespace {
 using nlist_avx512::first_fluid_group;
 using nlist_avx512::group_targets;
 using nlist_avx512::without_dry_walls;
+using nlist_avx512::for_groups;
+using nlist_avx512::my_part;
+using nlist_avx512::prepare_claims;
 
 // The first and second floats of 16 pairs.
 struct Pair {

@@ -16,8 +16,9 @@ void pressure(NlistMixedState& s) {
   const int groups = (s.live + 7) / 8;
   const bool fluid_summed = s.fluid_density_ready;
   s.fluid_density_ready = false;
-#pragma omp parallel for schedule(runtime)
-  for (int g = 0; g < groups; ++g) {
+  prepare_claims(s, omp_get_max_threads());
+#pragma omp parallel
+  for_groups(s, 0, groups, [&](int g) {
     const __mmask8 present = group_targets(s, g, true);
     const __mmask8 wet = without_dry_walls(s, g, present);
     const __m512 re = _mm512_set1_ps(static_cast<float>(p.re)), re2 = _mm512_set1_ps(static_cast<float>(p.re2));
@@ -40,7 +41,7 @@ void pressure(NlistMixedState& s) {
                                             _mm512_set1_pd(p.density));
     _mm512_mask_storeu_pd(s.p.data() + 8 * g, present, prs);
     store_z_pressure(s, g, prs);
-  }
+  });
   s.zp_stale = false;
 }
 

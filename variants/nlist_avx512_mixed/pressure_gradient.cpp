@@ -20,10 +20,11 @@ void pressure_gradient(NlistMixedState& s) {
   const Params& p = s.params;
   const int groups = (s.live + 7) / 8;
   const double inv_density = 1.0 / p.density;
-#pragma omp parallel for schedule(runtime)
-  for (int g = first_fluid_group(s); g < groups; ++g) {
+  prepare_claims(s, omp_get_max_threads());
+#pragma omp parallel
+  for_groups(s, first_fluid_group(s), groups, [&](int g) {
     const __mmask8 fluid = group_targets(s, g, false);
-    if (!fluid) continue;
+    if (!fluid) return;
     const int k0 = 8 * g;
     const __m512 re = _mm512_set1_ps(static_cast<float>(p.re)), re2 = _mm512_set1_ps(static_cast<float>(p.re2));
     const __m512 pi = own_pairs(s.zp.data(), k0).b;
@@ -52,7 +53,7 @@ void pressure_gradient(NlistMixedState& s) {
     _mm512_mask_storeu_pd(s.ax.data() + k0, fluid, finish(ax, bx));
     _mm512_mask_storeu_pd(s.ay.data() + k0, fluid, finish(ay, by));
     _mm512_mask_storeu_pd(s.az.data() + k0, fluid, finish(az, bz));
-  }
+  });
 }
 
 }  // namespace mps::nlist_avx512_mixed

@@ -18,6 +18,8 @@ std::vector<VariantEntry> nlist_avx512_mixed_entries() {
             "(P_j - P_i) d q to spare float cancellation; sums folded, the equation of state and "
             "every per-particle result in double; the walls' wall-wall density in double, once.",
             true};
+  e.info.affinity = true;
+  e.info.default_tuning = Tuning{Schedule::affinity, 0};
   e.make = [](const Params& p, const SolverOptions& o) -> std::unique_ptr<Solver> {
 #define MPS_FN(id, ...) &nlist_avx512_mixed::id,
     return make_table_solver<NlistMixedState>(p, o, true, {MPS_KERNELS(MPS_FN)});

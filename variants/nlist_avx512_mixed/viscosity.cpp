@@ -11,10 +11,11 @@ void viscosity(NlistMixedState& s) {
   ensure_pairs(s, true);
   const Params& p = s.params;
   const int groups = (s.live + 7) / 8;
-#pragma omp parallel for schedule(runtime)
-  for (int g = first_fluid_group(s); g < groups; ++g) {
+  prepare_claims(s, omp_get_max_threads());
+#pragma omp parallel
+  for_groups(s, first_fluid_group(s), groups, [&](int g) {
     const __mmask8 fluid = group_targets(s, g, false);
-    if (!fluid) continue;
+    if (!fluid) return;
     const int k0 = 8 * g;
     const __m512 re = _mm512_set1_ps(static_cast<float>(p.re)), re2 = _mm512_set1_ps(static_cast<float>(p.re2));
     const Pair uv = own_pairs(s.uv.data(), k0);
@@ -30,7 +31,7 @@ void viscosity(NlistMixedState& s) {
     _mm512_mask_storeu_pd(s.ax.data() + k0, fluid, _mm512_mul_pd(fold_to_double(sx), a1));
     _mm512_mask_storeu_pd(s.ay.data() + k0, fluid, _mm512_mul_pd(fold_to_double(sy), a1));
     _mm512_mask_storeu_pd(s.az.data() + k0, fluid, _mm512_mul_pd(fold_to_double(sz), a1));
-  }
+  });
 }
 
 }  // namespace mps::nlist_avx512_mixed
