@@ -82,11 +82,11 @@ template <class Range>
 inline void claim_chunks(NlistState& s, int lo, int hi, int chunk, Range&& range) {
   const int threads = omp_get_num_threads(), t = omp_get_thread_num();
   const std::uint64_t walk = s.walk;
-  std::pair<int, int> parts[2] = {my_part(s, lo, hi, 1, t, threads), {}};
   // Chunks of a share stay below 2^16 (the cursor's fields).
   const auto chunk_of = [&](const std::pair<int, int>& part) {
     return std::max(chunk, (part.second - part.first + 65534) / 65535);
   };
+  // Claims one chunk of share q (its part `part`) from the front or the back: its index, or -1.
   const auto claim = [&](int q, const std::pair<int, int>& part, bool front) {
     const int size = chunk_of(part);
     const std::uint64_t chunks = static_cast<std::uint64_t>((part.second - part.first + size - 1) / size);
@@ -104,11 +104,12 @@ inline void claim_chunks(NlistState& s, int lo, int hi, int chunk, Range&& range
     const int size = chunk_of(part);
     range(part.first + c * size, std::min(part.second, part.first + (c + 1) * size));
   };
-  for (int c; (c = claim(t, parts[0], true)) >= 0;) run(parts[0], c);
-  for (int d = 1; d < threads; ++d) {
+  const std::pair<int, int> mine = my_part(s, lo, hi, 1, t, threads);
+  for (int c; (c = claim(t, mine, true)) >= 0;) run(mine, c);
+  for (int d = 1; d < threads; ++d) {  // then the others', in turn
     const int q = (t + d) % threads;
-    parts[1] = my_part(s, lo, hi, 1, q, threads);
-    for (int c; (c = claim(q, parts[1], false)) >= 0;) run(parts[1], c);
+    const std::pair<int, int> theirs = my_part(s, lo, hi, 1, q, threads);
+    for (int c; (c = claim(q, theirs, false)) >= 0;) run(theirs, c);
   }
 }
 
