@@ -107,10 +107,11 @@ def repeat_pairs(results: Results) -> pd.DataFrame:
 
 
 def scaling(results: Results, summary: pd.DataFrame) -> pd.DataFrame:
-    """Per configuration at more than 1 thread (default tunings): the efficiency over the
-    medians, the median, lowest and highest of its repeat pairs' (repeat_pairs), and each
-    kernel's speed-up over its own median at 1 thread (kernels above 1 % of the step)."""
-    rows = with_speedups(default_tunings(results, summary))
+    """Per configuration at more than 1 thread (every tuning: schedules are what scaling
+    compares): the efficiency over the medians, the median, lowest and highest of its repeat
+    pairs' (repeat_pairs), and each kernel's speed-up over its own median at 1 thread (kernels
+    above 1 % of the step)."""
+    rows = with_speedups(summary)
     rows = rows[rows["threads"] > 1]
     pairs = repeat_pairs(results)
     key = ["scene", "variant", "tuning", "precision", "steps", "threads"]

@@ -248,12 +248,14 @@ def test_repeat_pairs_and_scaling_against_hand_computed_values():
     # the unstable soa_avx512 run and static (no 1-thread run) make no pair
     assert set(zip(pairs["variant"], pairs["tuning"])) == {("aos_omp", "dynamic,64"), ("aosoa_avx512", "dynamic,64")}
     table = stats.scaling(r, stats.summarize(r))
-    row = table[table["variant"] == "aos_omp"].iloc[0]
+    row = table[(table["variant"] == "aos_omp") & (table["tuning"] == "dynamic,64")].iloc[0]
     assert row["efficiency"] == pytest.approx(0.9) and row["pairs"] == 3
     assert (row["pair_median"], row["pair_min"], row["pair_max"]) == (
         pytest.approx(9.2 / 10.2), pytest.approx(0.9), pytest.approx(8.9 / 9.8))
     assert row["speedup_pressure"] == pytest.approx(2.55 / 1.35)  # medians of the kernel's seconds
     assert math.isnan(row["speedup_relocate"])  # no time at 1 thread: no ratio
+    static = table[(table["variant"] == "aos_omp") & (table["tuning"] == "static")].iloc[0]
+    assert static["pairs"] == 0 and math.isnan(static["efficiency"])  # no static run at 1 thread
     assert stats.machine_scaling(r) == {}  # the fixture's context has no scaling measured
 
 
