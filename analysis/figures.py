@@ -229,16 +229,17 @@ def figure_scaling(results: Results, summary: pd.DataFrame, out: pathlib.Path):
                   ms=5)
     # The machine's own efficiency on all cores (likwid-bench), where measured.
     # The machine's own efficiency on all cores (likwid-bench), where measured: to the right.
-    lowest = min([1.0] + list(rows["efficiency"].dropna()) + list(pairs["efficiency"].dropna()))
+    points = [1.0] + list(rows["efficiency"].dropna()) + list(pairs["efficiency"].dropna())
+    lowest, highest = min(points), max(points)
     for i, ((name, m), marker) in enumerate(zip(stats.machine_scaling(results).items(), ("s", "D", "^"))):
         ax_e.plot([m["threads"] * (1.08 + 0.04 * i)], [m["median_efficiency"]], marker, color="k", ms=6,
                   mfc="none", label=f"machine: {name.replace('_', ' ')} ({m['median_efficiency']:.2f})")
-        lowest = min(lowest, m["median_efficiency"])
+        lowest, highest = min(lowest, m["median_efficiency"]), max(highest, m["median_efficiency"])
     ax_s.plot(threads, threads, ":", color="0.4", label="ideal")
     ax_e.axhline(1.0, ls=":", color="0.4", label="ideal")
     ax_s.set_ylabel("speed-up over the same variant at 1 thread")
     ax_e.set_ylabel("parallel efficiency (speed-up / threads)")
-    ax_e.set_ylim(max(0.0, lowest - 0.1), 1.1)
+    ax_e.set_ylim(max(0.0, lowest - 0.1), max(1.1, highest + 0.03))
     ax_s.set_title("speed-up")
     ax_e.set_title("parallel efficiency")
     for ax in (ax_s, ax_e):
