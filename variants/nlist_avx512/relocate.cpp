@@ -7,7 +7,8 @@
 // cutoffs drop); kept with compress stores. Built bucket by bucket into a scratch that stays
 // in cache, then transposed group by group (8 consecutive particles, the padded layout's unit)
 // straight into the padded (ELLPACK) lists the kernels read; contiguous ranges of groups, each
-// in a region sized by their candidates, taken dynamically by the threads. In a run update1
+// in a region sized by their candidates, taken dynamically by the threads (under the affinity
+// schedule: each thread its share's chunks, the others' last ones stolen). In a run update1
 // builds it (build_lists) where the fluid has moved to, and relocate only checks update2's
 // moves (update2 measured them); then, as after any move, only the groups holding a list that
 // can have missed a pair are rebuilt (ensure_list).
@@ -353,7 +354,8 @@ void build_range(NlistState& s, const std::vector<unsigned char>& wet, __m512 ra
 // Every group's padded lists, in contiguous ranges of groups of about equal work (by their
 // rooms: a wall's list, from the fluid rows alone, is far cheaper than a fluid particle's),
 // several a thread, taken dynamically: a thread slowed down (this step's lists, or the host)
-// leaves its last ranges to the others. Each range writes its own part of the padded lists, so
+// leaves its last ranges to the others. Under the affinity schedule the build cuts the shares
+// every kernel keeps until the next build, and each thread builds its own share in chunks. Each range writes its own part of the padded lists, so
 // ranges are independent. Where walls have no lists, the groups of walls only are skipped
 // (their dry flags still set). The rooms are summed by a two-level scan, each thread over its
 // own groups, in the same parallel region as the build.
@@ -429,25 +431,6 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
 #pragma omp single
       s.ell.resize(10 * rooms);
     }
-    // The ranges shrink with the work left (each half a thread's share of it, down to a 64th
-    // of a thread's share of the whole), so the threads end close together without paying
-    // for many small ranges throughout (about 20 ranges at 2 threads). Every thread cuts the
-    // same ones.
-    std::vector<int> cut{listless};
-    if (threads == 1) {
-      cut.push_back(groups);
-    } else {
-      const std::size_t smallest = std::max<std::size_t>(rooms / (64 * threads), 1);
-      for (std::size_t done = 0; done < rooms;) {
-        done = std::min(rooms, done + std::max((rooms - done) / (2 * threads), smallest));
-        const int end = done == rooms ? groups
-                                      : static_cast<int>(std::lower_bound(room_before.begin() + listless,
-                                                                          room_before.end() - 1, done) -
-                                                         room_before.begin());
-        if (end > cut.back()) cut.push_back(end);
-      }
-      if (cut.back() < groups) cut.push_back(groups);
-    }
     RangeScratch scratch;
     if (s.affinity) {
       // The affinity schedule: this build's shares (equal rooms), for every kernel until the
@@ -464,6 +447,25 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
         build_range(s, wet, radius2, sorted_now, room_before, g0, g1, scratch);
       });
     } else {
+      // The ranges shrink with the work left (each half a thread's share of it, down to a
+      // 64th of a thread's share of the whole), so the threads end close together without
+      // paying for many small ranges throughout (about 20 ranges at 2 threads). Every thread
+      // cuts the same ones.
+      std::vector<int> cut{listless};
+      if (threads == 1) {
+        cut.push_back(groups);
+      } else {
+        const std::size_t smallest = std::max<std::size_t>(rooms / (64 * threads), 1);
+        for (std::size_t done = 0; done < rooms;) {
+          done = std::min(rooms, done + std::max((rooms - done) / (2 * threads), smallest));
+          const int end = done == rooms ? groups
+                                        : static_cast<int>(std::lower_bound(room_before.begin() + listless,
+                                                                            room_before.end() - 1, done) -
+                                                           room_before.begin());
+          if (end > cut.back()) cut.push_back(end);
+        }
+        if (cut.back() < groups) cut.push_back(groups);
+      }
 #pragma omp for schedule(dynamic, 1)
       for (int q = 0; q < static_cast<int>(cut.size()) - 1; ++q)
         build_range(s, wet, radius2, sorted_now, room_before, cut[q], cut[q + 1], scratch);
