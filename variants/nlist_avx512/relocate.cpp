@@ -399,20 +399,24 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
     } else if (g_lo < g_hi) {
       // Each particle still lies in the bucket it was sorted into: candidates counted once a
       // bucket, 16 buckets at a time, over the keys these groups hold (ascending).
-      const int key_first = key[8 * g_lo], key_last = key[std::min(8 * g_hi, live) - 1];
+      // The walls' keys, then the fluid's, each from its first to its last among these
+      // particles: the buckets between two of a kind's are inside the grid (so are their
+      // rows), those before the first may not be.
+      const int k_first = 8 * g_lo, k_end = std::min(8 * g_hi, live);
+      const int first_fluid = static_cast<int>(std::lower_bound(key + k_first, key + k_end, p.buckets) - key);
       int* const of_key = s.candidates_scratch.data() + slice * t;
-      for (int c = key_first; c <= key_last; c += 16) {
-        // Keys below the fluid's are walls': 0 where walls have no lists.
-        const bool fluid = c >= p.buckets;
-        const int end = fluid ? key_last + 1 : std::min(key_last + 1, p.buckets);
-        const int left = std::min(end - c, 16);
-        const __mmask16 lanes = static_cast<__mmask16>((1u << left) - 1);
-        const __m512i n = fluid || kind_has_lists(s, kWall) ? bucket_candidates_lanes(s, c % p.buckets, lanes, fluid)
-                                                            : _mm512_setzero_si512();
-        _mm512_storeu_si512(of_key + (c - key_first), n);
-        c -= 16 - left;  // a chunk of walls' keys stops at the fluid's first
-      }
-      const int* const candidates_at = of_key - key_first;
+      const int* const candidates_at = of_key - key[k_first];
+      const auto count = [&](int c0, int c1, bool fluid) {  // keys [c0, c1] of one kind
+        for (int c = c0; c <= c1; c += 16) {
+          const __mmask16 lanes = static_cast<__mmask16>((1u << std::min(c1 + 1 - c, 16)) - 1);
+          // 0 for the walls where walls have no lists.
+          const __m512i n = fluid || kind_has_lists(s, kWall) ? bucket_candidates_lanes(s, c % p.buckets, lanes, fluid)
+                                                              : _mm512_setzero_si512();
+          _mm512_storeu_si512(of_key + (c - key[k_first]), n);
+        }
+      };
+      if (first_fluid > k_first) count(key[k_first], key[first_fluid - 1], false);
+      if (first_fluid < k_end) count(key[first_fluid], key[k_end - 1], true);
       for (int g = g_lo; g < g_hi; ++g) {
         int most = 0;
         for (int k = 8 * g; k < std::min(8 * g + 8, live); ++k) most = std::max(most, candidates_at[key[k]]);
