@@ -282,18 +282,19 @@ int run_bench(const BenchConfig& cfg) {
     else if (cfg.tunings.empty()) tunings = {default_tuning_of(v.info).name()};
     else if (cfg.tunings.size() == 1 && cfg.tunings[0] == "all")
       for (const Tuning& t : tunings_of(v)) tunings.push_back(t.name());
-    else
+    else {
+      const auto taken = tunings_of(v);
       for (const auto& t : cfg.tunings) {
         // A tuning only some variants implement (affinity) is skipped where absent; an unknown
         // name still fails below.
         const auto parsed = tuning_from_name(t);
-        const auto taken = tunings_of(v);
         if (parsed && std::find(taken.begin(), taken.end(), *parsed) == taken.end()) {
           std::printf("skipping %s/%s: %s does not implement it\n", name.c_str(), t.c_str(), name.c_str());
           continue;
         }
         tunings.push_back(t);
       }
+    }
     for (const auto& t : tunings)
       for (int n : threads) {
         if (!v.info.tunable && n != 1) continue;

@@ -435,6 +435,11 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
 #pragma omp single
       s.ell.resize(10 * rooms);
     }
+    // The first group whose rooms before it reach `room`: where a cut by work falls.
+    const auto group_at = [&](std::size_t room) {
+      return static_cast<int>(std::lower_bound(room_before.begin() + listless, room_before.end() - 1, room) -
+                              room_before.begin());
+    };
     RangeScratch scratch;
     if (s.affinity) {
       // The affinity schedule: this build's shares (equal rooms), for every kernel until the
@@ -443,9 +448,7 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
       {
         s.share.assign(threads + 1, groups);
         for (int q = 0; q < threads; ++q)
-          s.share[q] = static_cast<int>(std::lower_bound(room_before.begin() + listless, room_before.end() - 1,
-                                                         rooms * q / threads) -
-                                        room_before.begin());
+          s.share[q] = group_at(rooms * q / threads);
       }
       claim_chunks(s, listless, groups, 32, [&](int g0, int g1) {
         build_range(s, wet, radius2, sorted_now, room_before, g0, g1, scratch);
@@ -462,10 +465,7 @@ void build_groups(NlistState& s, const std::vector<unsigned char>& wet, __m512 r
         const std::size_t smallest = std::max<std::size_t>(rooms / (64 * threads), 1);
         for (std::size_t done = 0; done < rooms;) {
           done = std::min(rooms, done + std::max((rooms - done) / (2 * threads), smallest));
-          const int end = done == rooms ? groups
-                                        : static_cast<int>(std::lower_bound(room_before.begin() + listless,
-                                                                            room_before.end() - 1, done) -
-                                                           room_before.begin());
+          const int end = done == rooms ? groups : group_at(done);
           if (end > cut.back()) cut.push_back(end);
         }
         if (cut.back() < groups) cut.push_back(groups);
