@@ -6,7 +6,7 @@ VENV := .venv
 JOBS ?= $(shell nproc)
 # Debian 12 packages the suite builds and runs with.
 APT_PACKAGES := cmake ninja-build g++ make pkg-config libgtest-dev libbenchmark-dev \
-  libeigen3-dev likwid nlohmann-json3-dev libcli11-dev python3-venv
+  libeigen3-dev likwid nlohmann-json3-dev libcli11-dev libhwy-dev python3-venv
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 STAMP := $(shell date -u +%Y%m%d-%H%M%S)-$(shell hostname -s)
 
@@ -43,12 +43,15 @@ configure: $(BUILD)/build.ninja
 build: deps configure
 	cmake --build $(BUILD) -j $(JOBS)
 
+# Ends with one line naming what this CPU could not test and why (mps list --untested).
 test: build venv
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 	MPS_BUILD_DIR=$(abspath $(BUILD)) $(VENV)/bin/python -m pytest -q tests/python
+	@$(BUILD)/mps list --untested
 
 # The variant checks under AddressSanitizer and UBSan (valgrind cannot run AVX-512 code),
-# so an out-of-bounds AoSoA write cannot hide; bucket capacity 8 forces the overflow path.
+# so an out-of-bounds AoSoA write cannot hide; bucket capacity 8 forces the overflow path;
+# then a short run of every SIMD variant this CPU can run.
 ASAN_BUILD ?= build-asan
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 sanitize: deps
@@ -57,9 +60,10 @@ sanitize: deps
 	$(ASAN_BUILD)/tests/mps_tests --gtest_filter='AllVariants*:Check.*:Relocation.*:Buckets.*:StabilityGuard.*:Extremes.*'
 	MPS_NO_PROGRESS=1 $(ASAN_BUILD)/mps check --scene hydrostatic --steps 10 --threads 1,2 --tunings dynamic,64 static
 	MPS_NO_PROGRESS=1 $(ASAN_BUILD)/mps check --scene hydrostatic --steps 10 --threads 2 --tunings dynamic,8 --bucket-capacity 8
-	for v in soa_avx512 soa_avx512_fp32 soa_avx512_mixed aosoa_avx512 aosoa_avx512_fp32 aosoa_avx512_mixed nlist_avx512 nlist_avx512_mixed; do \
+	for v in $$($(ASAN_BUILD)/mps list --names simd); do \
 	  MPS_NO_PROGRESS=1 $(ASAN_BUILD)/mps run --scene hydrostatic --steps 4 --every 2 --threads 2 \
 	    --variant $$v --output $(ASAN_BUILD)/sanitize-output/$$v > /dev/null || exit 1; done
+	@$(ASAN_BUILD)/mps list --untested
 
 validate: build
 	$(BUILD)/mps validate

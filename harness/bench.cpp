@@ -173,7 +173,8 @@ json measure_run(const MeasureRequest& q, bool& interrupted) {
   json rec = {{"schema", 1},
               {"scene", q.scene},
               {"particles", initial.size()},
-              {"variant", std::string(q.choice.variant->info.name)},
+              {"variant", q.choice.variant_name()},
+              {"target", q.choice.target()},
               {"tuning", q.choice.tuning.name()},
               {"precision", q.choice.variant->info.precision},
               {"threads", q.choice.threads},
@@ -298,7 +299,8 @@ int run_bench(const BenchConfig& cfg) {
     for (const auto& t : tunings)
       for (int n : threads) {
         if (!v.info.tunable && n != 1) continue;
-        configurations.push_back(resolve_choice(name, t, n));
+        for (const std::string& isa : targets_to_run(v, cfg.isas, false))
+          configurations.push_back(resolve_choice(name, t, n, isa));
       }
   }
   for (int r = 0; r < cfg.repeat; ++r)
@@ -330,7 +332,7 @@ int run_bench(const BenchConfig& cfg) {
   double estimate = 0;
   int todo = 0;
   for (const PlanItem& it : plan) {
-    if (done.count(record_key(scene.name, std::string(it.choice.variant->info.name), it.choice.tuning.name(),
+    if (done.count(record_key(scene.name, it.choice.variant_name(), it.choice.tuning.name(),
                               it.choice.threads, cfg.steps, it.repeat)))
       continue;
     ++todo;
@@ -354,7 +356,7 @@ int run_bench(const BenchConfig& cfg) {
   int index_in_plan = 0;
   for (const PlanItem& it : plan) {
     ++index_in_plan;
-    const std::string variant(it.choice.variant->info.name), tuning = it.choice.tuning.name();
+    const std::string variant = it.choice.variant_name(), tuning = it.choice.tuning.name();
     const std::string key = record_key(scene.name, variant, tuning, it.choice.threads, cfg.steps, it.repeat);
     if (done.count(key)) continue;
     std::printf("[%d/%zu] %s repeat %d ... ", index_in_plan, plan.size(), it.choice.label().c_str(), it.repeat);

@@ -19,6 +19,7 @@ struct BenchConfig {
   std::vector<std::string> variants;  // empty: every available
   std::vector<std::string> tunings;   // empty: each variant's default; "all": every tuning
   std::vector<int> threads;           // empty: 1, 2, 4, ... and the physical core count
+  std::vector<std::string> isas;      // dispatched variants: each of these targets (empty: the best)
   long steps = 2000;
   int repeat = 1;
   std::filesystem::path out;     // a new directory (default results/<date>-<time>-<host>)

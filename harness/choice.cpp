@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <fstream>
 #include <set>
@@ -13,8 +14,28 @@
 
 namespace mps {
 
-std::string SolverChoice::label() const {
-  return std::string(variant->info.name) + "/" + tuning.name() + "/threads:" + std::to_string(threads);
+namespace {
+std::string upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+}  // namespace
+
+std::string SolverChoice::variant_name() const { return std::string(variant->info.name) + (isa.empty() ? "" : "@" + isa); }
+
+std::string SolverChoice::label() const { return variant_name() + "/" + tuning.name() + "/threads:" + std::to_string(threads); }
+
+std::vector<std::string> targets_to_run(const VariantEntry& v, const std::vector<std::string>& asked, bool every) {
+  if (!v.targets) return {""};
+  if (!asked.empty()) return asked;
+  if (every) return v.targets();
+  return {""};
+}
+
+std::string SolverChoice::target() const {
+  if (!variant->targets) return std::string(variant->info.isa);
+  if (!isa.empty()) return isa;
+  return variant->targets().front();
 }
 
 std::vector<Tuning> tunings_of(const VariantEntry& v) {
@@ -25,7 +46,7 @@ std::vector<Tuning> tunings_of(const VariantEntry& v) {
   return out;
 }
 
-SolverChoice resolve_choice(const std::string& variant, const std::string& tuning, int threads) {
+SolverChoice resolve_choice(const std::string& variant, const std::string& tuning, int threads, const std::string& isa) {
   const VariantEntry* v = find_variant(variant);
   if (!v) {
     std::string known;
@@ -48,7 +69,20 @@ SolverChoice resolve_choice(const std::string& variant, const std::string& tunin
   if (threads < 1) throw BadInput("--threads must be at least 1");
   if (!v->info.tunable && threads != 1)
     throw BadInput("variant '" + variant + "' is serial: it runs on 1 thread only");
-  return {v, t, threads};
+  std::string target, asked = isa;
+  if (const char* e = std::getenv("MPS_ISA"); asked.empty() && e && *e) asked = e;
+  if (!asked.empty() && v->targets) {
+    const auto runnable = v->targets();
+    const auto same = [&](const std::string& name) { return upper(name) == upper(asked); };
+    const auto found = std::find_if(runnable.begin(), runnable.end(), same);
+    if (found == runnable.end()) {
+      std::string names;
+      for (const auto& n : runnable) names += " " + n;
+      throw BadInput("variant '" + variant + "' cannot run target '" + asked + "' on this CPU; it runs:" + names);
+    }
+    target = *found;
+  }
+  return {v, t, threads, target};
 }
 
 int physical_cores() {

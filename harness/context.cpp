@@ -152,6 +152,11 @@ nlohmann::json catalogue_json() {
                              {"available", a.available}, {"reason", a.reason},
                              {"tunings", tunings}, {"default_tuning", default_tuning_of(v.info).name()},
                              {"kernels", sharing}});
+    if (v.targets) {  // dispatched: what this CPU runs, best first, and what a run takes by default
+      const auto targets = v.targets();
+      j["variants"].back()["targets"] = targets;
+      j["variants"].back()["target"] = a.available ? resolve_choice(std::string(v.info.name), "", 1).target() : "";
+    }
   }
   for (const Tuning& t : kTunings) j["tunings"].push_back(t.name());
   return j;

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <algorithm>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -22,6 +24,7 @@
 #include "harness/validate.hpp"
 #include "kernels/particles.hpp"
 #include "kernels/scene.hpp"
+#include "variants/common/hwy_targets.hpp"
 #include "variants/registry.hpp"
 
 namespace {
@@ -150,7 +153,8 @@ int cmd_run(const RunArgs& a) {
     nlohmann::json j = {
         {"scene", s.name},
         {"particles", r.particles},
-        {"variant", v.info.name},
+        {"variant", choice.variant_name()},
+        {"target", choice.target()},
         {"precision", v.info.precision},
         {"tuning", choice.tuning.name()},
         {"threads", choice.threads},
@@ -189,9 +193,45 @@ int cmd_run(const RunArgs& a) {
   return kOk;
 }
 
-int cmd_list(bool json) {
+struct ListArgs {
+  bool json = false, untested = false;
+  std::string names;  // "", "available" or "simd"
+};
+
+// One line: what this CPU cannot run, and why (the end of make test).
+void print_untested(const nlohmann::json& catalogue) {
+  std::map<std::string, std::string> by_reason;  // reason -> variants
+  for (const auto& v : catalogue["variants"])
+    if (!v["available"].get<bool>()) (by_reason[v["reason"].get<std::string>()] += " ") += v["name"].get<std::string>();
+  std::string line;
+  // Highway targets compiled in that this CPU (or MPS_FORCE_NO_AVX512) does not run.
+  std::string targets;
+  const auto runnable = runnable_hwy_targets();
+  for (const HwyTarget& t : compiled_hwy_targets())
+    if (std::none_of(runnable.begin(), runnable.end(), [&](const HwyTarget& r) { return r.bit == t.bit; }))
+      targets += " " + t.name;
+  if (!targets.empty()) line = "Highway targets" + targets + " (not run by this CPU)";
+  if (by_reason.empty() && line.empty()) {
+    std::printf("Not tested on this CPU: nothing (every variant and Highway target ran here).\n");
+    return;
+  }
+  for (const auto& [reason, names] : by_reason) line += (line.empty() ? "" : "; ") + names.substr(1) + " (" + reason + ")";
+  std::printf("Not tested on this CPU: %s.\n", line.c_str());
+}
+
+int cmd_list(const ListArgs& a) {
   const nlohmann::json j = catalogue_json();
-  if (json) {
+  if (a.untested) {
+    print_untested(j);
+    return kOk;
+  }
+  if (!a.names.empty()) {  // one name a line, for scripts
+    for (const auto& v : j["variants"])
+      if (v["available"].get<bool>() && (a.names == "available" || v["isa"] != "scalar"))
+        std::printf("%s\n", v["name"].get<std::string>().c_str());
+    return kOk;
+  }
+  if (a.json) {
     std::cout << j.dump(2) << "\n";
     return kOk;
   }
@@ -208,6 +248,12 @@ int cmd_list(bool json) {
     std::string t;
     for (const auto& n : v["tunings"]) t += " " + n.get<std::string>();
     std::printf("    tunings:%s (default %s)\n", t.c_str(), v["default_tuning"].get<std::string>().c_str());
+    if (v.contains("targets")) {
+      std::string names;
+      for (const auto& n : v["targets"]) names += " " + n.get<std::string>();
+      std::printf("    Highway target: %s (this CPU runs:%s; --isa or MPS_ISA picks another)\n",
+                  v["target"].get<std::string>().c_str(), names.c_str());
+    }
     for (const auto& [k, how] : v["kernels"].items())
       if (how != "own") std::printf("    %-18s %s\n", k.c_str(), how.get<std::string>().c_str());
   }
@@ -219,6 +265,7 @@ struct CheckArgs {
   long steps = 20;
   std::vector<std::string> variants, tunings;
   std::vector<int> threads;
+  std::vector<std::string> isas;  // dispatched variants' targets (default: every one this CPU runs)
   int bucket_capacity = 0;
 };
 
@@ -245,7 +292,8 @@ int cmd_check(const CheckArgs& a) {
         continue;
       for (int n : threads) {
         if (!v.info.tunable && n != 1) continue;
-        runs.push_back(resolve_choice(std::string(v.info.name), t.name(), n));
+        for (const std::string& isa : targets_to_run(v, a.isas, true))
+          runs.push_back(resolve_choice(std::string(v.info.name), t.name(), n, isa));
       }
     }
   }
@@ -348,6 +396,9 @@ int main(int argc, char** argv) {
   run->add_option("--variant", run_args.variant, "variant (default aos_serial; see mps list)");
   run->add_option("--tuning", run_args.tuning, "OpenMP schedule of the neighbour loops (default: the variant's, see mps list)");
   run->add_option("--threads", run_args.threads, "OpenMP threads (default 1)")->check(kPositive);
+  std::string one_isa;  // run, sweep: exported as MPS_ISA, which every solver choice reads
+  const char* isa_help = "Highway variants: the target to run (default: the best this CPU runs; see mps list)";
+  run->add_option("--isa", one_isa, isa_help);
   run->add_option("--bucket-capacity", run_args.bucket_capacity,
                   "AoSoA slots per bucket to start with (default: from the initial state)")
       ->check(kPositive);
@@ -372,9 +423,12 @@ int main(int argc, char** argv) {
   val->add_option("--only", only, "run only these checks: " + validation_groups())
       ->check(CLI::IsMember(validation_group_list()));
 
-  bool list_json = false;
+  ListArgs list_args;
   auto* list = app.add_subcommand("list", "kernels, variants, tunings, availability");
-  list->add_flag("--json", list_json, "print JSON");
+  list->add_flag("--json", list_args.json, "print JSON");
+  list->add_option("--names", list_args.names, "only the names of the variants this CPU can run: available or simd")
+      ->check(CLI::IsMember({"available", "simd"}));
+  list->add_flag("--untested", list_args.untested, "one line: what this CPU cannot run, and why");
 
   CheckArgs check_args;
   auto* check = app.add_subcommand("check", "every variant, tuning and thread count against aos_serial");
@@ -384,6 +438,8 @@ int main(int argc, char** argv) {
   check->add_option("--tunings", check_args.tunings, "tunings, space separated (default: all)");
   check->add_option("--threads", check_args.threads, "thread counts (default: 1 and all cores)")->delimiter(',')->check(kPositive);
   check->add_option("--bucket-capacity", check_args.bucket_capacity, "AoSoA slots per bucket to start with")->check(kPositive);
+  check->add_option("--isa", check_args.isas, "Highway variants: the targets, comma-separated (default: every one this CPU runs)")
+      ->delimiter(',');
 
   BenchConfig bench_cfg;
   std::string bench_threads, summarize_dir;
@@ -393,6 +449,10 @@ int main(int argc, char** argv) {
   bench->add_option("--tunings", bench_cfg.tunings, "tunings, space separated, or all (default: each variant's default)");
   bench->add_option("--threads", bench_threads, "comma-separated thread counts or all (default: 1, 2, 4, ... and all cores)");
   bench->add_option("--steps", bench_cfg.steps, "steps per run (default 2000)")->check(kPositive);
+  bench->add_option("--isa", bench_cfg.isas,
+                    "Highway variants: the targets, comma-separated, each run side by side as variant@TARGET "
+                    "(default: the best this CPU runs)")
+      ->delimiter(',');
   bench->add_option("--repeat", bench_cfg.repeat, "repeats of each configuration (default 1)")->check(kPositive);
   bench->add_option("--out", bench_cfg.out, "new results directory (default results/<date>-<time>-<host>)");
   bench->add_option("--resume", bench_cfg.resume, "continue this results directory, skipping records done");
@@ -406,15 +466,16 @@ int main(int argc, char** argv) {
                     "--offset away), stability (a dt sweep at each --spacings factor)")
       ->check(CLI::IsMember(sweep_kinds()));
   sweep->add_option("--scene", sweep_cfg.scene, "a dam-break scene (default textbook_19136)");
-  sweep->add_option("--variant", sweep_cfg.variant, "variant (default aosoa_avx512)");
+  sweep->add_option("--variant", sweep_cfg.variant, "variant (default: the fastest fp64 variant this CPU runs)");
   sweep->add_option("--variants", sweep_cfg.variants,
-                    "precision: variants, fp64 first (default aosoa_avx512,soa_avx512 and the _mixed and _fp32 of each)")
+                    "precision: variants, fp64 first (default: every SIMD variant this CPU runs, fp64 first)")
       ->delimiter(',');
   sweep->add_option("--spacings", sweep_cfg.spacings, "stability: factors of l0, increasing (default 1,1.25,2.5)")
       ->delimiter(',')->check(kPositive);
   sweep->add_option("--offset", sweep_cfg.offset,
                     "precision: also run with the tank moved this far along x, y and z, m (default 1000; 0: no)");
   sweep->add_option("--threads", sweep_cfg.threads, "threads (default all cores)")->check(kPositive);
+  sweep->add_option("--isa", one_isa, isa_help);
   sweep->add_option("--factors", sweep_cfg.factors,
                     "increasing, the first is the reference: dt factors (default 0.5,1,1.5,2,3,4,6,8,12,16) or, "
                     "for spacing, l0 factors (default 0.5,0.625,1,1.25,2.5)")
@@ -429,9 +490,10 @@ int main(int argc, char** argv) {
     int code = app.exit(e);
     return code == 0 ? kOk : kBadInput;
   }
+  if (!one_isa.empty()) setenv("MPS_ISA", one_isa.c_str(), 1);
   try {
     if (*info) return cmd_info(info_scene, info_json);
-    if (*list) return cmd_list(list_json);
+    if (*list) return cmd_list(list_args);
     if (*check) return cmd_check(check_args);
     if (*sweep) {
       sweep_cfg.progress = progress_wanted();

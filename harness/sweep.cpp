@@ -133,6 +133,15 @@ std::vector<double> increasing(std::vector<double> v, const std::vector<double>&
   return v;
 }
 
+std::vector<std::string> default_precision_variants() {
+  std::vector<std::string> names;
+  for (const char* precision : {"fp64", "mixed", "fp32"})
+    for (const VariantEntry* v : available_by_speed(precision))
+      if (v->info.isa != "scalar") names.emplace_back(v->info.name);
+  if (names.empty() || find_variant(names[0])->info.precision != "fp64") names.insert(names.begin(), "aos_omp");
+  return names;
+}
+
 std::vector<Point> plan(const SweepConfig& cfg, const Scene& base) {
   std::vector<Point> points;
   if (cfg.kind == "dt" || cfg.kind == "stability") {
@@ -168,11 +177,10 @@ std::vector<Point> plan(const SweepConfig& cfg, const Scene& base) {
     }
   } else if (cfg.kind == "precision") {
     std::vector<std::string> names = cfg.variants;
-    // soa_avx512: a second fp64 run, differing only in summation order, is the floor that
-    // round-off alone reaches in this chaotic flow.
-    if (names.empty())
-      names = {"aosoa_avx512",     "soa_avx512",      "aosoa_avx512_mixed", "aosoa_avx512_fp32",
-               "soa_avx512_mixed",  "soa_avx512_fp32", "nlist_avx512",       "nlist_avx512_mixed"};
+    // Every SIMD variant this CPU runs, the fp64 ones first (fastest first): a second fp64 run,
+    // differing only in summation order, is the floor that round-off alone reaches in this
+    // chaotic flow.
+    if (names.empty()) names = default_precision_variants();
     const VariantEntry* first = find_variant(names[0]);
     if (!first || first->info.precision != "fp64")
       throw BadInput("--variants: the first (the reference) must be an fp64 variant");
@@ -195,7 +203,9 @@ std::vector<Point> plan(const SweepConfig& cfg, const Scene& base) {
 
 std::vector<std::string> sweep_kinds() { return {"dt", "spacing", "terms", "precision", "stability"}; }
 
-int run_sweep(const SweepConfig& cfg) {
+int run_sweep(const SweepConfig& asked) {
+  SweepConfig cfg = asked;
+  if (cfg.variant.empty()) cfg.variant = std::string(available_by_speed("fp64").front()->info.name);
   const fs::path dir = cfg.out.empty() ? default_results_dir("-sweep-" + cfg.kind) : cfg.out;
   if (fs::exists(dir)) throw BadInput("output directory " + dir.string() + " exists; results are never overwritten");
   const Scene base = load_scene(cfg.scene, fs::path(MPS_SOURCE_DIR) / "scenes");

@@ -21,8 +21,8 @@ namespace mps {
 struct SweepConfig {
   std::string kind = "dt";
   std::string scene = "textbook_19136";
-  std::string variant = "aosoa_avx512";  // dt, spacing, terms, stability
-  std::vector<std::string> variants;     // precision (default aosoa_avx512, soa_avx512, their _mixed, _fp32)
+  std::string variant;                // dt, spacing, terms, stability (default: the fastest fp64 one here)
+  std::vector<std::string> variants;  // precision (default: every available SIMD variant, fp64 first)
   int threads = 0;                       // 0: all physical cores
   std::vector<double> factors;           // dt, spacing, stability (dt factors)
   std::vector<double> spacings;          // stability: factors of l0

@@ -51,9 +51,9 @@ TEST(KernelBenchmarks, RepeatedKernelsDoNotDrift) {
   Scene scene = test::reference_scene("hydrostatic");
   const Params params = make_params(scene);
   const ParticleSet initial = generate_particles(scene);
-  for (const auto& v : variants()) {
-    if (!v.availability().available) continue;
-    auto solver = v.make(params, SolverOptions{2, v.info.tunable ? kDefaultTuning : kSerialTuning, 0});
+  for (const test::Runnable& r : test::runnable_variants()) {
+    const VariantEntry& v = *r.v;
+    auto solver = v.make(params, SolverOptions{2, v.info.tunable ? kDefaultTuning : kSerialTuning, 0, r.isa});
     solver->load(initial);
     for (int step = 0; step < 5; ++step)
       for (Kernel k : kStepKernels) solver->run(k);
@@ -64,14 +64,14 @@ TEST(KernelBenchmarks, RepeatedKernelsDoNotDrift) {
       const bool drifts = k == Kernel::update1 || k == Kernel::collision || k == Kernel::update2;
       if (drifts) solver->assign(*snapshot);
       solver->run(k);
-      EXPECT_EQ(checksum(solver->canonical()), checksum(first)) << v.info.name << " " << name(k);
+      EXPECT_EQ(checksum(solver->canonical()), checksum(first)) << r.name() << " " << name(k);
       // update1 moves particles again when repeated: the snapshot really is needed. (update2
       // repeated adds a zeroed acceleration, so it must be restored to keep its real input.)
       if (k == Kernel::update1) {
         solver->assign(*snapshot);
         solver->run(k);
         solver->run(k);
-        EXPECT_NE(checksum(solver->canonical()), checksum(first)) << v.info.name << " " << name(k);
+        EXPECT_NE(checksum(solver->canonical()), checksum(first)) << r.name() << " " << name(k);
       }
       solver->assign(*snapshot);
       solver->run(k);  // leave the state one kernel further, as in a step

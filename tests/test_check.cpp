@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "harness/check.hpp"
 #include "kernels/reference.hpp"
@@ -27,12 +28,14 @@ TEST(Check, EveryAvailableVariantAgreesAtOneAndTwoThreads) {
   const SolverChoice reference = resolve_choice("aos_serial", "", 1);
   const ParticleSet ref = run_steps(reference, c.params, c.initial, 20);
   int compared = 0;
-  for (const auto& v : variants()) {
-    if (!v.availability().available) continue;
+  std::set<std::string> ran{"aos_serial"};
+  for (const test::Runnable& r : test::runnable_variants()) {
+    const VariantEntry& v = *r.v;
+    ran.insert(r.name());
     for (int threads : {1, 2}) {
       if (!v.info.tunable && threads > 1) continue;
       for (const char* tuning : {"static", "dynamic,1", "guided"}) {
-        const SolverChoice choice = resolve_choice(std::string(v.info.name), v.info.tunable ? tuning : "", threads);
+        const SolverChoice choice = resolve_choice(std::string(v.info.name), v.info.tunable ? tuning : "", threads, r.isa);
         const StateDifference d = compare_states(ref, run_steps(choice, c.params, c.initial, 20), c.params.l0);
         EXPECT_TRUE(within(d, CheckTolerances::for_steps(20, v.info.precision))) << choice.label() << ": pos " << d.position_l0
                                                   << " vel " << d.velocity << " prs " << d.pressure;
@@ -42,6 +45,7 @@ TEST(Check, EveryAvailableVariantAgreesAtOneAndTwoThreads) {
     }
   }
   EXPECT_GE(compared, 3);
+  test::skip_unless_compared(ran);
 }
 
 // Runs `before` steps, applies the fault to the state, runs the rest, compares with the

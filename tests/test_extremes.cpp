@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <set>
 
 #include "harness/check.hpp"
 #include "harness/cost_model.hpp"
@@ -48,12 +49,14 @@ void expect_all_variants_agree(const Case& c, long steps, const char* what) {
   const ParticleSet ref = run_steps(resolve_choice("aos_serial", "", 1), c.params, c.state, steps);
   ASSERT_TRUE(all_finite(ref)) << what << ": aos_serial";
   int compared = 0;
-  for (const auto& v : variants()) {
-    if (!v.availability().available) continue;
+  std::set<std::string> ran{"aos_serial"};
+  for (const test::Runnable& r : test::runnable_variants()) {
+    const VariantEntry& v = *r.v;
+    ran.insert(r.name());
     for (int threads : {1, 2}) {
       if (!v.info.tunable && threads > 1) continue;
       for (int capacity : {0, 8}) {
-        const SolverChoice choice = resolve_choice(std::string(v.info.name), v.info.tunable ? "dynamic,1" : "", threads);
+        const SolverChoice choice = resolve_choice(std::string(v.info.name), v.info.tunable ? "dynamic,1" : "", threads, r.isa);
         const ParticleSet got = run_steps(choice, c.params, c.state, steps, capacity);
         EXPECT_TRUE(all_finite(got)) << what << ": " << choice.label();
         const StateDifference d = compare_states(ref, got, c.params.l0);
@@ -65,6 +68,7 @@ void expect_all_variants_agree(const Case& c, long steps, const char* what) {
     }
   }
   EXPECT_GE(compared, 2) << what;
+  test::skip_unless_compared(ran, what);
 }
 
 // Semi-implicit Euler from rest: v_n = n g dt, z_n = z_0 + g dt^2 n (n + 1) / 2.
@@ -73,14 +77,14 @@ TEST(Extremes, SingleParticleFallsAsSemiImplicitEuler) {
   const double z0 = 9 * c.params.l0;
   add(c.state, kFluid, 5 * c.params.l0, 5 * c.params.l0, z0);
   const long steps = 200;  // 0.1 s: it falls 4.9 cm of the 18 cm available
-  for (const auto& v : variants()) {
-    if (!v.availability().available) continue;
-    const ParticleSet s = run_steps(resolve_choice(std::string(v.info.name), "", 1), c.params, c.state, steps);
+  for (const test::Runnable& r : test::runnable_variants()) {
+    const VariantEntry& v = *r.v;
+    const ParticleSet s = run_steps(resolve_choice(std::string(v.info.name), "", 1, r.isa), c.params, c.state, steps);
     const double g = c.params.gravity[2], dt = c.params.dt;
     const double w = steps * g * dt, z = z0 + g * dt * dt * steps * (steps + 1) / 2.0;
     const double tol = 1e-13 * precision_scale(v.info.precision);
-    EXPECT_NEAR(s.vel[2], w, tol * std::abs(w)) << v.info.name;
-    EXPECT_NEAR(s.pos[2], z, tol * z0) << v.info.name;
+    EXPECT_NEAR(s.vel[2], w, tol * std::abs(w)) << r.name();
+    EXPECT_NEAR(s.pos[2], z, tol * z0) << r.name();
     EXPECT_EQ(s.vel[0], 0.0);
     // Untouched: x stays as stored (fp32 stores it in float).
     const double x0 = 5 * c.params.l0;
@@ -173,9 +177,9 @@ TEST(Extremes, GuardCatchesBlowUpsEarly) {
     scene.dt *= b.dt_factor;
     scene.physics.sound_speed = b.sound_speed;
     const Params params = make_params(scene);
-    for (const auto& v : variants()) {
-      if (!v.availability().available) continue;
-      auto solver = v.make(params, {});
+    for (const test::Runnable& runnable : test::runnable_variants()) {
+      const VariantEntry& v = *runnable.v;
+      auto solver = v.make(params, runnable.options());
       ParticleSet s = generate_particles(scene);
       for (std::size_t i = 0; i < s.size() && b.kick > 0; ++i)
         if (s.type[i] == kFluid) {
@@ -185,10 +189,10 @@ TEST(Extremes, GuardCatchesBlowUpsEarly) {
       solver->load(s);
       RunSettings cfg;
       cfg.steps = 100;
-      cfg.output_dir = testing::TempDir() + "/mps_guard_" + std::string(v.info.name);
+      cfg.output_dir = testing::TempDir() + "/mps_guard_" + runnable.name();
       const RunResult r = run_simulation(*solver, params, cfg);
-      ASSERT_TRUE(r.instability.has_value()) << v.info.name;
-      EXPECT_LE(r.unstable_step, 20) << v.info.name << ": " << r.instability->reason;
+      ASSERT_TRUE(r.instability.has_value()) << runnable.name();
+      EXPECT_LE(r.unstable_step, 20) << runnable.name() << ": " << r.instability->reason;
       EXPECT_NE(r.instability->reason.find(b.reason), std::string::npos) << r.instability->reason;
       std::filesystem::remove_all(cfg.output_dir);
     }
@@ -246,9 +250,9 @@ TEST(ModelOnlyWhatIsNeeded, SkippingDryWallsChangesNothing) {
   EXPECT_LT(computed, 0.5 * all);                       // most walls are dry at the start
   EXPECT_GT(computed, initial.count(kFluid) + 1000.0);  // walls touching the water are not
   int compared = 0;
-  for (const auto& v : variants()) {
-    if (!v.availability().available) continue;
-    const SolverChoice choice = resolve_choice(std::string(v.info.name), "", v.info.tunable ? 2 : 1);
+  for (const test::Runnable& r : test::runnable_variants()) {
+    const VariantEntry& v = *r.v;
+    const SolverChoice choice = resolve_choice(std::string(v.info.name), "", v.info.tunable ? 2 : 1, r.isa);
     const ParticleSet a = run_steps(choice, full, initial, steps), b = run_steps(choice, skip, initial, steps);
     EXPECT_EQ(checksum(a), checksum(b)) << choice.label();
     const StateDifference d = compare_states(a, b, full.l0);

@@ -8,6 +8,7 @@
 #include "harness/kernel_check.hpp"
 #include "kernels/reference.hpp"
 #include "variants/aos_serial/kernels.hpp"
+#include "variants/common/hwy_targets.hpp"
 #include "variants/registry.hpp"
 
 namespace mps {
@@ -15,17 +16,41 @@ namespace {
 
 class KernelsAgainstBruteForce : public ::testing::TestWithParam<std::string> {};
 
+// The parameter names a variant, or a Highway variant at one target (nlist_hwy@AVX2): its
+// solver options, or a skip when this CPU cannot run it.
+struct Param {
+  const VariantEntry* v;
+  SolverOptions options;
+};
+Param param_of(const std::string& name) {
+  const auto at = name.find('@');
+  const VariantEntry* v = find_variant(name.substr(0, at));
+  SolverOptions o;
+  if (at != std::string::npos) o.isa = name.substr(at + 1);
+  return {v, o};
+}
+#define MPS_SKIP_UNLESS_RUNNABLE(p)                                                                    \
+  do {                                                                                              \
+    if (!(p).v->availability().available) GTEST_SKIP() << (p).v->availability().reason;              \
+    if (!(p).options.isa.empty()) {                                                                 \
+      const auto runs = (p).v->targets();                                                           \
+      if (std::find(runs.begin(), runs.end(), (p).options.isa) == runs.end())                       \
+        GTEST_SKIP() << "this CPU does not run the Highway target " << (p).options.isa;             \
+    }                                                                                               \
+  } while (0)
+
 TEST_P(KernelsAgainstBruteForce, EveryKernelOnEveryCloud) {
-  const VariantEntry* v = find_variant(GetParam());
+  const Param prm = param_of(GetParam());
+  const VariantEntry* v = prm.v;
   ASSERT_NE(v, nullptr);
-  if (!v->availability().available) GTEST_SKIP() << v->availability().reason;
+  MPS_SKIP_UNLESS_RUNNABLE(prm);
   for (auto spec : {reference::CloudSpec{.jitter = 0.0}, reference::CloudSpec{.jitter = 0.35, .seed = 7},
                     reference::CloudSpec{.random = true, .seed = 11},
                     reference::CloudSpec{.nx = 5, .ny = 17, .nz = 6, .jitter = 0.2, .speed = 2.0, .seed = 21}}) {
     reference::Cloud cloud = reference::make_cloud(spec);
-    std::vector<KernelDifference> diffs = compare_with_reference(*v, cloud);
+    std::vector<KernelDifference> diffs = compare_with_reference(*v, cloud, prm.options);
     if (!spec.random)  // random clouds put pairs 0.3 l0 apart: they explode in one step
-      for (const KernelDifference& k : compare_steps_with_reference(*v, cloud, 3)) diffs.push_back(k);
+      for (const KernelDifference& k : compare_steps_with_reference(*v, cloud, 3, prm.options)) diffs.push_back(k);
     for (const KernelDifference& k : diffs) {
       EXPECT_LT(k.max_relative, kernel_tolerance(v->info.precision)) << name(k.kernel) << " step " << k.step << " (" << k.field << ")";
       EXPECT_TRUE(k.types_equal) << name(k.kernel) << " step " << k.step;
@@ -34,7 +59,7 @@ TEST_P(KernelsAgainstBruteForce, EveryKernelOnEveryCloud) {
     std::size_t ghosts0 = cloud.state.count(kGhost);
     EXPECT_GT(cloud.state.size(), 0u);
     for (Kernel k : {Kernel::update1, Kernel::update2}) {
-      auto solver = v->make(cloud.params, {});
+      auto solver = v->make(cloud.params, prm.options);
       solver->load(cloud.state);
       solver->run(Kernel::bucket);
       solver->run(Kernel::relocate);
@@ -64,12 +89,13 @@ reference::Cloud coincident_cloud() {
 }
 
 TEST_P(KernelsAgainstBruteForce, CoincidentParticlesStayFinite) {
-  const VariantEntry* v = find_variant(GetParam());
-  if (!v->availability().available) GTEST_SKIP() << v->availability().reason;
+  const Param prm = param_of(GetParam());
+  const VariantEntry* v = prm.v;
+  MPS_SKIP_UNLESS_RUNNABLE(prm);
   const reference::Cloud cloud = coincident_cloud();
-  for (const KernelDifference& k : compare_with_reference(*v, cloud))
+  for (const KernelDifference& k : compare_with_reference(*v, cloud, prm.options))
     EXPECT_LT(k.max_relative, kernel_tolerance(v->info.precision)) << name(k.kernel) << " (" << k.field << ")";
-  auto solver = v->make(cloud.params, {});
+  auto solver = v->make(cloud.params, prm.options);
   solver->load(cloud.state);
   for (Kernel k : kStepKernels) solver->run(k);
   const ParticleSet& s = solver->canonical();
@@ -78,13 +104,25 @@ TEST_P(KernelsAgainstBruteForce, CoincidentParticlesStayFinite) {
   EXPECT_GT(*std::max_element(s.prs.begin(), s.prs.end()), 0.0);
 }
 
+// Every variant, and every Highway variant once per target compiled in (the same test names on
+// every CPU; those it cannot run are skipped with the reason).
 std::vector<std::string> variant_names() {
   std::vector<std::string> names;
-  for (const auto& v : variants()) names.emplace_back(v.info.name);
+  for (const auto& v : variants()) {
+    if (!v.targets) {
+      names.emplace_back(v.info.name);
+      continue;
+    }
+    for (const HwyTarget& t : compiled_hwy_targets()) names.push_back(std::string(v.info.name) + "@" + t.name);
+  }
   return names;
 }
 INSTANTIATE_TEST_SUITE_P(AllVariants, KernelsAgainstBruteForce, ::testing::ValuesIn(variant_names()),
-                         [](const auto& info) { return info.param; });
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           std::replace(n.begin(), n.end(), '@', '_');
+                           return n;
+                         });
 
 TEST(KernelCheck, DetectsAWrongRadius) {
   // The comparison must be able to fail: a variant given a 5 % smaller radius differs.

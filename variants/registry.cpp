@@ -1,6 +1,8 @@
 // Collects the variant entries; the list of variants comes from the variant folders (CMake).
 #include "variants/registry.hpp"
 
+#include <algorithm>
+
 namespace mps {
 
 // Each variants/<name>/variant.cpp defines <name>_entries(): the variants that folder builds
@@ -25,6 +27,15 @@ const VariantEntry* find_variant(std::string_view name) {
   for (const auto& v : variants())
     if (v.info.name == name) return &v;
   return nullptr;
+}
+
+std::vector<const VariantEntry*> available_by_speed(std::string_view precision) {
+  std::vector<const VariantEntry*> out;
+  for (const auto& v : variants())
+    if ((precision.empty() || v.info.precision == precision) && v.availability().available) out.push_back(&v);
+  std::stable_sort(out.begin(), out.end(),
+                   [](const VariantEntry* a, const VariantEntry* b) { return a->info.speed_rank < b->info.speed_rank; });
+  return out;
 }
 
 }  // namespace mps

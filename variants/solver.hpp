@@ -47,6 +47,7 @@ struct SolverOptions {
   int threads = 1;
   Tuning tuning = kSerialTuning;  // OpenMP schedule of the neighbour loops
   int bucket_capacity = 0;        // AoSoA slots per bucket; 0: from the initial state
+  std::string isa;                // dispatched variants: the target ("" the best this CPU runs, or MPS_ISA)
 };
 
 struct VariantInfo {
@@ -59,6 +60,9 @@ struct VariantInfo {
   bool tunable;                  // takes the OpenMP tunings (else only "none")
   bool affinity = false;         // implements the affinity schedule (else not offered)
   Tuning default_tuning = kDefaultTuning;  // what a tunable variant runs when not told
+  // Its place by speed in the committed side-by-side runs (1 the fastest): the sweeps take
+  // the fastest this CPU can run.
+  int speed_rank = 100;
 };
 
 // The tuning a variant runs when none is asked for: "none" for serial ones.
@@ -79,6 +83,9 @@ struct VariantEntry {
   // For each kernel: empty when the variant has its own implementation, else what it
   // honestly shares or why it does nothing.
   std::array<std::string_view, kKernelCount> sharing;
+  // Variants dispatched at run time (Highway): the targets this CPU runs, best first; null for
+  // variants of one instruction set.
+  std::vector<std::string> (*targets)() = nullptr;
 };
 
 }  // namespace mps

@@ -16,7 +16,6 @@ def test_dt_sweep_records_front_errors_and_stops_when_unstable(run_mps, tmp_path
     out = tmp_path / "sweep"
     r = run_mps("sweep", "--scene", "textbook_19136", "--factors", "1,8,16", "--threads", "2", "--until-front",
                 "--out", out)
-    _skip_without_avx512(r)
     assert r.returncode == 0, r.stdout + r.stderr
     assert check_directory(out) == []
     recs = [json.loads(line) for line in (out / "runs.jsonl").read_text().splitlines()]
@@ -76,7 +75,6 @@ def test_terms_sweep_measures_each_option_against_the_full_model(run_mps, tmp_pa
     out = tmp_path / "terms"
     r = run_mps("sweep", "--kind", "terms", "--scene", "textbook_19136", "--threads", "2", "--until-front",
                 "--out", out)
-    _skip_without_avx512(r)
     assert r.returncode == 0, r.stdout + r.stderr
     assert check_directory(out) == []
     recs = {rec["sweep"]["label"]: rec for rec in _records(out)}

@@ -11,6 +11,7 @@ std::vector<VariantEntry> aos_omp_entries() {
             "buckets, every particle loop under omp parallel for; neighbour loops take the "
             "tuning's schedule, update loops are static.",
             true};
+  e.info.speed_rank = 5;
   e.make = [](const Params& p, const SolverOptions& o) -> std::unique_ptr<Solver> {
 #define MPS_FN(id, ...) &aos_omp::id,
     return make_table_solver<AosState>(p, o, true, {MPS_KERNELS(MPS_FN)});

@@ -10,6 +10,7 @@ std::vector<VariantEntry> aos_serial_entries() {
             "Reference: the textbook's EMPS code ported as it is; AoS Pos[3i+k], linked-list "
             "buckets walked in z, y, x order, double precision, one thread.",
             false};
+  e.info.speed_rank = 6;
   e.make = [](const Params& p, const SolverOptions& o) -> std::unique_ptr<Solver> {
 #define MPS_FN(id, ...) &aos_serial::id,
     return make_table_solver<AosState>(p, o, false, {MPS_KERNELS(MPS_FN)});

@@ -16,6 +16,7 @@ std::vector<VariantEntry> aosoa_avx512_entries() {
             "masks; updates mirror into the slots; capacity from the initial state, grown (and "
             "counted) on overflow; OpenMP over particles with the tuning.",
             true};
+  e.info.speed_rank = 3;
   e.make = [](const Params& p, const SolverOptions& o) -> std::unique_ptr<Solver> {
 #define MPS_FN(id, ...) &aosoa_avx512::id,
     return make_table_solver<AosoaState>(p, o, true, {MPS_KERNELS(MPS_FN)});

@@ -35,6 +35,7 @@ std::vector<VariantEntry> nlist_avx512_entries() {
   // Measured side by side (results/20261215-vm-issue7-affinity): the same at 1 thread, about
   // 6 % faster at 2 (efficiency 0.96 against 0.91 over the medians).
   e.info.affinity = true;
+  e.info.speed_rank = 1;
   e.info.default_tuning = Tuning{Schedule::affinity, 0};
   e.make = [](const Params& p, const SolverOptions& o) -> std::unique_ptr<Solver> {
 #define MPS_FN(id, ...) &nlist_avx512::id,

@@ -19,6 +19,7 @@ std::vector<VariantEntry> nlist_avx512_mixed_entries() {
             "every per-particle result in double; the walls' wall-wall density in double, once.",
             true};
   e.info.affinity = true;
+  e.info.speed_rank = 1;
   e.info.default_tuning = Tuning{Schedule::affinity, 0};
   e.make = [](const Params& p, const SolverOptions& o) -> std::unique_ptr<Solver> {
 #define MPS_FN(id, ...) &nlist_avx512_mixed::id,

@@ -12,6 +12,7 @@ std::vector<VariantEntry> soa_avx512_entries() {
             "8 at a time from 9 contiguous bucket rows, coordinates gathered, masks for the "
             "cutoff, ghosts, j != i and the tail; OpenMP over particles with the tuning.",
             true};
+  e.info.speed_rank = 4;
   e.make = [](const Params& p, const SolverOptions& o) -> std::unique_ptr<Solver> {
 #define MPS_FN(id, ...) &soa_avx512::id,
     return make_table_solver<SoaState>(p, o, true, {MPS_KERNELS(MPS_FN)});

@@ -1,0 +1,14 @@
+// nlist_hwy dispatch: each kernel translation unit compiles its <kernel>_on once per Highway
+// target (foreach_target.h) and exports the table; the kernel itself calls the entry of the
+// solver's target (its index chosen once, when the solver is made: variant.cpp).
+#pragma once
+
+#include <hwy/highway.h>
+
+#include "variants/nlist_hwy/kernels.hpp"
+
+#define MPS_HWY_DISPATCHED(kernel, ...)                                      \
+  HWY_EXPORT(kernel##_on);                                                   \
+  void kernel(NlistHwyState& s __VA_OPT__(, ) __VA_ARGS__) {                 \
+    HWY_DISPATCH_TABLE(kernel##_on)[s.dispatch](s);                          \
+  }

@@ -1,0 +1,151 @@
+// nlist_hwy lane helpers, compiled once per Highway target (included after foreach_target.h):
+// a group of 8 particles is 8 / N vectors of N doubles (N = 2 on SSE4, EMU128 and NEON, 4 on
+// AVX2, 8 on AVX-512; capped at 8), so the padded lists are the same on every target and so is
+// each lane's sum, term by term. Loads and stores at the end of the arrays go through a copy:
+// no access ever reaches past a particle array.
+// (Include guard toggled per target, as Highway's own -inl headers do.)
+#if defined(MPS_NLIST_HWY_LANES_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef MPS_NLIST_HWY_LANES_INL_H_
+#undef MPS_NLIST_HWY_LANES_INL_H_
+#else
+#define MPS_NLIST_HWY_LANES_INL_H_
+#endif
+
+#include <hwy/highway.h>
+
+#include "kernels/pair_interactions.hpp"
+#include "variants/common/nlist_schedule.hpp"
+#include "variants/nlist_hwy/kernels.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace mps::nlist_hwy::HWY_NAMESPACE {
+namespace {
+
+namespace hn = hwy::HWY_NAMESPACE;
+using D = hn::CappedTag<double, 8>;
+using DI = hn::RebindToSigned<D>;      // int64 lanes: gather indices
+using DI32 = hn::Rebind<int32_t, D>;  // the lists' int32 indices, N of them
+using V = hn::Vec<D>;
+using M = hn::Mask<D>;
+
+// The N lanes from p, of which `have` (>= 1) exist.
+HWY_INLINE V load_lanes(const double* p, int have) {
+  const D d;
+  const int n = static_cast<int>(hn::Lanes(d));
+  if (have >= n) return hn::LoadU(d, p);
+  HWY_ALIGN double part[8] = {0};
+  for (int l = 0; l < have; ++l) part[l] = p[l];
+  return hn::Load(d, part);
+}
+
+// Stores the lanes of m (only lanes below `have` can be set).
+HWY_INLINE void store_lanes(V v, M m, double* p, int have) {
+  const D d;
+  const int n = static_cast<int>(hn::Lanes(d));
+  if (have >= n) {
+    hn::StoreU(hn::IfThenElse(m, v, hn::LoadU(d, p)), d, p);
+    return;
+  }
+  HWY_ALIGN double part[8];
+  HWY_ALIGN double old[8] = {0};
+  for (int l = 0; l < have; ++l) old[l] = p[l];
+  hn::Store(hn::IfThenElse(m, v, hn::Load(d, old)), d, part);
+  for (int l = 0; l < have; ++l) p[l] = part[l];
+}
+
+// The lanes of `bits` (lane l of the vector: bit l) as a mask.
+HWY_INLINE M mask_of(unsigned bits) {
+  const D d;
+  const uint8_t byte[8] = {static_cast<uint8_t>(bits), 0, 0, 0, 0, 0, 0, 0};
+  return hn::LoadMaskBits(d, byte);
+}
+
+// sum + x on the lanes of m, sum elsewhere (as the AVX-512 masked add: no +0 added).
+HWY_INLINE V add_where(M m, V sum, V x) { return hn::IfThenElse(m, hn::Add(sum, x), sum); }
+
+// separation2 of pair_interactions.hpp lane by lane: (dx dx + dy dy) + dz dz, floored (NaN stays).
+HWY_INLINE V separation2(V dx, V dy, V dz, V floor2) {
+  const V d2 = hn::Add(hn::Add(hn::Mul(dx, dx), hn::Mul(dy, dy)), hn::Mul(dz, dz));
+  return hn::IfThenElse(hn::Lt(d2, floor2), floor2, d2);
+}
+
+// 1 / r, correctly rounded square root and division: the same bits on every target.
+HWY_INLINE V inverse_distance(V dist2) {
+  const D d;
+  return hn::Div(hn::Set(d, 1.0), hn::Sqrt(dist2));
+}
+
+// weight_from_inverse: re (1/r) - 1 (the caller masks the cutoff).
+HWY_INLINE V weight_from_inverse(V inv, V re) { return hn::Sub(hn::Mul(re, inv), hn::Set(D(), 1.0)); }
+
+// One slot of the padded lists for the N lanes from particle k (lanes l0 .. l0 + N - 1 of its
+// group): the neighbours' sorted indices, the lanes holding a neighbour (not the padding),
+// the separation and its square.
+struct Slot {
+  hn::Vec<DI> idx;
+  M live;
+  V dx, dy, dz, dist2;
+};
+
+HWY_INLINE V gather(const Slot& b, const double* a) { return hn::GatherIndex(D(), a, b.idx); }
+
+// The particles among the group's 8 that a kernel works for, as bits: fluid only, or every
+// non-ghost; lanes past the live range never.
+inline unsigned group_bits(const NlistState& s, int g, bool all) {
+  unsigned bits = 0;
+  const int k0 = 8 * g;
+  for (int l = 0; l < 8 && k0 + l < s.live; ++l) {
+    const int t = s.type[k0 + l];
+    bits |= static_cast<unsigned>(all ? t != kGhost : t == kFluid) << l;
+  }
+  return bits;
+}
+
+// The lanes of `bits` whose pressure is computed: all but the dry walls (dry_walls.hpp).
+inline unsigned without_dry_walls(const NlistState& s, int g, unsigned bits) {
+  for (int l = 0; l < 8; ++l)
+    if (((bits >> l) & 1) && s.dry[8 * g + l]) bits &= ~(1u << l);
+  return bits;
+}
+
+// body(l0, lanes) for each vector of the group's 8 lanes holding some of `bits`.
+template <class Body>
+HWY_INLINE void for_each_vector(unsigned bits, Body&& body) {
+  const int n = static_cast<int>(hn::Lanes(D()));
+  for (int l0 = 0; l0 < 8; l0 += n) {
+    const unsigned lanes = (bits >> l0) & ((1u << n) - 1);
+    if (lanes) body(l0, lanes);
+  }
+}
+
+// Walks the padded lists of lanes l0 .. l0 + N - 1 of group g, one slot at a time: the lanes in
+// `lanes` whose slot holds a neighbour are live; coordinates gathered.
+template <class F>
+HWY_INLINE void for_each_slot(const NlistState& s, int g, int l0, unsigned lanes, F&& f) {
+  const D d;
+  const DI di;
+  const DI32 di32;
+  const int k = 8 * g + l0, have = static_cast<int>(s.size()) - k;
+  const double *const x = s.x.data(), *const y = s.y.data(), *const z = s.z.data();
+  const V xi = load_lanes(x + k, have), yi = load_lanes(y + k, have), zi = load_lanes(z + k, have);
+  const hn::Vec<DI> self = hn::Iota(di, k);
+  const V floor2 = hn::Set(d, s.params.min_dist2);
+  const M targets = mask_of(lanes & (s.lane_mask >> l0));
+  const int* slot = s.ell.data() + s.ell_offset[g] + l0;
+  for (int t = 0, slots = s.ell_length[g]; t < slots; ++t, slot += 8) {
+    Slot b;
+    b.idx = hn::PromoteTo(di, hn::LoadU(di32, slot));
+    b.live = hn::And(targets, hn::RebindMask(d, hn::Ne(b.idx, self)));
+    b.dx = hn::Sub(gather(b, x), xi);
+    b.dy = hn::Sub(gather(b, y), yi);
+    b.dz = hn::Sub(gather(b, z), zi);
+    b.dist2 = separation2(b.dx, b.dy, b.dz, floor2);
+    f(b);
+  }
+}
+
+}  // namespace
+}  // namespace mps::nlist_hwy::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#endif  // MPS_NLIST_HWY_LANES_INL_H_

@@ -1,0 +1,182 @@
+// nlist_hwy list build: the target-independent parts (baseline code; relocate.cpp has the tests).
+#include "variants/nlist_hwy/list_build.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "kernels/dry_walls.hpp"
+#include "kernels/pair_interactions.hpp"
+#include "kernels/particles.hpp"
+
+namespace mps::nlist_hwy {
+
+namespace {
+
+// The fluid's keys come after the walls' (B of each).
+int rows_base(const Params& p, bool fluid_rows) { return fluid_rows ? p.buckets : 0; }
+
+template <class Row>
+void for_each_row(const NlistState& s, int key, Row&& row) {
+  const Params& p = s.params;
+  const bool fluid = key >= p.buckets;
+  const int b = fluid ? key - p.buckets : key;
+  for (int kind = 0; kind <= static_cast<int>(fluid); ++kind)  // the fluid's rows, then the walls'
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int r = rows_base(p, kind == 0) + b + dz * p.nbxy + dy * p.nbx - 1;
+        row(s.bucket_start[r], s.bucket_start[r + 3]);
+      }
+}
+
+int candidates_of_key(const NlistState& s, int key) {
+  int total = 0;
+  for_each_row(s, key, [&](int first, int end) { total += end - first; });
+  return total;
+}
+
+// The wall-wall part of every wall's number density (walls never move), as pressure sums it
+// (weight from 1/r): once, after the walls' first sort.
+void sum_wall_density(NlistState& s) {
+  const Params& p = s.params;
+  const int walls = s.walls();
+  s.wall_density_sorted.assign(walls, 0.0);
+  long pairs = 0;
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : pairs)
+  for (int k = 0; k < walls; ++k) {
+    const int b = bucket_of(p, s.x[k], s.y[k], s.z[k]);
+    double n = 0.0;
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int r = b + dz * p.nbxy + dy * p.nbx - 1;
+        for (int j = s.bucket_start[r]; j < s.bucket_start[r + 3]; ++j) {
+          if (j == k) continue;
+          const double d2 = separation2(s.x[j] - s.x[k], s.y[j] - s.y[k], s.z[j] - s.z[k], p.min_dist2);
+          if (!in_range(d2, p.re2)) continue;
+          n += weight_from_inverse(1.0 / std::sqrt(d2), p.re);
+          ++pairs;
+        }
+      }
+    s.wall_density[s.id[k]] = s.wall_density_sorted[k] = n;
+  }
+  s.static_wall_pairs = pairs;
+}
+
+}  // namespace
+
+void collect_candidates(const NlistState& s, int key, CandidateRun& run) {
+  const std::size_t need = static_cast<std::size_t>(candidates_of_key(s, key)) + kOverrun;
+  if (run.x.size() < need) run.x.resize(need), run.y.resize(need), run.z.resize(need), run.idx.resize(need);
+  int at = 0;
+  for_each_row(s, key, [&](int first, int end) {
+    for (int j = first; j < end; ++j, ++at) {
+      run.x[at] = s.xf[j], run.y[at] = s.yf[j], run.z[at] = s.zf[j];
+      run.idx[at] = j;
+    }
+  });
+  run.count = at;
+}
+
+bool needs_list(NlistState& s, const std::vector<unsigned char>& wet, int k) {
+  if (k >= s.live) return false;
+  const int type = s.type[k];
+  if (type == kGhost) return false;
+  s.dry[k] = dry_wall(s.params, wet, type, s.x[k], s.y[k], s.z[k]);
+  return !s.dry[k];
+}
+
+int pad_group(int g, const int (&len)[8], const int* rows, std::size_t room, int* out) {
+  const int slots = *std::max_element(len, len + 8);
+  for (int t = 0; t < slots; ++t)
+    for (int lane = 0; lane < 8; ++lane) out[8 * t + lane] = t < len[lane] ? rows[lane * room + t] : 8 * g + lane;
+  return slots;
+}
+
+std::vector<unsigned char> prepare_build(NlistState& s) {
+  const Params& p = s.params;
+  const int n = static_cast<int>(s.size());
+  s.dry.assign(n, 0);
+  if (s.walls_sorted && !s.walls_prepared) sum_wall_density(s), s.walls_prepared = true;
+  if (!s.list_coordinates_fresh) {
+    s.xf.resize(n), s.yf.resize(n), s.zf.resize(n), s.x0.resize(n), s.y0.resize(n), s.z0.resize(n);
+#pragma omp parallel for schedule(static)
+    for (int k = 0; k < n; ++k) {
+      s.xf[k] = static_cast<float>(s.x[k] - p.domain_min[0]);
+      s.yf[k] = static_cast<float>(s.y[k] - p.domain_min[1]);
+      s.zf[k] = static_cast<float>(s.z[k] - p.domain_min[2]);
+      s.x0[k] = s.x[k], s.y0[k] = s.y[k], s.z0[k] = s.z[k];
+    }
+  }
+  s.list_coordinates_fresh = s.moves_measured = false;
+  return wet_buckets_if_skipping(p, s.live, s.type.data(), s.x.data(), s.y.data(), s.z.data(), 1);
+}
+
+std::vector<std::size_t> size_lists(NlistState& s, int threads) {
+  const int live = s.live, groups = (live + 7) / 8;
+  s.ell_offset.assign(groups, 0);
+  s.ell_length.assign(groups, 0);
+  std::vector<std::size_t> room_before(groups + 1, 0);
+#pragma omp parallel for schedule(static)
+  for (int g = 0; g < groups; ++g) {
+    int most = 0, key = -1, of_key = 0;
+    for (int k = 8 * g; k < std::min(8 * g + 8, live); ++k) {
+      if (s.type[k] == kGhost) continue;
+      if (s.sorted_key[k] != key) key = s.sorted_key[k], of_key = candidates_of_key(s, key);
+      most = std::max(most, of_key);
+    }
+    room_before[g + 1] = static_cast<std::size_t>(most) + kOverrun;
+  }
+  for (int g = 0; g < groups; ++g) room_before[g + 1] += room_before[g];
+  const std::size_t rooms = room_before[groups];
+  if (s.ell.size() < 8 * rooms) s.ell.resize(10 * rooms);  // 25 % slack: lists grow slowly
+  if (s.affinity) {
+    // Each thread's share: groups of about equal rooms (the lists' work), for every kernel
+    // until the next build.
+    s.share.assign(threads + 1, groups);
+    for (int q = 0; q < threads; ++q)
+      s.share[q] = static_cast<int>(std::lower_bound(room_before.begin(), room_before.end() - 1, rooms * q / threads) -
+                                    room_before.begin());
+  }
+  return room_before;
+}
+
+float float_list_radius2(const NlistState& s) {
+  // Each coordinate carries at most half an ulp of the domain's extent (doubled for particles
+  // just outside, about to leave), a difference at most one such ulp per axis, the float sums
+  // a few ulp of r^2: the radius is widened by twice both.
+  const Params& p = s.params;
+  const double extent = 2.0 * std::max({p.domain_max[0] - p.domain_min[0], p.domain_max[1] - p.domain_min[1],
+                                        p.domain_max[2] - p.domain_min[2]});
+  const float inf = std::numeric_limits<float>::infinity();
+  const double ulp = std::nextafter(static_cast<float>(extent), inf) - static_cast<float>(extent);
+  const double widened = (std::sqrt(s.list_radius2) + 2.0 * std::sqrt(3.0) * ulp) * (1.0 + 1e-6);
+  return std::nextafter(static_cast<float>(widened * widened), inf);
+}
+
+void finish_build(NlistState& s, const std::vector<std::size_t>& room_before) {
+  s.ell_used = 8 * room_before.back();
+  s.moved = false;
+  s.relisted_since_build = false;
+  ++s.list_builds;
+}
+
+double largest_move(NlistState& s) {
+  const int live = s.live;
+  s.moved_by.resize(live);
+  double worst = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : worst)
+  for (int k = 0; k < live; ++k) {
+    double d = 0.0;  // walls do not move; ghosts are far away on purpose and have no list
+    if (s.type[k] == kFluid) {
+      const double dx = s.x[k] - s.x0[k], dy = s.y[k] - s.y0[k], dz = s.z[k] - s.z0[k];
+      d = std::sqrt(dx * dx + dy * dy + dz * dz);
+    }
+    s.moved_by[k] = d;
+    worst = std::max(worst, d);
+  }
+  return worst;
+}
+
+}  // namespace mps::nlist_hwy

@@ -1,0 +1,52 @@
+// nlist_hwy list build, the parts that are the same on every target (baseline code, list_build.cpp):
+// the candidate runs, which particles get lists, the rooms and shares, the padded transpose.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "variants/common/aligned.hpp"
+#include "variants/nlist_avx512/state.hpp"
+
+namespace mps::nlist_hwy {
+
+inline constexpr std::size_t kOverrun = 16;  // a compress store writes a whole vector (<= 16 lanes)
+
+// The candidates of the rows around one bucket in one run: float coordinates and sorted indices,
+// with room for a whole vector past the end.
+struct CandidateRun {
+  AlignedVector<float> x, y, z;
+  AlignedVector<int> idx;
+  int count = 0;
+};
+
+// A thread's scratch: the rows its groups' lists are written to before the transpose.
+struct ListScratch {
+  AlignedVector<int> rows;
+  CandidateRun run;
+  void size_rows(std::size_t n) {
+    if (rows.size() < n) rows.resize(n);
+  }
+};
+
+// Fills run with the candidates of the bucket of sort key `key` (fluid's keys after the walls'):
+// for the fluid, the fluid's rows and the walls'; for a wall, the fluid's only.
+void collect_candidates(const NlistState& s, int key, CandidateRun& run);
+// Whether particle k gets a list (live, not a ghost, not a dry wall); sets its dry flag.
+bool needs_list(NlistState& s, const std::vector<unsigned char>& wet, int k);
+// Transposes the 8 lane lists of group g (lane l: len[l] entries at rows + l room) into padded
+// slots at out, each lane padded with its own index; returns the slots.
+int pad_group(int g, const int (&len)[8], const int* rows, std::size_t room, int* out);
+// Before a build: the dry flags' room, the walls' wall-wall densities (once), the float
+// coordinates where the sort did not write them; returns the wet buckets (if the scene skips dry walls).
+std::vector<unsigned char> prepare_build(NlistState& s);
+// Each group's room (its most candidates + kOverrun), the padded lists sized for them, and the
+// affinity schedule's shares (equal rooms); returns the rooms before each group.
+std::vector<std::size_t> size_lists(NlistState& s, int threads);
+// The list radius in float, widened by the rounding of float coordinates.
+float float_list_radius2(const NlistState& s);
+void finish_build(NlistState& s, const std::vector<std::size_t>& room_before);
+// The largest distance a fluid particle has moved since the lists were built (moved_by too).
+double largest_move(NlistState& s);
+
+}  // namespace mps::nlist_hwy

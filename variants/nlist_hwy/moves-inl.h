@@ -1,0 +1,96 @@
+// nlist_hwy's moves, once per Highway target: update1's (UpPcl1, in the sort's first pass) and
+// update2's (UpPcl2), the reference's operations (kernels/reference.cpp) lane by lane in the same
+// order, so the same bits; particles that leave the domain become ghosts.
+#if defined(MPS_NLIST_HWY_MOVES_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef MPS_NLIST_HWY_MOVES_INL_H_
+#undef MPS_NLIST_HWY_MOVES_INL_H_
+#else
+#define MPS_NLIST_HWY_MOVES_INL_H_
+#endif
+
+#include <cmath>
+
+#include "kernels/particles.hpp"
+#include "variants/nlist_hwy/lanes-inl.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace mps::nlist_hwy::HWY_NAMESPACE {
+namespace {
+
+// On leaving the domain: a ghost at rest, its position kept in left_at, its coordinates far
+// away for the neighbour loops.
+inline void leave(NlistState& s, int k) {
+  s.type[k] = kGhost;
+  s.left_at[s.id[k]] = {s.x[k], s.y[k], s.z[k]};
+  s.x[k] = s.y[k] = s.z[k] = NlistState::kFarAway;
+  s.p[k] = s.u[k] = s.v[k] = s.w[k] = 0.0;
+}
+
+// The lanes of `lanes` (from particle k) that left the domain become ghosts.
+inline void leave_if_outside(NlistState& s, int k, unsigned lanes) {
+  for (int l = 0; l < 8; ++l)
+    if (((lanes >> l) & 1) && outside_domain(s.params, s.x[k + l], s.y[k + l], s.z[k + l])) leave(s, k + l);
+}
+
+// update1's move of the fluid lanes from k: u += (a + g) dt; x += u dt; a = 0.
+HWY_INLINE void provisional_move_lanes(NlistState& s, int k, unsigned lanes) {
+  const D d;
+  const Params& p = s.params;
+  const int have = static_cast<int>(s.size()) - k;
+  const M fluid = mask_of(lanes);
+  const V dt = hn::Set(d, p.dt);
+  double* const velocity[3] = {s.u.data() + k, s.v.data() + k, s.w.data() + k};
+  double* const position[3] = {s.x.data() + k, s.y.data() + k, s.z.data() + k};
+  double* const acceleration[3] = {s.ax.data() + k, s.ay.data() + k, s.az.data() + k};
+  for (int a = 0; a < 3; ++a) {
+    const V gained = hn::Mul(hn::Add(load_lanes(acceleration[a], have), hn::Set(d, p.gravity[a])), dt);
+    const V u = hn::Add(load_lanes(velocity[a], have), gained);
+    store_lanes(u, fluid, velocity[a], have);
+    store_lanes(hn::Add(load_lanes(position[a], have), hn::Mul(u, dt)), fluid, position[a], have);
+    store_lanes(hn::Zero(d), fluid, acceleration[a], have);
+  }
+  leave_if_outside(s, k, lanes);
+}
+
+// update2's correction of the fluid lanes from k: u += a dt; x += (a dt) dt; a = 0; then each
+// one's distance from where its list was built (moved_by); returns the largest of those that
+// stay (a NaN is skipped, as by std::max).
+HWY_INLINE double correct_lanes(NlistState& s, int k, unsigned lanes) {
+  const D d;
+  const int have = static_cast<int>(s.size()) - k;
+  const M fluid = mask_of(lanes);
+  const V dt = hn::Set(d, s.params.dt);
+  double* const velocity[3] = {s.u.data() + k, s.v.data() + k, s.w.data() + k};
+  double* const position[3] = {s.x.data() + k, s.y.data() + k, s.z.data() + k};
+  double* const acceleration[3] = {s.ax.data() + k, s.ay.data() + k, s.az.data() + k};
+  const double* const listed_at[3] = {s.x0.data() + k, s.y0.data() + k, s.z0.data() + k};
+  V dist2 = hn::Zero(d);
+  for (int a = 0; a < 3; ++a) {
+    const V gained = hn::Mul(load_lanes(acceleration[a], have), dt);
+    store_lanes(hn::Add(load_lanes(velocity[a], have), gained), fluid, velocity[a], have);
+    const V moved = hn::Add(load_lanes(position[a], have), hn::Mul(gained, dt));
+    store_lanes(moved, fluid, position[a], have);
+    store_lanes(hn::Zero(d), fluid, acceleration[a], have);
+    const V delta = hn::Sub(moved, load_lanes(listed_at[a], have));
+    dist2 = hn::Add(dist2, hn::Mul(delta, delta));  // (dx dx + dy dy) + dz dz, as the scalar
+  }
+  HWY_ALIGN double distance[8];
+  hn::Store(hn::Sqrt(dist2), d, distance);
+  double worst = 0.0;
+  for (int l = 0; l < static_cast<int>(hn::Lanes(d)); ++l) {
+    if (!((lanes >> l) & 1)) continue;
+    if (outside_domain(s.params, s.x[k + l], s.y[k + l], s.z[k + l])) {
+      leave(s, k + l);
+      continue;
+    }
+    s.moved_by[k + l] = distance[l];
+    worst = std::max(worst, distance[l]);
+  }
+  return worst;
+}
+
+}  // namespace
+}  // namespace mps::nlist_hwy::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#endif  // MPS_NLIST_HWY_MOVES_INL_H_

@@ -1,0 +1,15 @@
+// nlist_hwy state: the target chosen when a solver is made (baseline code).
+#include "variants/nlist_hwy/state.hpp"
+
+#include "variants/common/hwy_targets.hpp"
+
+namespace mps {
+
+NlistHwyState::NlistHwyState(const Params& p, const SolverOptions& o) : NlistState(p, o) {
+  walls_from_fluid_walk = false;  // walls have lists (of fluid): pressure walks them
+  const HwyTarget t = choose_hwy_target(o.isa);
+  target = t.bit;
+  dispatch = hwy_dispatch_index(t.bit);
+}
+
+}  // namespace mps

@@ -1,0 +1,50 @@
+// nlist_hwy: registry entry (baseline code; the kernels run on the Highway target chosen when a
+// solver is made: the best this CPU runs, or the one asked for).
+#include "variants/common/hwy_targets.hpp"
+#include "variants/nlist_hwy/kernels.hpp"
+
+namespace mps {
+
+std::vector<VariantEntry> nlist_hwy_entries() {
+  VariantEntry e{};
+  e.info = {"nlist_hwy", "SoA+list", "OpenMP", "Highway", "fp64",
+            "nlist_avx512's algorithm written once in Google Highway ops and compiled for every "
+            "target (x86-64: SSE4, AVX2, AVX-512 and EMU128; Arm: NEON and SVE), the target chosen "
+            "at run time (--isa or MPS_ISA forces a lower one). Techniques: the state sorted by kind "
+            "and bucket each step (walls once), so the 3 buckets of a row are one contiguous range; "
+            "one neighbour list per step, built where the particles are after update1, shared by "
+            "every neighbour kernel (skin 0.02 re; a particle moved skin/2 makes a new sort and "
+            "build); lists built on float vectors from coordinates relative to the domain with a "
+            "radius widened by the rounding bound, a bucket's 18 rows copied into one run, kept "
+            "with compress stores; lists padded (ELLPACK, groups of 8) and walked a vector of "
+            "particles at a time, one lane each, neighbours gathered; walls' lists hold only fluid "
+            "and their wall-wall density is summed once; collision's walk also sums the fluid's "
+            "number density for pressure; the pressure gradient's minimum and sums in one walk; "
+            "1/r from a correctly rounded square root and division, no fused multiply-adds, so "
+            "every target gives the same bits; ghosts at +inf instead of type tests; by default "
+            "the affinity schedule (each thread the same share of the groups in every kernel).",
+            true};
+  e.info.affinity = true;
+  e.info.speed_rank = 2;
+  e.info.default_tuning = Tuning{Schedule::affinity, 0};
+  e.make = [](const Params& p, const SolverOptions& o) -> std::unique_ptr<Solver> {
+#define MPS_FN(id, ...) &nlist_hwy::id,
+    return make_table_solver<NlistHwyState>(p, o, true, {MPS_KERNELS(MPS_FN)});
+#undef MPS_FN
+  };
+  e.availability = [] { return runnable_hwy_targets().empty() ? Availability{false, "no Highway target runs here"} : Availability{}; };
+  e.targets = [] {
+    std::vector<std::string> names;
+    for (const HwyTarget& t : runnable_hwy_targets()) names.push_back(t.name);
+    return names;
+  };
+  e.sharing[index(Kernel::bucket)] = "stable counting sort of the fluid and ghosts (walls sorted once); in a run only at the first step: update1 sorts";
+  e.sharing[index(Kernel::relocate)] = "builds the padded neighbour lists; in a run only at the first step: update1 builds them, relocate checks update2's moves against the skin";
+  e.sharing[index(Kernel::update1)] = "the move in the sort's first pass, then the sort and the list build where the fluid now is";
+  e.sharing[index(Kernel::collision)] = "one lane per particle over the padded lists; also sums the fluid's number densities for pressure";
+  e.sharing[index(Kernel::pressure)] = "the walls' lists (and the fluid's, when collision did not run on these positions), then the equation of state";
+  e.sharing[index(Kernel::pressure_output)] = "same code as pressure";
+  return {e};
+}
+
+}  // namespace mps
