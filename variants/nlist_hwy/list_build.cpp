@@ -77,6 +77,9 @@ void collect_candidates(const NlistState& s, int key, CandidateRun& run) {
     }
   });
   run.count = at;
+  // A whole vector past the end, too far from anything to be near.
+  for (std::size_t q = at; q < at + kOverrun; ++q)
+    run.x[q] = run.y[q] = run.z[q] = std::numeric_limits<float>::infinity(), run.idx[q] = 0;
 }
 
 bool needs_list(NlistState& s, const std::vector<unsigned char>& wet, int k) {

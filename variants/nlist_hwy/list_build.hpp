@@ -10,7 +10,7 @@
 
 namespace mps::nlist_hwy {
 
-inline constexpr std::size_t kOverrun = 16;  // a compress store writes a whole vector (<= 16 lanes)
+inline constexpr std::size_t kOverrun = 16;  // room past a run or a list: a whole vector (<= 16 lanes)
 
 // The candidates of the rows around one bucket in one run: float coordinates and sorted indices,
 // with room for a whole vector past the end.

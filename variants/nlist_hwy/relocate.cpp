@@ -23,25 +23,39 @@ namespace mps::nlist_hwy::HWY_NAMESPACE {
 namespace {
 
 using DF = hn::CappedTag<float, 16>;
-using DFI = hn::RebindToSigned<DF>;
 
-// Writes particle k's list from the run (candidates of its bucket's rows) at out, with room for
-// the run's count + kOverrun; returns its end.
+// Writes particle k's list from the run (candidates of its bucket's rows, padded far away) at
+// out; returns its end. A compress store where the CPU has one (AVX-512); elsewhere the near
+// lanes' indices one by one from the mask's bits (about 2 % of the candidates are near, and
+// Highway 1.0.3's AVX2 compress copies a 1 kB table to the stack each call): the same order.
 HWY_INLINE int* write_list(const NlistState& s, const CandidateRun& run, float radius2, int k, int* out) {
   const DF df;
-  const DFI di;
   const int nf = static_cast<int>(hn::Lanes(df));
   const auto xi = hn::Set(df, s.xf[k]), yi = hn::Set(df, s.yf[k]), zi = hn::Set(df, s.zf[k]);
   const auto r2 = hn::Set(df, radius2);
-  const auto self = hn::Set(di, k);
+  const int* const idx = run.idx.data();
   for (int j = 0; j < run.count; j += nf) {
     const auto dx = hn::Sub(hn::Load(df, run.x.data() + j), xi);
     const auto dy = hn::Sub(hn::Load(df, run.y.data() + j), yi);
     const auto dz = hn::Sub(hn::Load(df, run.z.data() + j), zi);
     const auto d2 = hn::Add(hn::Add(hn::Mul(dx, dx), hn::Mul(dy, dy)), hn::Mul(dz, dz));
-    const auto idx = hn::Load(di, run.idx.data() + j);
-    const auto near = hn::And(hn::RebindMask(di, hn::Lt(d2, r2)), hn::FirstN(di, static_cast<std::size_t>(run.count - j)));
-    out += hn::CompressStore(idx, hn::And(near, hn::Ne(idx, self)), di, out);
+    const auto near = hn::Lt(d2, r2);
+#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+    const hn::RebindToSigned<DF> di;
+    const auto ids = hn::Load(di, idx + j);
+    out += hn::CompressStore(ids, hn::And(hn::RebindMask(di, near), hn::Ne(ids, hn::Set(di, k))), di, out);
+    continue;
+#endif
+    if (hn::AllFalse(df, near)) continue;
+    uint8_t bytes[8] = {0};
+    hn::StoreMaskBits(df, near, bytes);
+    std::uint64_t bits = 0;
+    for (int b = 0; b < (nf + 7) / 8; ++b) bits |= std::uint64_t{bytes[b]} << (8 * b);
+    for (; bits; bits &= bits - 1) {
+      const int q = idx[j + __builtin_ctzll(bits)];
+      *out = q;
+      out += q != k;  // no list holds its own particle
+    }
   }
   return out;
 }
