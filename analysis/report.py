@@ -49,6 +49,14 @@ def context_section(results: Results) -> str:
         ["gather ceiling", _fmt(ceil.get("gathered_doubles_per_second_per_core"), ".3g", " doubles/s, ")
          + _fmt(ceil.get("gathered_floats_per_second_per_core"), ".3g", " floats/s per core")
          + f" ({ceil.get('gather_test', 'not measured')}; mps_gather_ceiling)"],
+        ["Highway targets", "; ".join(
+            f"{v['name']}: {v.get('target', '?')} by default (this CPU runs {' '.join(v['targets'])})"
+            for v in c.get("catalogue", {}).get("variants", []) if v.get("targets"))
+         or "no dispatched variant"],
+        ["instruction sets run", ", ".join(
+            f"{variant} {target}" for variant, target in
+            sorted(set(zip(results.runs["variant"], results.runs["target"])))
+            if target) if "target" in results.runs else "not recorded"],
         ["date", c.get("date", "?")],
     ]
     return "## Machine and build\n\n" + table(["", ""], rows)

@@ -35,7 +35,9 @@ class Results:
         return [k["name"] for k in self.catalogue["kernels"]]
 
     def variant_info(self, name: str) -> dict:
-        return next((v for v in self.catalogue.get("variants", []) if v["name"] == name), {})
+        """A variant's catalogue entry; name@TARGET (a Highway variant at a forced target) is its variant's."""
+        base = name.split("@", 1)[0]
+        return next((v for v in self.catalogue.get("variants", []) if v["name"] == base), {})
 
     def default_tuning(self, variant: str) -> str | None:
         return self.variant_info(variant).get("default_tuning")
@@ -126,6 +128,7 @@ def _runs_frame(records: list[dict], kernels: list[str]) -> pd.DataFrame:
         row = {
             **{k: rec.get(k) for k in CONFIG},
             "precision": rec.get("precision", "fp64"),
+            "target": rec.get("target", ""),  # the instruction set it ran (a Highway variant's target)
             "repeat": rec.get("repeat", 0),
             "status": rec["status"],
             "message": rec.get("message", ""),

@@ -12,9 +12,11 @@ RECORD = {"schema": int, "scene": str, "particles": int, "variant": str, "tuning
 MEASURED = {"warmup_seconds": float, "measured_steps": int, "wall_seconds": float,
             "kernel_seconds": dict, "in_range_pairs_per_step": dict,
             "particle_steps_per_second": float, "pairs_per_second": float,
-            "candidates_per_second": float, "ghosts": int, "checksum": str, "counters": dict}
-# Derived or machine-dependent: a record may lack them (counters need hardware counters).
-OPTIONAL = {"counters", "candidates_per_second"}
+            "candidates_per_second": float, "ghosts": int, "checksum": str, "counters": dict,
+            "target": str}
+# Derived or machine-dependent: a record may lack them (counters need hardware counters;
+# records made before the instruction set was stamped lack the target).
+OPTIONAL = {"counters", "candidates_per_second", "target"}
 CONTEXT = {"cpu": dict, "memory_bytes": float, "os": dict, "build": dict, "git": dict,
            "openmp": dict, "likwid": dict, "date": str, "catalogue": dict}
 

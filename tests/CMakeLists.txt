@@ -13,12 +13,19 @@ gtest_discover_tests(mps_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME validate_quick COMMAND mps validate --quick)
 set_tests_properties(validate_quick PROPERTIES ENVIRONMENT "MPS_NO_PROGRESS=1" TIMEOUT 600 COST 1000)
 
-# AVX-512 kernel objects must not define weak code a baseline caller could be linked to.
+# Kernel objects must not define weak code for a wider instruction set that a baseline caller
+# could be linked to (AVX-512 objects: none at all; Highway objects: none with AVX code).
 foreach(variant_target ${variant_targets})
   string(FIND "${variant_target}" "avx512" is_avx512)
   if(NOT is_avx512 EQUAL -1)
     add_test(NAME isa_isolation_${variant_target}
              COMMAND ${CMAKE_SOURCE_DIR}/tests/check_isa_isolation.sh $<TARGET_OBJECTS:${variant_target}>
+             COMMAND_EXPAND_LISTS)
+  endif()
+  string(FIND "${variant_target}" "hwy" is_dispatched)
+  if(NOT is_dispatched EQUAL -1)
+    add_test(NAME isa_isolation_${variant_target}
+             COMMAND ${CMAKE_SOURCE_DIR}/tests/check_isa_isolation.sh --dispatched $<TARGET_OBJECTS:${variant_target}>
              COMMAND_EXPAND_LISTS)
   endif()
 endforeach()
