@@ -69,10 +69,21 @@ HWY_INLINE V separation2(V dx, V dy, V dz, V floor2) {
   return hn::IfThenElse(hn::Lt(d2, floor2), floor2, d2);
 }
 
-// 1 / r, correctly rounded square root and division: the same bits on every target.
+// 1 / r. On AVX-512 as nlist_avx512: the 14-bit estimate (vrsqrt14pd; Highway 1.0.3 has no
+// f64 estimate) refined by two Newton steps y <- y (3/2 - (r^2/2) y y), within 4 ulp, for a
+// fraction of a square root and a division. Elsewhere the correctly rounded square root and
+// division: the same bits on every target below AVX-512.
 HWY_INLINE V inverse_distance(V dist2) {
   const D d;
+#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+  const V half = hn::Mul(dist2, hn::Set(d, 0.5)), three_halves = hn::Set(d, 1.5);
+  V y{_mm512_rsqrt14_pd(dist2.raw)};
+  y = hn::Mul(y, hn::NegMulAdd(hn::Mul(half, y), y, three_halves));
+  y = hn::Mul(y, hn::NegMulAdd(hn::Mul(half, y), y, three_halves));
+  return y;
+#else
   return hn::Div(hn::Set(d, 1.0), hn::Sqrt(dist2));
+#endif
 }
 
 // weight_from_inverse: re (1/r) - 1 (the caller masks the cutoff).
@@ -82,12 +93,26 @@ HWY_INLINE V weight_from_inverse(V inv, V re) { return hn::Sub(hn::Mul(re, inv),
 // group): the neighbours' sorted indices, the lanes holding a neighbour (not the padding),
 // the separation and its square.
 struct Slot {
+  hn::Vec<DI32> idx32;
   hn::Vec<DI> idx;
   M live;
   V dx, dy, dz, dist2;
 };
 
-HWY_INLINE V gather(const Slot& b, const double* a) { return hn::GatherIndex(D(), a, b.idx); }
+// a[] of the slot's neighbours in the lanes of m (the others' values are not used). On AVX2
+// and AVX-512 a masked gather with the lists' 32-bit indices (Highway 1.0.3 has no masked
+// gather): masked lanes load nothing, and a gather costs by the lanes it loads. Elsewhere
+// every lane loads (a padding lane its own particle's value).
+HWY_INLINE V gather(const Slot& b, M m, const double* a) {
+#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+  return V{_mm512_mask_i32gather_pd(_mm512_setzero_pd(), m.raw, b.idx32.raw, a, 8)};
+#elif HWY_TARGET == HWY_AVX2
+  return V{_mm256_mask_i32gather_pd(_mm256_setzero_pd(), a, b.idx32.raw, hn::VecFromMask(D(), m).raw, 8)};
+#else
+  (void)m;
+  return hn::GatherIndex(D(), a, b.idx);
+#endif
+}
 
 // The particles among the group's 8 that a kernel works for, as bits: fluid only, or every
 // non-ghost; lanes past the live range never.
@@ -134,11 +159,12 @@ HWY_INLINE void for_each_slot(const NlistState& s, int g, int l0, unsigned lanes
   const int* slot = s.ell.data() + s.ell_offset[g] + l0;
   for (int t = 0, slots = s.ell_length[g]; t < slots; ++t, slot += 8) {
     Slot b;
-    b.idx = hn::PromoteTo(di, hn::LoadU(di32, slot));
+    b.idx32 = hn::LoadU(di32, slot);
+    b.idx = hn::PromoteTo(di, b.idx32);
     b.live = hn::And(targets, hn::RebindMask(d, hn::Ne(b.idx, self)));
-    b.dx = hn::Sub(gather(b, x), xi);
-    b.dy = hn::Sub(gather(b, y), yi);
-    b.dz = hn::Sub(gather(b, z), zi);
+    b.dx = hn::Sub(gather(b, b.live, x), xi);
+    b.dy = hn::Sub(gather(b, b.live, y), yi);
+    b.dz = hn::Sub(gather(b, b.live, z), zi);
     b.dist2 = separation2(b.dx, b.dy, b.dz, floor2);
     f(b);
   }

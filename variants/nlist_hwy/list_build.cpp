@@ -71,10 +71,10 @@ void collect_candidates(const NlistState& s, int key, CandidateRun& run) {
   if (run.x.size() < need) run.x.resize(need), run.y.resize(need), run.z.resize(need), run.idx.resize(need);
   int at = 0;
   for_each_row(s, key, [&](int first, int end) {
-    for (int j = first; j < end; ++j, ++at) {
-      run.x[at] = s.xf[j], run.y[at] = s.yf[j], run.z[at] = s.zf[j];
-      run.idx[at] = j;
-    }
+    std::copy(s.xf.begin() + first, s.xf.begin() + end, run.x.begin() + at);
+    std::copy(s.yf.begin() + first, s.yf.begin() + end, run.y.begin() + at);
+    std::copy(s.zf.begin() + first, s.zf.begin() + end, run.z.begin() + at);
+    for (int j = first; j < end; ++j) run.idx[at++] = j;
   });
   run.count = at;
   // A whole vector past the end, too far from anything to be near.
@@ -87,7 +87,8 @@ bool needs_list(NlistState& s, const std::vector<unsigned char>& wet, int k) {
   const int type = s.type[k];
   if (type == kGhost) return false;
   s.dry[k] = dry_wall(s.params, wet, type, s.x[k], s.y[k], s.z[k]);
-  return !s.dry[k];
+  // Walls have no lists where their densities come from the fluid's walk.
+  return !s.dry[k] && (type == kFluid || !s.walls_from_fluid_walk);
 }
 
 int pad_group(int g, const int (&len)[8], const int* rows, std::size_t room, int* out) {
@@ -125,11 +126,11 @@ std::vector<std::size_t> size_lists(NlistState& s, int threads) {
   for (int g = 0; g < groups; ++g) {
     int most = 0, key = -1, of_key = 0;
     for (int k = 8 * g; k < std::min(8 * g + 8, live); ++k) {
-      if (s.type[k] == kGhost) continue;
+      if (s.type[k] == kGhost || (s.type[k] == kWall && s.walls_from_fluid_walk)) continue;
       if (s.sorted_key[k] != key) key = s.sorted_key[k], of_key = candidates_of_key(s, key);
       most = std::max(most, of_key);
     }
-    room_before[g + 1] = static_cast<std::size_t>(most) + kOverrun;
+    room_before[g + 1] = most ? static_cast<std::size_t>(most) + kOverrun : 0;  // a group of walls: none
   }
   for (int g = 0; g < groups; ++g) room_before[g + 1] += room_before[g];
   const std::size_t rooms = room_before[groups];

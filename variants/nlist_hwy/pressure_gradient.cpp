@@ -28,7 +28,7 @@ void pressure_gradient_on(NlistHwyState& s) {
       V ax = hn::Zero(d), ay = ax, az = ax, bx = ax, by = ax, bz = ax;
       for_each_slot(s, g, l0, lanes, [&](const Slot& b) HWY_ATTR {
         const M m = hn::And(b.live, hn::Lt(b.dist2, re2));
-        const V pj = gather(b, s.p.data());
+        const V pj = gather(b, m, s.p.data());
         // As the scalar `if (P_j < Pmin)`: a NaN P_j is ignored.
         lowest = hn::IfThenElse(hn::And(m, hn::Lt(pj, lowest)), pj, lowest);
         const V inv = inverse_distance(b.dist2);

@@ -6,7 +6,6 @@
 namespace mps {
 
 NlistHwyState::NlistHwyState(const Params& p, const SolverOptions& o) : NlistState(p, o) {
-  walls_from_fluid_walk = false;  // walls have lists (of fluid): pressure walks them
   const HwyTarget t = choose_hwy_target(o.isa);
   target = t.bit;
   dispatch = hwy_dispatch_index(t.bit);

@@ -27,9 +27,9 @@ void viscosity_on(NlistHwyState& s) {
         const M m = hn::And(b.live, hn::Lt(b.dist2, re2));
         // viscosity_pair_from_inverse lane by lane: s += (u_j - u_i) w.
         const V w = weight_from_inverse(inverse_distance(b.dist2), re);
-        sx = add_where(m, sx, hn::Mul(hn::Sub(gather(b, s.u.data()), ui), w));
-        sy = add_where(m, sy, hn::Mul(hn::Sub(gather(b, s.v.data()), vi), w));
-        sz = add_where(m, sz, hn::Mul(hn::Sub(gather(b, s.w.data()), wi), w));
+        sx = add_where(m, sx, hn::Mul(hn::Sub(gather(b, m, s.u.data()), ui), w));
+        sy = add_where(m, sy, hn::Mul(hn::Sub(gather(b, m, s.v.data()), vi), w));
+        sz = add_where(m, sz, hn::Mul(hn::Sub(gather(b, m, s.w.data()), wi), w));
       });
       const V a1 = hn::Set(d, p.A1);
       store_lanes(hn::Mul(sx, a1), fluid, s.ax.data() + k, n - k);
