@@ -91,13 +91,6 @@ bool needs_list(NlistState& s, const std::vector<unsigned char>& wet, int k) {
   return !s.dry[k] && (type == kFluid || !s.walls_from_fluid_walk);
 }
 
-int pad_group(int g, const int (&len)[8], const int* rows, std::size_t room, int* out) {
-  const int slots = *std::max_element(len, len + 8);
-  for (int t = 0; t < slots; ++t)
-    for (int lane = 0; lane < 8; ++lane) out[8 * t + lane] = t < len[lane] ? rows[lane * room + t] : 8 * g + lane;
-  return slots;
-}
-
 std::vector<unsigned char> prepare_build(NlistState& s) {
   const Params& p = s.params;
   const int n = static_cast<int>(s.size());

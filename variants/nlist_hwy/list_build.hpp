@@ -34,9 +34,6 @@ struct ListScratch {
 void collect_candidates(const NlistState& s, int key, CandidateRun& run);
 // Whether particle k gets a list (live, not a ghost, not a dry wall); sets its dry flag.
 bool needs_list(NlistState& s, const std::vector<unsigned char>& wet, int k);
-// Transposes the 8 lane lists of group g (lane l: len[l] entries at rows + l room) into padded
-// slots at out, each lane padded with its own index; returns the slots.
-int pad_group(int g, const int (&len)[8], const int* rows, std::size_t room, int* out);
 // Before a build: the dry flags' room, the walls' wall-wall densities (once), the float
 // coordinates where the sort did not write them; returns the wet buckets (if the scene skips dry walls).
 std::vector<unsigned char> prepare_build(NlistState& s);

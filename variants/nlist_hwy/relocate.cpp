@@ -24,61 +24,116 @@ namespace {
 
 using DF = hn::CappedTag<float, 16>;
 
-// Writes particle k's list from the run (candidates of its bucket's rows, padded far away) at
-// out; returns its end. A compress store where the CPU has one (AVX-512); elsewhere the near
-// lanes' indices one by one from the mask's bits (about 2 % of the candidates are near, and
-// Highway 1.0.3's AVX2 compress copies a 1 kB table to the stack each call): the same order.
-HWY_INLINE int* write_list(const NlistState& s, const CandidateRun& run, float radius2, int k, int* out) {
+constexpr int kMostMembers = 256;  // particles of one range of groups (at most 32 groups)
+
+// Writes the lists of m particles of one bucket (members, ascending) from its run (the
+// candidates of its rows, padded far away): member q's at outs[q], advanced past its end. One
+// load of a vector of candidates serves every member, and the members' list ends are
+// independent chains (a member's next store waits for its last count). A compress where the
+// CPU has one (AVX-512); elsewhere the near lanes' indices one by one from the mask's bits
+// (about 2 % of the candidates are near, and Highway 1.0.3's AVX2 compress copies a 1 kB table
+// to the stack each call): the same order.
+HWY_INLINE void write_lists(const NlistState& s, const CandidateRun& run, float radius2, const int* members, int m,
+                            int** outs) {
   const DF df;
   const int nf = static_cast<int>(hn::Lanes(df));
-  const auto xi = hn::Set(df, s.xf[k]), yi = hn::Set(df, s.yf[k]), zi = hn::Set(df, s.zf[k]);
+  // The members' coordinates held locally: the stores below may alias the state.
+  HWY_ALIGN float mx[kMostMembers], my[kMostMembers], mz[kMostMembers];
+  for (int q = 0; q < m; ++q) mx[q] = s.xf[members[q]], my[q] = s.yf[members[q]], mz[q] = s.zf[members[q]];
   const auto r2 = hn::Set(df, radius2);
   const int* const idx = run.idx.data();
   for (int j = 0; j < run.count; j += nf) {
-    const auto dx = hn::Sub(hn::Load(df, run.x.data() + j), xi);
-    const auto dy = hn::Sub(hn::Load(df, run.y.data() + j), yi);
-    const auto dz = hn::Sub(hn::Load(df, run.z.data() + j), zi);
-    const auto d2 = hn::Add(hn::Add(hn::Mul(dx, dx), hn::Mul(dy, dy)), hn::Mul(dz, dz));
-    const auto near = hn::Lt(d2, r2);
+    const auto xj = hn::Load(df, run.x.data() + j), yj = hn::Load(df, run.y.data() + j),
+               zj = hn::Load(df, run.z.data() + j);
 #if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
     const hn::RebindToSigned<DF> di;
     const auto ids = hn::Load(di, idx + j);
-    out += hn::CompressStore(ids, hn::And(hn::RebindMask(di, near), hn::Ne(ids, hn::Set(di, k))), di, out);
-    continue;
 #endif
-    if (hn::AllFalse(df, near)) continue;
-    uint8_t bytes[8] = {0};
-    hn::StoreMaskBits(df, near, bytes);
-    std::uint64_t bits = 0;
-    for (int b = 0; b < (nf + 7) / 8; ++b) bits |= std::uint64_t{bytes[b]} << (8 * b);
-    for (; bits; bits &= bits - 1) {
-      const int q = idx[j + __builtin_ctzll(bits)];
-      *out = q;
-      out += q != k;  // no list holds its own particle
+    for (int q = 0; q < m; ++q) {
+      const auto dx = hn::Sub(xj, hn::Set(df, mx[q])), dy = hn::Sub(yj, hn::Set(df, my[q])),
+                 dz = hn::Sub(zj, hn::Set(df, mz[q]));
+      const auto d2 = hn::Add(hn::Add(hn::Mul(dx, dx), hn::Mul(dy, dy)), hn::Mul(dz, dz));
+      const auto near = hn::Lt(d2, r2);
+      const int k = members[q];
+#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+      // Compressed in a register and stored whole (the room allows it): Highway 1.0.3's
+      // CompressStore compresses to memory, several times slower on these CPUs.
+      const auto keep = hn::And(hn::RebindMask(di, near), hn::Ne(ids, hn::Set(di, k)));
+      hn::StoreU(hn::Compress(ids, keep), di, outs[q]);
+      outs[q] += hn::CountTrue(di, keep);
+#else
+      if (hn::AllFalse(df, near)) continue;
+      uint8_t bytes[8] = {0};
+      hn::StoreMaskBits(df, near, bytes);
+      std::uint64_t bits = 0;
+      for (int b = 0; b < (nf + 7) / 8; ++b) bits |= std::uint64_t{bytes[b]} << (8 * b);
+      int* out = outs[q];
+      for (; bits; bits &= bits - 1) {
+        const int id = idx[j + __builtin_ctzll(bits)];
+        *out = id;
+        out += id != k;  // no list holds its own particle
+      }
+      outs[q] = out;
+#endif
     }
   }
-  return out;
 }
 
-// The lists of groups [g0, g1): each group's 8 lanes into the scratch rows, then transposed
-// into the padded layout at 8 room_before[g].
+// Transposes the 8 lane lists of group g (lane l: len[l] entries at rows + l room) into padded
+// slots at out, each lane padded with its own index, a vector of lanes at a time (slot t of
+// each lane gathered from its row); returns the slots.
+HWY_INLINE int pad_group_lanes(int g, const int (&len)[8], const int* rows, std::size_t room, int* out) {
+  const hn::CappedTag<int32_t, 8> di;
+  const int n = static_cast<int>(hn::Lanes(di));
+  int slots = 0;
+  for (int l = 0; l < 8; ++l) slots = len[l] > slots ? len[l] : slots;
+  for (int l0 = 0; l0 < 8; l0 += n) {
+    const auto lane = hn::Iota(di, l0);
+    const auto row_start = hn::Mul(lane, hn::Set(di, static_cast<int32_t>(room)));
+    const auto lengths = hn::LoadU(di, len + l0);
+    const auto self = hn::Add(hn::Set(di, 8 * g), lane);
+    // Rows hold room >= slots entries each: every gathered index is inside them.
+    for (int t = 0; t < slots; ++t)
+      hn::StoreU(hn::IfThenElse(hn::Lt(hn::Set(di, t), lengths), hn::GatherIndex(di, rows + t, row_start), self), di,
+                 out + 8 * t + l0);
+  }
+  return slots;
+}
+
+// The lists of groups [g0, g1) (at most 32): bucket by bucket, each particle's into its row of
+// the scratch (lane l of group g at 8 (room_before[g] - room_before[g0]) + l room_g), then each
+// group transposed into the padded layout at 8 room_before[g].
 void build_range(NlistState& s, const std::vector<unsigned char>& wet, float radius2,
                  const std::vector<std::size_t>& room_before, int g0, int g1, ListScratch& scratch) {
-  int collected = -1;  // the key whose rows the run holds
+  const std::size_t base = room_before[g0];
+  scratch.size_rows(8 * (room_before[g1] - base));
+  int* const rows = scratch.rows.data();
+  const auto row = [&](int k) {
+    const int g = k / 8;
+    return rows + 8 * (room_before[g] - base) + (k % 8) * (room_before[g + 1] - room_before[g]);
+  };
+  int len[kMostMembers] = {0};
+  int members[kMostMembers];
+  int* outs[kMostMembers];
+  const int k_end = std::min(8 * g1, s.live);
+  for (int k = 8 * g0; k < k_end;) {
+    const int key = s.sorted_key[k];
+    int m = 0, e = k;
+    for (; e < k_end && s.sorted_key[e] == key; ++e)
+      if (needs_list(s, wet, e)) members[m] = e, outs[m] = row(e), ++m;
+    if (m) {
+      collect_candidates(s, key, scratch.run);
+      write_lists(s, scratch.run, radius2, members, m, outs);
+      for (int q = 0; q < m; ++q) len[members[q] - 8 * g0] = static_cast<int>(outs[q] - row(members[q]));
+    }
+    k = e;
+  }
   for (int g = g0; g < g1; ++g) {
     const std::size_t room = room_before[g + 1] - room_before[g];
-    scratch.size_rows(8 * room);
-    int* const rows = scratch.rows.data();
-    int len[8] = {0};
-    for (int lane = 0; lane < 8; ++lane) {
-      const int k = 8 * g + lane;
-      if (!needs_list(s, wet, k)) continue;
-      if (s.sorted_key[k] != collected) collect_candidates(s, s.sorted_key[k], scratch.run), collected = s.sorted_key[k];
-      int* const mine = rows + lane * room;
-      len[lane] = static_cast<int>(write_list(s, scratch.run, radius2, k, mine) - mine);
-    }
+    int lane_len[8];
+    for (int l = 0; l < 8; ++l) lane_len[l] = len[8 * (g - g0) + l];
     s.ell_offset[g] = static_cast<int>(8 * room_before[g]);
-    s.ell_length[g] = pad_group(g, len, rows, room, s.ell.data() + s.ell_offset[g]);
+    s.ell_length[g] = pad_group_lanes(g, lane_len, rows + 8 * (room_before[g] - base), room, s.ell.data() + s.ell_offset[g]);
   }
 }
 

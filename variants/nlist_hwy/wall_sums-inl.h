@@ -50,8 +50,9 @@ HWY_INLINE void add_to_walls(WallSums& mine, const Slot& b, M in_range, V w) {
 #if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
   // Compressed in registers, whole vectors stored (the buffer has the room).
   const DI32 di32;
-  hn::CompressStore(b.idx32, hn::Mask<DI32>{to_walls.raw}, di32, mine.wall + mine.count);  // the same 8 mask bits
-  mine.count += static_cast<int>(hn::CompressStore(hn::Mul(w, hn::Set(d, kWallSumScale)), to_walls, d, mine.scaled + mine.count));
+  hn::StoreU(hn::Compress(b.idx32, hn::Mask<DI32>{to_walls.raw}), di32, mine.wall + mine.count);  // the same 8 mask bits
+  hn::StoreU(hn::Compress(hn::Mul(w, hn::Set(d, kWallSumScale)), to_walls), d, mine.scaled + mine.count);
+  mine.count += static_cast<int>(hn::CountTrue(d, to_walls));
 #else
   HWY_ALIGN int64_t idx[8];
   HWY_ALIGN double scaled[8];
