@@ -35,7 +35,8 @@ def test_check_small_scene_every_variant_one_and_two_threads(run_mps):
                 "--tunings", "dynamic,64", "static")
     assert r.returncode == 0, r.stdout + r.stderr
     rows = check_rows(r.stdout)
-    want = sum(1 if not v["tunings"] or v["tunings"] == ["none"] else 2 * 2
+    # a Highway variant runs once per target this CPU runs (nlist_hwy@AVX2/...)
+    want = sum((1 if not v["tunings"] or v["tunings"] == ["none"] else 2 * 2) * len(v.get("targets", [""]))
                for v in available_variants(run_mps))
     assert len(rows) == want
     assert all(line.rstrip().endswith("PASS") for line in rows), r.stdout
@@ -54,7 +55,7 @@ def test_check_fails_on_an_injected_dropped_lane(mps_bin, run_mps):
     assert r.returncode == 1, r.stdout
     assert "deliberately broken" in r.stderr
     for line in check_rows(r.stdout):
-        name = line.split("/")[0]
+        name = line.split("/")[0].split("@")[0]
         assert line.rstrip().endswith("FAIL" if name in simd else "PASS"), line
 
 

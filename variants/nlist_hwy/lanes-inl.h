@@ -38,19 +38,21 @@ HWY_INLINE V load_lanes(const double* p, int have) {
   return hn::Load(d, part);
 }
 
-// Stores the lanes of m (only lanes below `have` can be set).
+// Stores the lanes of m (only lanes below `have` can be set) and touches no other: the lanes
+// next to them may be another thread's (Highway's BlendedStore is a masked store, or lane by lane).
 HWY_INLINE void store_lanes(V v, M m, double* p, int have) {
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
   if (have >= n) {
-    hn::StoreU(hn::IfThenElse(m, v, hn::LoadU(d, p)), d, p);
+    hn::BlendedStore(v, m, d, p);
     return;
   }
   HWY_ALIGN double part[8];
-  HWY_ALIGN double old[8] = {0};
-  for (int l = 0; l < have; ++l) old[l] = p[l];
-  hn::Store(hn::IfThenElse(m, v, hn::Load(d, old)), d, part);
-  for (int l = 0; l < have; ++l) p[l] = part[l];
+  uint8_t bits[8] = {0};
+  hn::Store(v, d, part);
+  hn::StoreMaskBits(d, m, bits);
+  for (int l = 0; l < have; ++l)
+    if ((bits[0] >> l) & 1) p[l] = part[l];
 }
 
 // The lanes of `bits` (lane l of the vector: bit l) as a mask.
