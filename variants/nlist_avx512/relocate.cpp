@@ -44,18 +44,8 @@ void refresh_float_coordinates(NlistState& s, bool full_build) {
   }
 }
 
-// The list radius in float: each coordinate carries at most half an ulp of the domain's extent
-// (doubled for particles just outside, about to leave), a difference at most one such ulp per
-// axis, the float sums a few ulp of r^2; the radius is widened by twice both.
-__m512 float_list_radius2(const NlistState& s) {
-  const Params& p = s.params;
-  const double extent = 2.0 * std::max({p.domain_max[0] - p.domain_min[0], p.domain_max[1] - p.domain_min[1],
-                                        p.domain_max[2] - p.domain_min[2]});
-  const float inf = std::numeric_limits<float>::infinity();
-  const double ulp = std::nextafter(static_cast<float>(extent), inf) - static_cast<float>(extent);
-  const double widened = (std::sqrt(s.list_radius2) + 2.0 * std::sqrt(3.0) * ulp) * (1.0 + 1e-6);
-  return _mm512_set1_ps(std::nextafter(static_cast<float>(widened * widened), inf));
-}
+// The list radius in float (NlistState::float_list_radius2), in every lane.
+__m512 float_list_radius2(const NlistState& s) { return _mm512_set1_ps(s.float_list_radius2()); }
 
 // Where the sort's keys of a kind start: kind 0 the fluid, 1 the walls (sorted first).
 inline int kind_base(const Params& p, int kind) { return kind == 0 ? p.buckets : 0; }

@@ -3,11 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace mps {
 
 NlistState::NlistState(const Params& prm, const SolverOptions& o)
-    : params(prm), affinity(o.tuning.schedule == Schedule::affinity), skin(kSkin * prm.re), lane_mask(simd_lane_mask()) {
+    : params(prm), skin(kSkin * prm.re), affinity(o.tuning.schedule == Schedule::affinity), lane_mask(simd_lane_mask()) {
   list_radius2 = (prm.re + skin) * (prm.re + skin);
 }
 
@@ -80,6 +81,16 @@ const ParticleSet& NlistState::canonical() const {
     cache.prs[i] = p[k];
   }
   return cache;
+}
+
+float NlistState::float_list_radius2() const {
+  const Params& p = params;
+  const double extent = 2.0 * std::max({p.domain_max[0] - p.domain_min[0], p.domain_max[1] - p.domain_min[1],
+                                        p.domain_max[2] - p.domain_min[2]});
+  const float inf = std::numeric_limits<float>::infinity();
+  const double ulp = std::nextafter(static_cast<float>(extent), inf) - static_cast<float>(extent);
+  const double widened = (std::sqrt(list_radius2) + 2.0 * std::sqrt(3.0) * ulp) * (1.0 + 1e-6);
+  return std::nextafter(static_cast<float>(widened * widened), inf);
 }
 
 std::vector<std::pair<std::string, double>> NlistState::counters() const {

@@ -127,6 +127,11 @@ struct NlistState {
   // positions finite, fluid speeds finite and below the sound speed); walls, first, skipped.
   bool certainly_stable() const;
   std::vector<std::pair<std::string, double>> counters() const;
+  // The list radius squared for the list build's float coordinates: each coordinate carries at
+  // most half an ulp of the domain's extent (doubled for particles just outside, about to
+  // leave), a difference at most one such ulp per axis, the float sums a few ulp of r^2; the
+  // radius is widened by twice both.
+  float float_list_radius2() const;
 };
 
 }  // namespace mps

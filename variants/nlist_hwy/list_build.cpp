@@ -139,19 +139,6 @@ std::vector<std::size_t> size_lists(NlistState& s, int threads) {
   return room_before;
 }
 
-float float_list_radius2(const NlistState& s) {
-  // Each coordinate carries at most half an ulp of the domain's extent (doubled for particles
-  // just outside, about to leave), a difference at most one such ulp per axis, the float sums
-  // a few ulp of r^2: the radius is widened by twice both.
-  const Params& p = s.params;
-  const double extent = 2.0 * std::max({p.domain_max[0] - p.domain_min[0], p.domain_max[1] - p.domain_min[1],
-                                        p.domain_max[2] - p.domain_min[2]});
-  const float inf = std::numeric_limits<float>::infinity();
-  const double ulp = std::nextafter(static_cast<float>(extent), inf) - static_cast<float>(extent);
-  const double widened = (std::sqrt(s.list_radius2) + 2.0 * std::sqrt(3.0) * ulp) * (1.0 + 1e-6);
-  return std::nextafter(static_cast<float>(widened * widened), inf);
-}
-
 void finish_build(NlistState& s, const std::vector<std::size_t>& room_before) {
   s.ell_used = 8 * room_before.back();
   s.moved = false;

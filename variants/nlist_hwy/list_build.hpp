@@ -40,8 +40,6 @@ std::vector<unsigned char> prepare_build(NlistState& s);
 // Each group's room (its most candidates + kOverrun), the padded lists sized for them, and the
 // affinity schedule's shares (equal rooms); returns the rooms before each group.
 std::vector<std::size_t> size_lists(NlistState& s, int threads);
-// The list radius in float, widened by the rounding of float coordinates.
-float float_list_radius2(const NlistState& s);
 void finish_build(NlistState& s, const std::vector<std::size_t>& room_before);
 // The largest distance a fluid particle has moved since the lists were built (moved_by too).
 double largest_move(NlistState& s);

@@ -143,7 +143,7 @@ void build_lists_on(NlistHwyState& s) {
   const auto wet = prepare_build(s);
   const int groups = (s.live + 7) / 8, threads = omp_get_max_threads();
   const std::vector<std::size_t> room_before = size_lists(s, threads);
-  const float radius2 = float_list_radius2(s);
+  const float radius2 = s.float_list_radius2();
   nlist_schedule::prepare_claims(s, threads);
 #pragma omp parallel num_threads(threads)
   {
