@@ -1,5 +1,5 @@
 // nlist_hwy lane helpers, compiled once per Highway target (included after foreach_target.h):
-// a group of 8 particles is 8 / N vectors of N doubles (N = 2 on SSE4, EMU128 and NEON, 4 on
+// a group of 8 particles is 8 / N vectors of N doubles (N = 1 on SCALAR, 2 on SSE4 and NEON, 4 on
 // AVX2, 8 on AVX-512; capped at 8), so the padded lists are the same on every target and so is
 // each lane's sum, term by term. Loads and stores at the end of the arrays go through a copy:
 // no access ever reaches past a particle array.
