@@ -128,7 +128,7 @@ TEST(Relocation, OverflowGrowsTheBlocksAndKeepsTheResults) {
   const Params params = make_params(scene);
   const ParticleSet initial = generate_particles(scene);
   // Capacity 8 where the lattice puts up to 27 particles in a bucket: a crowded start.
-  AosoaState s(params, SolverOptions{1, kDefaultTuning, 8});
+  AosoaState s(params, SolverOptions{1, kDefaultTuning, 8, ""});
   s.load(initial);
   EXPECT_EQ(s.capacity, 8);
   aosoa_avx512::bucket(s);

@@ -47,7 +47,7 @@ struct SolverOptions {
   int threads = 1;
   Tuning tuning = kSerialTuning;  // OpenMP schedule of the neighbour loops
   int bucket_capacity = 0;        // AoSoA slots per bucket; 0: from the initial state
-  std::string isa;                // dispatched variants: the target ("" the best this CPU runs, or MPS_ISA)
+  std::string isa;                // dispatched variants: the target by Highway's name ("" the best this CPU runs)
 };
 
 struct VariantInfo {

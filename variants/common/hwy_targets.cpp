@@ -4,8 +4,6 @@
 #include <hwy/highway.h>
 #include <hwy/targets.h>
 
-#include <algorithm>
-#include <cctype>
 #include <cstdlib>
 #include <stdexcept>
 #include <string_view>
@@ -17,11 +15,6 @@ namespace {
 bool avx512_forced_off() {
   const char* v = std::getenv("MPS_FORCE_NO_AVX512");
   return v && *v && std::string_view(v) != "0";
-}
-
-std::string upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
 }
 
 std::vector<HwyTarget> targets_in(std::int64_t mask) {
@@ -44,20 +37,13 @@ std::vector<HwyTarget> runnable_hwy_targets() {
 
 HwyTarget choose_hwy_target(const std::string& isa) {
   const std::vector<HwyTarget> runnable = runnable_hwy_targets();
-  std::string want = isa;
-  if (want.empty())
-    if (const char* e = std::getenv("MPS_ISA"); e && *e) want = e;
-  if (want.empty()) return runnable.front();
+  if (isa.empty()) return runnable.front();
   for (const HwyTarget& t : runnable)
-    if (upper(want) == upper(t.name)) return t;
+    if (t.name == isa) return t;
   std::string names;
   for (const HwyTarget& t : runnable) names += " " + t.name;
-  const bool compiled = std::any_of(compiled_hwy_targets().begin(), compiled_hwy_targets().end(),
-                                    [&](const HwyTarget& t) { return upper(want) == upper(t.name); });
-  throw std::invalid_argument("Highway target '" + want + "' " +
-                              (compiled ? "cannot run on this CPU" + std::string(avx512_forced_off() ? " (MPS_FORCE_NO_AVX512)" : "")
-                                        : std::string("is not compiled in")) +
-                              "; this CPU runs:" + names);
+  throw std::invalid_argument("Highway target '" + isa + "' cannot run here" +
+                              (avx512_forced_off() ? " (MPS_FORCE_NO_AVX512)" : "") + "; this CPU runs:" + names);
 }
 
 std::size_t hwy_dispatch_index(std::int64_t bit) {

@@ -1,4 +1,4 @@
-// The Highway targets this build holds and this CPU runs, and the choice of one (--isa, MPS_ISA).
+// The Highway targets this build holds and this CPU runs, and the choice of one.
 #pragma once
 
 #include <cstdint>
@@ -16,8 +16,9 @@ struct HwyTarget {
 std::vector<HwyTarget> runnable_hwy_targets();
 // Every target compiled into the Highway variants, best first.
 std::vector<HwyTarget> compiled_hwy_targets();
-// isa ("" for MPS_ISA, or else the best) among the runnable ones, case-insensitive; throws
-// std::invalid_argument naming the runnable ones otherwise.
+// isa ("" for the best) among the runnable ones, by Highway's name (resolve_choice has already
+// matched what a user typed, and MPS_ISA); throws std::invalid_argument naming the runnable
+// ones otherwise.
 HwyTarget choose_hwy_target(const std::string& isa);
 // Its index in an HWY_EXPORT table of this build.
 std::size_t hwy_dispatch_index(std::int64_t bit);

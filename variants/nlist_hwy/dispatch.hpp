@@ -7,8 +7,6 @@
 
 #include "variants/nlist_hwy/kernels.hpp"
 
-#define MPS_HWY_DISPATCHED(kernel, ...)                                      \
-  HWY_EXPORT(kernel##_on);                                                   \
-  void kernel(NlistHwyState& s __VA_OPT__(, ) __VA_ARGS__) {                 \
-    HWY_DISPATCH_TABLE(kernel##_on)[s.dispatch](s);                          \
-  }
+#define MPS_HWY_DISPATCHED(kernel) \
+  HWY_EXPORT(kernel##_on);          \
+  void kernel(NlistHwyState& s) { HWY_DISPATCH_TABLE(kernel##_on)[s.dispatch](s); }

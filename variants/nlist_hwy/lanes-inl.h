@@ -17,6 +17,10 @@
 #include "variants/common/nlist_schedule.hpp"
 #include "variants/nlist_hwy/kernels.hpp"
 
+// Whether this pass compiles for AVX-512 (the few places that use its own instructions); the
+// same definition each pass, read where HWY_TARGET is that pass's.
+#define MPS_HWY_AVX512 (HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL)
+
 HWY_BEFORE_NAMESPACE();
 namespace mps::nlist_hwy::HWY_NAMESPACE {
 namespace {
@@ -77,7 +81,7 @@ HWY_INLINE V separation2(V dx, V dy, V dz, V floor2) {
 // division: the same bits on every target below AVX-512.
 HWY_INLINE V inverse_distance(V dist2) {
   const D d;
-#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+#if MPS_HWY_AVX512
   const V half = hn::Mul(dist2, hn::Set(d, 0.5)), three_halves = hn::Set(d, 1.5);
   V y{_mm512_rsqrt14_pd(dist2.raw)};
   y = hn::Mul(y, hn::NegMulAdd(hn::Mul(half, y), y, three_halves));
@@ -106,7 +110,7 @@ struct Slot {
 // gather): masked lanes load nothing, and a gather costs by the lanes it loads. Elsewhere
 // every lane loads (a padding lane its own particle's value).
 HWY_INLINE V gather(const Slot& b, M m, const double* a) {
-#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+#if MPS_HWY_AVX512
   return V{_mm512_mask_i32gather_pd(_mm512_setzero_pd(), m.raw, b.idx32.raw, a, 8)};
 #elif HWY_TARGET == HWY_AVX2
   return V{_mm256_mask_i32gather_pd(_mm256_setzero_pd(), a, b.idx32.raw, hn::VecFromMask(D(), m).raw, 8)};

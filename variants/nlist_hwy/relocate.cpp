@@ -45,7 +45,7 @@ HWY_INLINE void write_lists(const NlistState& s, const CandidateRun& run, float 
   for (int j = 0; j < run.count; j += nf) {
     const auto xj = hn::Load(df, run.x.data() + j), yj = hn::Load(df, run.y.data() + j),
                zj = hn::Load(df, run.z.data() + j);
-#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+#if MPS_HWY_AVX512
     const hn::RebindToSigned<DF> di;
     const auto ids = hn::Load(di, idx + j);
 #endif
@@ -55,7 +55,7 @@ HWY_INLINE void write_lists(const NlistState& s, const CandidateRun& run, float 
       const auto d2 = hn::Add(hn::Add(hn::Mul(dx, dx), hn::Mul(dy, dy)), hn::Mul(dz, dz));
       const auto near = hn::Lt(d2, r2);
       const int k = members[q];
-#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+#if MPS_HWY_AVX512
       // Compressed in a register and stored whole (the room allows it): Highway 1.0.3's
       // CompressStore compresses to memory, several times slower on these CPUs.
       const auto keep = hn::And(hn::RebindMask(di, near), hn::Ne(ids, hn::Set(di, k)));

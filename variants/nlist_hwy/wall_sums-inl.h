@@ -47,7 +47,7 @@ HWY_INLINE void add_to_walls(WallSums& mine, const Slot& b, M in_range, V w) {
   const D d;
   const M to_walls = hn::And(in_range, hn::RebindMask(d, hn::Lt(b.idx, hn::Set(DI(), mine.walls))));
   if (hn::AllFalse(d, to_walls)) return;
-#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+#if MPS_HWY_AVX512
   // Compressed in registers, whole vectors stored (the buffer has the room).
   const DI32 di32;
   hn::StoreU(hn::Compress(b.idx32, hn::Mask<DI32>{to_walls.raw}), di32, mine.wall + mine.count);  // the same 8 mask bits
