@@ -19,6 +19,8 @@
 #include "tests/test_helpers.hpp"
 #include "variants/nlist_avx512/kernels.hpp"
 #include "variants/nlist_avx512_mixed/kernels.hpp"
+#include "variants/nlist_hwy_mixed/kernels.hpp"
+#include "variants/common/hwy_targets.hpp"
 #include "variants/registry.hpp"
 
 namespace mps {
@@ -156,12 +158,13 @@ TEST(NeighbourList, PartialRebuildRelistsEveryListThatCanMissAPair) {
 // including 3 threads (two victims to steal from) and more threads than cores. A chunk skipped
 // leaves stale accelerations; one walked twice adds its fluid-wall pairs to the walls twice.
 TEST(NeighbourList, AffinityScheduleGivesTheSameBitsForAnyThreadCount) {
-  if (!find_variant("nlist_avx512")->availability().available) GTEST_SKIP() << "no AVX-512";
   const Scene scene = test::reference_scene("textbook_19136");
   const Params params = make_params(scene);
   const ParticleSet initial = generate_particles(scene);
   const long steps = 12;
-  for (const char* variant : {"nlist_avx512", "nlist_avx512_mixed"}) {
+  for (const char* variant : {"nlist_hwy", "nlist_hwy_mixed", "nlist_avx512", "nlist_avx512_mixed"}) {
+    if (const Availability a = find_variant(variant)->availability(); !a.available)
+      GTEST_SKIP() << variant << " and what follows: " << a.reason;
     const ParticleSet reference = run_steps(resolve_choice(variant, "dynamic,64", 1), params, initial, steps);
     for (int threads : {1, 2, 3, 4}) {
       const SolverChoice c = resolve_choice(variant, "affinity", threads);
@@ -322,24 +325,49 @@ TEST(NeighbourList, InverseDistanceIsWithinFourUlp) {
   EXPECT_LT(worst, 4 * 0x1p-52) << "largest relative error " << worst;
 }
 
-// The float 1/r of nlist_avx512_mixed (one Newton step), against 1/sqrt in long double over
-// the same range: within 4 float ulp. Without the Newton step it is about 6e-5 and fails.
-TEST(NeighbourList, FloatInverseDistanceIsWithinFourUlp) {
-  if (!find_variant("nlist_avx512_mixed")->availability().available) GTEST_SKIP() << "no AVX-512";
-  std::vector<float> dist2, inv;
+// Every r^2 a kernel can see (the separation floor to beyond the list radius, at several
+// spacings), in float.
+std::vector<float> float_distances2() {
+  std::vector<float> dist2;
   for (double l0 : {1e-3, 0.01, 0.02, 0.1}) {
     const Params p = make_params(Physics{}, l0, 1e-4, {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0});
     const double lo = p.min_dist2, hi = 1.5 * p.bucket_edge * p.bucket_edge;
     for (int i = 0; i < 40000; ++i) dist2.push_back(static_cast<float>(lo * std::pow(hi / lo, (i + 0.5) / 40000)));
   }
-  inv.resize(dist2.size());
-  nlist_avx512_mixed::inverse_distances(dist2.data(), inv.data(), static_cast<int>(dist2.size()));
+  return dist2;
+}
+
+// The largest relative error of float 1/r against 1/sqrt in long double.
+double worst_float_inverse_error(const std::vector<float>& dist2, const std::vector<float>& inv) {
   double worst = 0;
   for (std::size_t i = 0; i < dist2.size(); ++i) {
     const long double exact = 1.0L / std::sqrt(static_cast<long double>(dist2[i]));
     worst = std::max(worst, static_cast<double>(std::fabs((inv[i] - exact) / exact)));
   }
+  return worst;
+}
+
+// The float 1/r of nlist_avx512_mixed (one Newton step): within 4 float ulp. Without the Newton
+// step it is about 6e-5 and fails.
+TEST(NeighbourList, FloatInverseDistanceIsWithinFourUlp) {
+  if (!find_variant("nlist_avx512_mixed")->availability().available) GTEST_SKIP() << "no AVX-512";
+  const std::vector<float> dist2 = float_distances2();
+  std::vector<float> inv(dist2.size());
+  nlist_avx512_mixed::inverse_distances(dist2.data(), inv.data(), static_cast<int>(dist2.size()));
+  const double worst = worst_float_inverse_error(dist2, inv);
   EXPECT_LT(worst, 4 * 0x1p-23) << "largest relative error " << worst;
+}
+
+// nlist_hwy_mixed's float 1/r on every Highway target this CPU runs (the estimate and one Newton
+// step on AVX-512, a square root and division elsewhere): within 4 float ulp on each.
+TEST(NeighbourList, HighwayFloatInverseDistanceIsWithinFourUlpOnEveryTarget) {
+  const std::vector<float> dist2 = float_distances2();
+  for (const HwyTarget& t : runnable_hwy_targets()) {
+    std::vector<float> inv(dist2.size(), 0.0f);
+    nlist_hwy_mixed::inverse_distances(hwy_dispatch_index(t.bit), dist2.data(), inv.data(), static_cast<int>(dist2.size()));
+    const double worst = worst_float_inverse_error(dist2, inv);
+    EXPECT_LT(worst, 4 * 0x1p-23) << t.name << ": largest relative error " << worst;
+  }
 }
 
 // Collision's walk sums the fluid's number density for pressure, which takes it only while
@@ -347,11 +375,11 @@ TEST(NeighbourList, FloatInverseDistanceIsWithinFourUlp) {
 // it (bitwise: the same sums in the same order), and after update2 or a sort that followed
 // collision, pressure equals a second pressure call (which always walks).
 TEST(NeighbourList, PressureTakesCollisionsDensityOnlyWhileNothingMoved) {
-  for (const char* name : {"nlist_avx512", "nlist_avx512_mixed"}) {
+  for (const char* name : {"nlist_hwy", "nlist_hwy_mixed", "nlist_avx512", "nlist_avx512_mixed"}) {
     SCOPED_TRACE(name);
     const VariantEntry* v = find_variant(name);
     ASSERT_NE(v, nullptr);
-    if (!v->availability().available) GTEST_SKIP() << v->availability().reason;
+    if (!v->availability().available) GTEST_SKIP() << name << " and what follows: " << v->availability().reason;
     const reference::Cloud cloud = reference::make_cloud({.jitter = 0.2, .speed = 2.0, .seed = 5});
     auto pressures = [](Solver& s) { return s.canonical().prs; };
     auto run = [](Solver& s, std::initializer_list<Kernel> ks) {

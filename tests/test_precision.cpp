@@ -30,7 +30,7 @@ Differences at_origin(const std::string& layout, double offset, long steps) {
   auto run = [&](const char* suffix) {
     return compare_states(ref, run_steps(resolve_choice(layout + suffix, "", 2), params, initial, steps), params.l0);
   };
-  return {run("_mixed"), layout == "nlist_avx512" ? StateDifference{} : run("_fp32")};  // no nlist fp32
+  return {run("_mixed"), layout.starts_with("nlist_") ? StateDifference{} : run("_fp32")};  // no nlist fp32
 }
 
 void print(const std::string& what, const StateDifference& d) {
@@ -61,21 +61,24 @@ TEST(Precision, MixedDoesNotDependOnWhereTheTankSits) {
   }
 }
 
-// nlist_avx512_mixed keeps float coordinates relative to the domain's corner, so it too must not
-// care where the tank sits.
+// The list variants' mixed precision keeps float coordinates relative to the domain's corner,
+// so it too must not care where the tank sits.
 TEST(Precision, NlistMixedDoesNotDependOnWhereTheTankSits) {
-  if (!find_variant("nlist_avx512_mixed")->availability().available) GTEST_SKIP() << "no AVX-512";
   const long steps = 40;
-  const Differences near = at_origin("nlist_avx512", 0.0, steps), far = at_origin("nlist_avx512", 1000.0, steps);
-  std::printf("nlist_avx512, against fp64 after %ld steps of dambreak_41352:\n", steps);
-  print("mixed at the origin", near.mixed);
-  print("mixed at 1,000 m", far.mixed);
-  const CheckTolerances tol = CheckTolerances::for_steps(steps, "mixed");
-  EXPECT_TRUE(within(near.mixed, tol));
-  EXPECT_TRUE(within(far.mixed, tol));
-  EXPECT_LT(far.mixed.position_l0, 2 * near.mixed.position_l0);
-  EXPECT_LT(far.mixed.velocity, 2 * near.mixed.velocity);
-  EXPECT_LT(far.mixed.pressure, 2 * near.mixed.pressure);
+  for (const std::string layout : {"nlist_hwy", "nlist_avx512"}) {
+    if (const Availability a = find_variant(layout + "_mixed")->availability(); !a.available)
+      GTEST_SKIP() << layout << "_mixed: " << a.reason;
+    const Differences near = at_origin(layout, 0.0, steps), far = at_origin(layout, 1000.0, steps);
+    std::printf("%s, against fp64 after %ld steps of dambreak_41352:\n", layout.c_str(), steps);
+    print("mixed at the origin", near.mixed);
+    print("mixed at 1,000 m", far.mixed);
+    const CheckTolerances tol = CheckTolerances::for_steps(steps, "mixed");
+    EXPECT_TRUE(within(near.mixed, tol)) << layout;
+    EXPECT_TRUE(within(far.mixed, tol)) << layout;
+    EXPECT_LT(far.mixed.position_l0, 2 * near.mixed.position_l0) << layout;
+    EXPECT_LT(far.mixed.velocity, 2 * near.mixed.velocity) << layout;
+    EXPECT_LT(far.mixed.pressure, 2 * near.mixed.pressure) << layout;
+  }
 }
 
 }  // namespace

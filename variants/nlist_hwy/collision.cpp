@@ -62,6 +62,6 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 #include "variants/nlist_hwy/dispatch.hpp"
 namespace mps::nlist_hwy {
-MPS_HWY_DISPATCHED(collision)
+MPS_HWY_DISPATCHED(NlistHwyState, collision)
 }  // namespace mps::nlist_hwy
 #endif

@@ -1,12 +1,10 @@
-// nlist_hwy dispatch: each kernel translation unit compiles its <kernel>_on once per Highway
-// target (foreach_target.h) and exports the table; the kernel itself calls the entry of the
-// solver's target (its index chosen once, when the solver is made: variant.cpp).
+// Highway dispatch of the list variants: each kernel translation unit compiles its <kernel>_on
+// once per Highway target (foreach_target.h) and exports the table; the kernel itself calls the
+// entry of the solver's target (its index chosen once, when the solver is made: state.cpp).
 #pragma once
 
 #include <hwy/highway.h>
 
-#include "variants/nlist_hwy/kernels.hpp"
-
-#define MPS_HWY_DISPATCHED(kernel) \
-  HWY_EXPORT(kernel##_on);          \
-  void kernel(NlistHwyState& s) { HWY_DISPATCH_TABLE(kernel##_on)[s.dispatch](s); }
+#define MPS_HWY_DISPATCHED(State, kernel) \
+  HWY_EXPORT(kernel##_on);                \
+  void kernel(State& s) { HWY_DISPATCH_TABLE(kernel##_on)[s.dispatch](s); }

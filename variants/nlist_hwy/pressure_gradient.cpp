@@ -53,6 +53,6 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 #include "variants/nlist_hwy/dispatch.hpp"
 namespace mps::nlist_hwy {
-MPS_HWY_DISPATCHED(pressure_gradient)
+MPS_HWY_DISPATCHED(NlistHwyState, pressure_gradient)
 }  // namespace mps::nlist_hwy
 #endif

@@ -41,6 +41,6 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 #include "variants/nlist_hwy/dispatch.hpp"
 namespace mps::nlist_hwy {
-MPS_HWY_DISPATCHED(update2)
+MPS_HWY_DISPATCHED(NlistHwyState, update2)
 }  // namespace mps::nlist_hwy
 #endif

@@ -37,12 +37,7 @@ std::vector<VariantEntry> nlist_hwy_entries() {
     return make_table_solver<NlistHwyState>(p, o, true, {MPS_KERNELS(MPS_FN)});
 #undef MPS_FN
   };
-  e.availability = [] { return runnable_hwy_targets().empty() ? Availability{false, "no Highway target runs here"} : Availability{}; };
-  e.targets = [] {
-    std::vector<std::string> names;
-    for (const HwyTarget& t : runnable_hwy_targets()) names.push_back(t.name);
-    return names;
-  };
+  set_hwy_availability(e);
   e.sharing[index(Kernel::bucket)] = "stable counting sort of the fluid and ghosts (walls sorted once); in a run only at the first step: update1 sorts";
   e.sharing[index(Kernel::relocate)] = "builds the padded neighbour lists; in a run only at the first step: update1 builds them, relocate checks update2's moves against the skin";
   e.sharing[index(Kernel::update1)] = "the move in the sort's first pass, then the sort and the list build where the fluid now is";

@@ -45,6 +45,6 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 #include "variants/nlist_hwy/dispatch.hpp"
 namespace mps::nlist_hwy {
-MPS_HWY_DISPATCHED(viscosity)
+MPS_HWY_DISPATCHED(NlistHwyState, viscosity)
 }  // namespace mps::nlist_hwy
 #endif
