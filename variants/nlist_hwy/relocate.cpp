@@ -14,6 +14,9 @@
 #define HWY_TARGET_INCLUDE "variants/nlist_hwy/relocate.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 
+#include <array>
+#include <cstdint>
+
 #include "kernels/dry_walls.hpp"
 #include "variants/nlist_hwy/lanes-inl.h"
 #include "variants/nlist_hwy/list_build.hpp"
@@ -26,13 +29,34 @@ using DF = hn::CappedTag<float, 16>;
 
 constexpr int kMostMembers = 256;  // particles of one range of groups (at most 32 groups)
 
+#if HWY_TARGET == HWY_AVX2
+// AVX2's left-pack: for each 8-bit mask, the lanes of its set bits in order, 3 bits a lane (4
+// bits apart), for vpermd. Highway 1.0.3's AVX2 Compress builds a table like it on the stack
+// each call.
+constexpr std::array<std::uint32_t, 256> kLeftPack = [] {
+  std::array<std::uint32_t, 256> t{};
+  for (unsigned m = 0; m < 256; ++m)
+    for (unsigned l = 0, out = 0; l < 8; ++l)
+      if ((m >> l) & 1) t[m] |= l << (4 * out++);
+  return t;
+}();
+
+// The lanes of ids where bits is set, packed to the front (the rest: copies, to be overwritten).
+HWY_INLINE __m256i left_pack(__m256i ids, unsigned bits) {
+  const __m256i shifts = _mm256_setr_epi32(0, 4, 8, 12, 16, 20, 24, 28);
+  const __m256i lanes = _mm256_and_si256(_mm256_srlv_epi32(_mm256_set1_epi32(static_cast<int>(kLeftPack[bits])), shifts),
+                                         _mm256_set1_epi32(7));
+  return _mm256_permutevar8x32_epi32(ids, lanes);
+}
+#endif
+
 // Writes the lists of m particles of one bucket (members, ascending) from its run (the
 // candidates of its rows, padded far away): member q's at outs[q], advanced past its end. One
 // load of a vector of candidates serves every member, and the members' list ends are
-// independent chains (a member's next store waits for its last count). A compress where the
-// CPU has one (AVX-512); elsewhere the near lanes' indices one by one from the mask's bits
-// (about 2 % of the candidates are near, and Highway 1.0.3's AVX2 compress copies a 1 kB table
-// to the stack each call): the same order.
+// independent chains (a member's next store waits for its last count). A compress in registers
+// on AVX-512, a left-pack by table on AVX2, each stored whole without a branch; elsewhere the
+// near lanes' indices one by one from the mask's bits (about 2 % of the candidates are near):
+// the same order.
 HWY_INLINE void write_lists(const NlistState& s, const CandidateRun& run, float radius2, const int* members, int m,
                             int** outs) {
   const DF df;
@@ -45,7 +69,7 @@ HWY_INLINE void write_lists(const NlistState& s, const CandidateRun& run, float 
   for (int j = 0; j < run.count; j += nf) {
     const auto xj = hn::Load(df, run.x.data() + j), yj = hn::Load(df, run.y.data() + j),
                zj = hn::Load(df, run.z.data() + j);
-#if MPS_HWY_AVX512
+#if MPS_HWY_AVX512 || HWY_TARGET == HWY_AVX2
     const hn::RebindToSigned<DF> di;
     const auto ids = hn::Load(di, idx + j);
 #endif
@@ -61,6 +85,11 @@ HWY_INLINE void write_lists(const NlistState& s, const CandidateRun& run, float 
       const auto keep = hn::And(hn::RebindMask(di, near), hn::Ne(ids, hn::Set(di, k)));
       hn::StoreU(hn::Compress(ids, keep), di, outs[q]);
       outs[q] += hn::CountTrue(di, keep);
+#elif HWY_TARGET == HWY_AVX2
+      uint8_t bits = 0;
+      hn::StoreMaskBits(di, hn::And(hn::RebindMask(di, near), hn::Ne(ids, hn::Set(di, k))), &bits);
+      hn::StoreU(decltype(ids){left_pack(ids.raw, bits)}, di, outs[q]);
+      outs[q] += __builtin_popcount(bits);
 #else
       if (hn::AllFalse(df, near)) continue;
       uint8_t bytes[8] = {0};
