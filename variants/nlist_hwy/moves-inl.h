@@ -26,10 +26,20 @@ inline void leave(NlistState& s, int k) {
   s.p[k] = s.u[k] = s.v[k] = s.w[k] = 0.0;
 }
 
-// The lanes of `lanes` (from particle k) that left the domain become ghosts.
-inline void leave_if_outside(NlistState& s, int k, unsigned lanes) {
-  for (int l = 0; l < 8; ++l)
-    if (((lanes >> l) & 1) && outside_domain(s.params, s.x[k + l], s.y[k + l], s.z[k + l])) leave(s, k + l);
+// outside_domain lane by lane, negated: inside where every bound holds (a NaN is outside).
+HWY_INLINE M inside_domain(const Params& p, const V (&at)[3]) {
+  const D d;
+  M inside = hn::Not(hn::FirstN(d, 0));
+  for (int a = 0; a < 3; ++a)
+    inside = hn::And(inside, hn::And(hn::Le(at[a], hn::Set(d, p.domain_max[a])), hn::Ge(at[a], hn::Set(d, p.domain_min[a]))));
+  return inside;
+}
+
+// The lanes of m (from particle k) become ghosts: they left the domain (rare).
+HWY_INLINE void leave_lanes(NlistState& s, int k, M m) {
+  uint8_t bits[8] = {0};
+  hn::StoreMaskBits(D(), m, bits);
+  for (unsigned b = bits[0]; b; b &= b - 1) leave(s, k + __builtin_ctz(b));
 }
 
 // update1's move of the fluid lanes from k: u += (a + g) dt; x += u dt; a = 0.
@@ -42,14 +52,17 @@ HWY_INLINE void provisional_move_lanes(NlistState& s, int k, unsigned lanes) {
   double* const velocity[3] = {s.u.data() + k, s.v.data() + k, s.w.data() + k};
   double* const position[3] = {s.x.data() + k, s.y.data() + k, s.z.data() + k};
   double* const acceleration[3] = {s.ax.data() + k, s.ay.data() + k, s.az.data() + k};
+  V moved[3];
   for (int a = 0; a < 3; ++a) {
     const V gained = hn::Mul(hn::Add(load_lanes(acceleration[a], have), hn::Set(d, p.gravity[a])), dt);
     const V u = hn::Add(load_lanes(velocity[a], have), gained);
     store_lanes(u, fluid, velocity[a], have);
-    store_lanes(hn::Add(load_lanes(position[a], have), hn::Mul(u, dt)), fluid, position[a], have);
+    moved[a] = hn::Add(load_lanes(position[a], have), hn::Mul(u, dt));
+    store_lanes(moved[a], fluid, position[a], have);
     store_lanes(hn::Zero(d), fluid, acceleration[a], have);
   }
-  leave_if_outside(s, k, lanes);
+  const M gone = hn::AndNot(inside_domain(p, moved), fluid);
+  if (!hn::AllFalse(d, gone)) leave_lanes(s, k, gone);
 }
 
 // update2's correction of the fluid lanes from k: u += a dt; x += (a dt) dt; a = 0; then each
@@ -64,29 +77,23 @@ HWY_INLINE double correct_lanes(NlistState& s, int k, unsigned lanes) {
   double* const position[3] = {s.x.data() + k, s.y.data() + k, s.z.data() + k};
   double* const acceleration[3] = {s.ax.data() + k, s.ay.data() + k, s.az.data() + k};
   const double* const listed_at[3] = {s.x0.data() + k, s.y0.data() + k, s.z0.data() + k};
-  V dist2 = hn::Zero(d);
+  V dist2 = hn::Zero(d), moved[3];
   for (int a = 0; a < 3; ++a) {
     const V gained = hn::Mul(load_lanes(acceleration[a], have), dt);
     store_lanes(hn::Add(load_lanes(velocity[a], have), gained), fluid, velocity[a], have);
-    const V moved = hn::Add(load_lanes(position[a], have), hn::Mul(gained, dt));
-    store_lanes(moved, fluid, position[a], have);
+    moved[a] = hn::Add(load_lanes(position[a], have), hn::Mul(gained, dt));
+    store_lanes(moved[a], fluid, position[a], have);
     store_lanes(hn::Zero(d), fluid, acceleration[a], have);
-    const V delta = hn::Sub(moved, load_lanes(listed_at[a], have));
+    const V delta = hn::Sub(moved[a], load_lanes(listed_at[a], have));
     dist2 = hn::Add(dist2, hn::Mul(delta, delta));  // (dx dx + dy dy) + dz dz, as the scalar
   }
-  HWY_ALIGN double distance[8];
-  hn::Store(hn::Sqrt(dist2), d, distance);
-  double worst = 0.0;
-  for (int l = 0; l < static_cast<int>(hn::Lanes(d)); ++l) {
-    if (!((lanes >> l) & 1)) continue;
-    if (outside_domain(s.params, s.x[k + l], s.y[k + l], s.z[k + l])) {
-      leave(s, k + l);
-      continue;
-    }
-    s.moved_by[k + l] = distance[l];
-    worst = std::max(worst, distance[l]);
-  }
-  return worst;
+  const M inside = inside_domain(s.params, moved), stay = hn::And(fluid, inside), gone = hn::AndNot(inside, fluid);
+  const V distance = hn::Sqrt(dist2);
+  store_lanes(distance, stay, s.moved_by.data() + k, s.live - k);
+  if (!hn::AllFalse(d, gone)) leave_lanes(s, k, gone);
+  // The largest of the lanes that stay; a NaN is skipped, as by std::max.
+  const V zero = hn::Zero(d), kept = hn::IfThenElse(hn::And(stay, hn::Gt(distance, zero)), distance, zero);
+  return hn::GetLane(hn::MaxOfLanes(d, kept));
 }
 
 }  // namespace
