@@ -76,11 +76,9 @@ endif()
 add_executable(mps harness/main.cpp)
 target_link_libraries(mps PRIVATE mps_harness CLI11::CLI11)
 
-# The gather ceiling of the list kernels (its loop alone gets -mavx512f; checked at run time).
-set_source_files_properties(harness/gather_ceiling_avx512.cpp PROPERTIES COMPILE_OPTIONS
-                            "-mavx512f;-Wno-maybe-uninitialized;-Wno-uninitialized")
-add_executable(mps_gather_ceiling harness/gather_ceiling.cpp harness/gather_ceiling_avx512.cpp)
-target_link_libraries(mps_gather_ceiling PRIVATE mps_core)
+# The gather ceiling of the list kernels: nlist_hwy's own gather, once per Highway target.
+add_executable(mps_gather_ceiling harness/gather_ceiling.cpp harness/gather_ceiling_hwy.cpp)
+target_link_libraries(mps_gather_ceiling PRIVATE mps_variants)
 
 add_executable(mps_kernels harness/kernel_bench.cpp)
 target_link_libraries(mps_kernels PRIVATE mps_harness benchmark::benchmark)

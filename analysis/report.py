@@ -48,7 +48,12 @@ def context_section(results: Results) -> str:
          + f" ({ceil.get('cache_bandwidth_test', 'not measured')})"],
         ["gather ceiling", _fmt(ceil.get("gathered_doubles_per_second_per_core"), ".3g", " doubles/s, ")
          + _fmt(ceil.get("gathered_floats_per_second_per_core"), ".3g", " floats/s per core")
-         + f" ({ceil.get('gather_test', 'not measured')}; mps_gather_ceiling)"],
+         + f" ({ceil.get('gather_test', 'not measured')}; mps_gather_ceiling"
+         + (f", at {ceil['gather_target']}" if ceil.get("gather_target") else "") + ")"],
+        ["gather ceiling by target", "; ".join(
+            f"{t}: " + _fmt(g.get("gathered_doubles_per_second"), ".3g", " doubles/s, ")
+            + _fmt(g.get("gathered_floats_per_second"), ".3g", " floats/s")
+            for t, g in (ceil.get("gather_by_target") or {}).items()) or "not measured"],
         ["Highway targets", "; ".join(
             f"{v['name']}: {v.get('target', '?')} by default (this CPU runs {' '.join(v['targets'])})"
             for v in c.get("catalogue", {}).get("variants", []) if v.get("targets"))

@@ -48,6 +48,8 @@ ctx.setdefault("ceilings", {})
 ctx["ceilings"]["gathered_doubles_per_second_per_core"] = g.get("gathered_doubles_per_second")
 ctx["ceilings"]["gathered_floats_per_second_per_core"] = g.get("gathered_floats_per_second")
 ctx["ceilings"]["gather_test"] = g.get("test") or g.get("reason")
+ctx["ceilings"]["gather_target"] = g.get("target")
+ctx["ceilings"]["gather_by_target"] = g.get("targets", {})
 json.dump(ctx, open(path, "w"), indent=2)
 PY
 fi

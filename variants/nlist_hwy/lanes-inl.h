@@ -97,28 +97,40 @@ HWY_INLINE V weight_from_inverse(V inv, V re) { return hn::Sub(hn::Mul(re, inv),
 
 // One slot of the padded lists for the N lanes from particle k (lanes l0 .. l0 + N - 1 of its
 // group): the neighbours' sorted indices, the lanes holding a neighbour (not the padding),
-// the separation and its square.
+// the separation and its square. References to the walk's own vectors, since SVE vectors are
+// sizeless and cannot be members; inlined, the same code as a struct of values.
 struct Slot {
-  hn::Vec<DI32> idx32;
-  hn::Vec<DI> idx;
-  M live;
-  V dx, dy, dz, dist2;
+  const hn::Vec<DI32>& idx32;
+  const hn::Vec<DI>& idx;
+  const M& live;
+  const V &dx, &dy, &dz, &dist2;
 };
 
-// a[] of the slot's neighbours in the lanes of m (the others' values are not used). On AVX2
-// and AVX-512 a masked gather with the lists' 32-bit indices (Highway 1.0.3 has no masked
-// gather): masked lanes load nothing, and a gather costs by the lanes it loads. Elsewhere
-// every lane loads (a padding lane its own particle's value).
-HWY_INLINE V gather(const Slot& b, M m, const double* a) {
+// a[] of the neighbours idx32 (idx: the same, 64-bit) in the lanes of m (the others' values
+// are not used). On AVX-512 a masked gather with the lists' 32-bit indices (Highway 1.0.3 has
+// no masked gather): masked lanes load nothing, and a gather costs by the lanes it loads. On
+// AVX2 four loads: AMD's vgatherdpd is slower than them (mps_gather_ceiling on a Zen 4 host:
+// 1.9e9 doubles/s against 3.7e9 for SSE4's loads; the walks 25 % faster), Intel's about as
+// fast. Elsewhere Highway's GatherIndex. Every lane but AVX-512's masked ones loads (a padding
+// lane its own particle's value).
+HWY_INLINE V gather_at(hn::Vec<DI32> idx32, hn::Vec<DI> idx, M m, const double* a) {
 #if MPS_HWY_AVX512
-  return V{_mm512_mask_i32gather_pd(_mm512_setzero_pd(), m.raw, b.idx32.raw, a, 8)};
+  (void)idx;
+  return V{_mm512_mask_i32gather_pd(_mm512_setzero_pd(), m.raw, idx32.raw, a, 8)};
 #elif HWY_TARGET == HWY_AVX2
-  return V{_mm256_mask_i32gather_pd(_mm256_setzero_pd(), a, b.idx32.raw, hn::VecFromMask(D(), m).raw, 8)};
+  (void)idx, (void)m;
+  const __m128i i = idx32.raw;
+  const __m128d lo = _mm_loadh_pd(_mm_load_sd(a + _mm_cvtsi128_si32(i)), a + _mm_extract_epi32(i, 1));
+  const __m128d hi = _mm_loadh_pd(_mm_load_sd(a + _mm_extract_epi32(i, 2)), a + _mm_extract_epi32(i, 3));
+  return V{_mm256_insertf128_pd(_mm256_castpd128_pd256(lo), hi, 1)};
 #else
-  (void)m;
-  return hn::GatherIndex(D(), a, b.idx);
+  (void)idx32, (void)m;
+  return hn::GatherIndex(D(), a, idx);
 #endif
 }
+
+// a[] of the slot's neighbours in the lanes of m.
+HWY_INLINE V gather(const Slot& b, M m, const double* a) { return gather_at(b.idx32, b.idx, m, a); }
 
 // The particles among the group's 8 that a kernel works for, as bits: fluid only, or every
 // non-ghost; lanes past the live range never.
@@ -164,15 +176,14 @@ HWY_INLINE void for_each_slot(const NlistState& s, int g, int l0, unsigned lanes
   const M targets = mask_of(lanes & (s.lane_mask >> l0));
   const int* slot = s.ell.data() + s.ell_offset[g] + l0;
   for (int t = 0, slots = s.ell_length[g]; t < slots; ++t, slot += 8) {
-    Slot b;
-    b.idx32 = hn::LoadU(di32, slot);
-    b.idx = hn::PromoteTo(di, b.idx32);
-    b.live = hn::And(targets, hn::RebindMask(d, hn::Ne(b.idx, self)));
-    b.dx = hn::Sub(gather(b, b.live, x), xi);
-    b.dy = hn::Sub(gather(b, b.live, y), yi);
-    b.dz = hn::Sub(gather(b, b.live, z), zi);
-    b.dist2 = separation2(b.dx, b.dy, b.dz, floor2);
-    f(b);
+    const hn::Vec<DI32> idx32 = hn::LoadU(di32, slot);
+    const hn::Vec<DI> idx = hn::PromoteTo(di, idx32);
+    const M live = hn::And(targets, hn::RebindMask(d, hn::Ne(idx, self)));
+    const V dx = hn::Sub(gather_at(idx32, idx, live, x), xi);
+    const V dy = hn::Sub(gather_at(idx32, idx, live, y), yi);
+    const V dz = hn::Sub(gather_at(idx32, idx, live, z), zi);
+    const V dist2 = separation2(dx, dy, dz, floor2);
+    f(Slot{idx32, idx, live, dx, dy, dz, dist2});
   }
 }
 

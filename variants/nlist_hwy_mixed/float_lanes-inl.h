@@ -2,8 +2,8 @@
 // foreach_target.h): nlist_hwy's padded lists walked two slots a step on float vectors as wide
 // as its double vectors (2N floats: slot t in the lower N lanes, slot t + 1 in the upper, the
 // same N particles in both halves; one slot a step on SCALAR), each value read from a float
-// pair ((x, y), (z, w), (u, v), (z, P)): on AVX2 and AVX-512 one masked 64-bit gather fetches
-// both values of N neighbours. The two halves are folded and widened to double at the end;
+// pair ((x, y), (z, w), (u, v), (z, P)): on AVX2 and AVX-512 one 64-bit element brings both
+// values of a neighbour (nlist_hwy's gather_at: N loads, or one masked gather). The two halves are folded and widened to double at the end;
 // the arithmetic follows variants/common/avx512_float.hpp (nlist_avx512_mixed) lane by lane.
 // (Include guard toggled per target, as Highway's own -inl headers do.)
 #if defined(MPS_NLIST_HWY_MIXED_FLOAT_LANES_INL_H_) == defined(HWY_TARGET_TOGGLE)
@@ -129,29 +129,25 @@ struct Slots {
   VF dx, dy, dz, dist2, second;
 };
 
-// The pairs of the entries in m. AVX2 and AVX-512: one masked 64-bit gather per slot with the
-// lists' 32-bit indices (masked lanes load nothing; a gather costs by the lanes it loads), then
+// The pairs of the entries in m. AVX2 and AVX-512: each pair one 64-bit element, fetched by
+// nlist_hwy's gather_at (masked on AVX-512, loads on AVX2) with the lists' 32-bit indices, then
 // the even and odd floats. Elsewhere two float gathers of every lane (the padding lanes load
 // their own particle's pair).
 HWY_INLINE Pair gather_pairs(const Slots& b, MF m, const float* pairs) {
   const DF d;
 #if MPS_HWY_AVX512 || HWY_TARGET == HWY_AVX2
-  const double* p = reinterpret_cast<const double*>(pairs);  // read by the gather instruction only
+  const double* p = reinterpret_cast<const double*>(pairs);  // read by the load instructions only
+  const fp64::DI di;
 #if MPS_HWY_AVX512
   const unsigned bits = m.raw;
-  const V lo{_mm512_mask_i32gather_pd(_mm512_setzero_pd(), static_cast<__mmask8>(bits), b.lo.raw, p, 8)};
-  const V hi{_mm512_mask_i32gather_pd(_mm512_setzero_pd(), static_cast<__mmask8>(bits >> 8), b.hi.raw, p, 8)};
+  const M lo_mask{static_cast<__mmask8>(bits)}, hi_mask{static_cast<__mmask8>(bits >> 8)};
 #else
-  // The float mask's halves widened to 64-bit lanes.
-  const hn::Repartition<int64_t, DF> di64;
-  const hn::Vec<DFI> all = hn::VecFromMask(DFI(), hn::RebindMask(DFI(), m));
-  const auto lo_mask = hn::BitCast(D(), hn::PromoteTo(di64, hn::LowerHalf(all)));
-  const auto hi_mask = hn::BitCast(D(), hn::PromoteTo(di64, hn::UpperHalf(hn::Half<DFI>(), all)));
-  const V lo{_mm256_mask_i32gather_pd(_mm256_setzero_pd(), p, b.lo.raw, lo_mask.raw, 8)};
-  const V hi{_mm256_mask_i32gather_pd(_mm256_setzero_pd(), p, b.hi.raw, hi_mask.raw, 8)};
+  const M lo_mask = hn::FirstN(D(), hn::Lanes(D())), hi_mask = lo_mask;  // the loads take every lane
+  (void)m;
 #endif
-  const VF lo_f = hn::BitCast(d, lo), hi_f = hn::BitCast(d, hi);
-  return {hn::ConcatEven(d, hi_f, lo_f), hn::ConcatOdd(d, hi_f, lo_f)};
+  const VF lo = hn::BitCast(d, fp64::gather_at(b.lo, hn::PromoteTo(di, b.lo), lo_mask, p));
+  const VF hi = hn::BitCast(d, fp64::gather_at(b.hi, hn::PromoteTo(di, b.hi), hi_mask, p));
+  return {hn::ConcatEven(d, hi, lo), hn::ConcatOdd(d, hi, lo)};
 #else
   (void)m;
   const hn::Vec<DFI> at = hn::Add(b.idx, b.idx);
