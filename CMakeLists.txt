@@ -25,10 +25,20 @@ pkg_check_modules(HWY REQUIRED IMPORTED_TARGET libhwy>=1.0)
 find_library(LIKWID_LIBRARY likwid)
 find_path(LIKWID_INCLUDE_DIR likwid-marker.h)
 
+# x86-64 or another processor (aarch64, cross-compiled with cmake/aarch64-linux-gnu.cmake): the
+# AVX-512 variants and the tests that call their kernels are x86-64 code, built only there.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(MPS_X86_64 ON)
+else()
+  set(MPS_X86_64 OFF)
+  # IEEE arithmetic as written there too: aarch64's baseline has FMA (x86-64's has not), and
+  # GCC would contract a * b + c into it, so the reference would round differently.
+  string(APPEND CMAKE_CXX_FLAGS " -ffp-contract=off")
+endif()
+
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
 set(MPS_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}}")
 string(STRIP "${MPS_CXX_FLAGS}" MPS_CXX_FLAGS)
-configure_file(harness/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/build_info.hpp @ONLY)
 
 # Physics contract, scenes, particles, reference helpers.
 add_library(mps_core STATIC
@@ -39,11 +49,18 @@ target_link_libraries(mps_core PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen
 
 # Variants: every folder with a variant.cpp is one; its own CMakeLists.txt sets its flags.
 file(GLOB variant_markers CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/variants/*/variant.cpp)
+# A folder named for AVX-512 holds x86-64 intrinsics (as tests/CMakeLists.txt reads the name
+# too): elsewhere it is not built, and `mps list` names it (MPS_NOT_BUILT_VARIANTS).
 set(variant_list "")
 set(variant_targets "")
+set(MPS_NOT_BUILT_VARIANTS "")
 foreach(marker ${variant_markers})
   get_filename_component(dir ${marker} DIRECTORY)
   get_filename_component(variant ${dir} NAME)
+  if(NOT MPS_X86_64 AND variant MATCHES "avx512")
+    list(APPEND MPS_NOT_BUILT_VARIANTS ${variant})
+    continue()
+  endif()
   add_subdirectory(variants/${variant})
   string(APPEND variant_list "MPS_DECLARE_VARIANT(${variant})\n")
   list(APPEND variant_targets mps_variant_${variant})
@@ -51,6 +68,16 @@ endforeach()
 file(WRITE ${CMAKE_BINARY_DIR}/generated/variant_list.inc.tmp "${variant_list}")
 configure_file(${CMAKE_BINARY_DIR}/generated/variant_list.inc.tmp
                ${CMAKE_BINARY_DIR}/generated/variant_list.inc COPYONLY)
+
+# nlist_avx512's state (baseline code) is the Highway list variants' too: built on its own where
+# that folder's kernels are not.
+if(NOT MPS_X86_64 AND "nlist_avx512" IN_LIST MPS_NOT_BUILT_VARIANTS)
+  add_library(mps_nlist_state OBJECT variants/nlist_avx512/state.cpp)
+  target_link_libraries(mps_nlist_state PUBLIC mps_core OpenMP::OpenMP_CXX)
+  list(APPEND variant_targets mps_nlist_state)
+endif()
+list(JOIN MPS_NOT_BUILT_VARIANTS " " MPS_NOT_BUILT_VARIANTS)
+configure_file(harness/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/build_info.hpp @ONLY)
 
 add_library(mps_variants STATIC variants/registry.cpp)
 target_include_directories(mps_variants PRIVATE ${CMAKE_BINARY_DIR}/generated)

@@ -10,7 +10,7 @@ APT_PACKAGES := cmake ninja-build g++ make pkg-config libgtest-dev libbenchmark-
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 STAMP := $(shell date -u +%Y%m%d-%H%M%S)-$(shell hostname -s)
 
-.PHONY: all setup deps venv configure build test sanitize bench bench-smoke sweeps figures validate clean
+.PHONY: all setup deps deps-arm64 venv configure build test test-arm64 sanitize bench bench-smoke sweeps figures validate clean
 
 all: build
 
@@ -19,6 +19,23 @@ setup: deps venv
 # Installs only what is missing; a no-op (well under a second) once everything is there.
 deps:
 	@missing=""; for p in $(APT_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "make: installing Debian packages:$$missing"; \
+	  $(SUDO) apt-get update -q && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -q --no-install-recommends $$missing; \
+	fi
+
+# For test-arm64 only: Debian's aarch64 cross compiler, qemu-user and the :arm64 multiarch
+# libraries the build links and the emulated programs load (the header-only ones are the
+# host's). Installs only what is missing, adding the arm64 architecture to dpkg first.
+ARM64_APT_PACKAGES := g++-aarch64-linux-gnu qemu-user libhwy-dev:arm64 libgtest-dev:arm64 \
+  libbenchmark-dev:arm64 libgomp1:arm64
+deps-arm64: deps
+	@if ! dpkg --print-foreign-architectures | grep -qx arm64; then \
+	  echo "make: adding the arm64 architecture to dpkg"; $(SUDO) dpkg --add-architecture arm64; fi; \
+	missing=""; for p in $(ARM64_APT_PACKAGES); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
 	done; \
 	if [ -n "$$missing" ]; then \
@@ -48,6 +65,18 @@ test: build venv
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 	MPS_BUILD_DIR=$(abspath $(BUILD)) $(VENV)/bin/python -m pytest -q tests/python
 	@$(BUILD)/mps list --untested
+
+# The suite cross-compiled for aarch64 (cmake/aarch64-linux-gnu.cmake) into ARM64_BUILD and run
+# under qemu-user, once per emulated CPU: NEON only, then SVE at 128, 256 and 512 bits. Each
+# time `mps check` on a small scene (hydrostatic, 10 steps, 1 and 2 threads) and the tests that
+# fit (tests/arm64_qemu.sh says which), and a check that nlist_hwy chose the target meant.
+ARM64_BUILD ?= build-arm64
+$(ARM64_BUILD)/build.ninja: CMakeLists.txt cmake/aarch64-linux-gnu.cmake | deps-arm64
+	cmake -S . -B $(ARM64_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_TOOLCHAIN_FILE=cmake/aarch64-linux-gnu.cmake
+
+test-arm64: deps-arm64 $(ARM64_BUILD)/build.ninja
+	cmake --build $(ARM64_BUILD) -j $(JOBS)
+	tests/arm64_qemu.sh $(ARM64_BUILD) $(JOBS)
 
 # The variant checks under AddressSanitizer and UBSan (valgrind cannot run AVX-512 code),
 # so an out-of-bounds AoSoA write cannot hide; bucket capacity 8 forces the overflow path;
@@ -137,4 +166,4 @@ bench-smoke: build venv
 	$(VENV)/bin/python -m analysis report $$dir
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(ARM64_BUILD)

@@ -15,6 +15,7 @@
 #include <set>
 #include <sstream>
 
+#include "build_info.hpp"
 #include "harness/choice.hpp"
 #include "harness/scene_info.hpp"
 #include "kernels/kernel_table.hpp"
@@ -159,6 +160,11 @@ nlohmann::json catalogue_json() {
     }
   }
   for (const Tuning& t : kTunings) j["tunings"].push_back(t.name());
+  // Variant folders this build left out (x86-64 code, on another processor): none on x86-64.
+  std::istringstream not_built(build::not_built_variants);
+  for (std::string folder; not_built >> folder;) j["not_built"]["folders"].push_back("variants/" + folder);
+  if (j.contains("not_built"))
+    j["not_built"]["reason"] = std::string("x86-64 only (AVX-512 intrinsics), not built for ") + build::processor;
   return j;
 }
 

@@ -211,6 +211,11 @@ void print_untested(const nlohmann::json& catalogue) {
     if (std::none_of(runnable.begin(), runnable.end(), [&](const HwyTarget& r) { return r.bit == t.bit; }))
       targets += " " + t.name;
   if (!targets.empty()) line = "Highway targets" + targets + " (not run by this CPU)";
+  if (catalogue.contains("not_built")) {  // not compiled for this processor at all
+    std::string folders;
+    for (const auto& f : catalogue["not_built"]["folders"]) folders += " " + f.get<std::string>();
+    line += (line.empty() ? "" : "; ") + folders.substr(1) + " (" + catalogue["not_built"]["reason"].get<std::string>() + ")";
+  }
   if (by_reason.empty() && line.empty()) {
     std::printf("Not tested on this CPU: nothing (every variant and Highway target ran here).\n");
     return;
@@ -256,6 +261,11 @@ int cmd_list(const ListArgs& a) {
     }
     for (const auto& [k, how] : v["kernels"].items())
       if (how != "own") std::printf("    %-18s %s\n", k.c_str(), how.get<std::string>().c_str());
+  }
+  if (j.contains("not_built")) {
+    std::string folders;
+    for (const auto& f : j["not_built"]["folders"]) folders += " " + f.get<std::string>();
+    std::printf("\n%s:%s\n", j["not_built"]["reason"].get<std::string>().c_str(), folders.c_str());
   }
   return kOk;
 }

@@ -116,6 +116,13 @@ Cloud make_cloud(const CloudSpec& c) {
   Physics ph;
   std::mt19937_64 rng(c.seed);
   std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  // A random vector, its components drawn z, y, x: C++ leaves the order of a call's arguments
+  // open (gcc takes Vec(uni(rng), uni(rng), uni(rng)) right to left on x86-64, left to right on
+  // aarch64), so it is written out, in x86-64's order, for the same clouds everywhere.
+  auto random_vec = [&] {
+    const double z = uni(rng), y = uni(rng), x = uni(rng);
+    return Vec(x, y, z);
+  };
   const Vec extent(c.nx * l0, c.ny * l0, c.nz * l0);
   // A margin of 2 l0 around the cloud; particles near the top edge can leave the domain.
   Cloud cloud;
@@ -127,7 +134,7 @@ Cloud make_cloud(const CloudSpec& c) {
     const int target = c.nx * c.ny * c.nz;
     const double min_sep2 = (0.3 * l0) * (0.3 * l0);
     for (int tries = 0; static_cast<int>(points.size()) < target && tries < 200 * target; ++tries) {
-      Vec x = (Vec(uni(rng), uni(rng), uni(rng)) + Vec::Ones()).cwiseProduct(extent) * 0.5;
+      Vec x = (random_vec() + Vec::Ones()).cwiseProduct(extent) * 0.5;
       bool ok = std::all_of(points.begin(), points.end(),
                             [&](const Vec& q) { return (q - x).squaredNorm() >= min_sep2; });
       if (ok) points.push_back(x);
@@ -137,7 +144,7 @@ Cloud make_cloud(const CloudSpec& c) {
       for (int iy = 0; iy < c.ny; ++iy)
         for (int ix = 0; ix < c.nx; ++ix)
           points.push_back(l0 * Vec(ix, iy, iz) +
-                           c.jitter * l0 * Vec(uni(rng), uni(rng), uni(rng)));
+                           c.jitter * l0 * random_vec());
   }
   const int n = static_cast<int>(points.size());
   s.resize(n);
@@ -146,9 +153,9 @@ Cloud make_cloud(const CloudSpec& c) {
     const bool wall = points[i][2] < c.wall_layers * l0 - 0.5 * l0;
     s.type[i] = wall ? kWall : kFluid;
     if (i % 97 == 13) s.type[i] = kGhost;  // a few ghosts, which every kernel must skip
-    if (s.type[i] == kFluid) at(s.vel, i) = c.speed * Vec(uni(rng), uni(rng), uni(rng));
+    if (s.type[i] == kFluid) at(s.vel, i) = c.speed * random_vec();
     // Walls and ghosts get an acceleration too, so an update that moved them would show.
-    at(s.acc, i) = 5.0 * Vec(uni(rng), uni(rng), uni(rng));
+    at(s.acc, i) = 5.0 * random_vec();
     if (s.type[i] != kGhost) s.prs[i] = 2000.0 * (1.0 + uni(rng));
   }
   // Two fluid particles near the top that leave the domain: a fast one in update1 (x += u dt),

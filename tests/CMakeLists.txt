@@ -1,9 +1,15 @@
 # GoogleTest unit tests, registered with ctest one test case at a time.
 include(GoogleTest)
-add_executable(mps_tests
+set(test_sources
   test_scene.cpp test_constants.cpp test_particles.cpp test_kernels.cpp test_simulation.cpp
   test_check.cpp test_relocation.cpp test_bench.cpp test_extremes.cpp test_precision.cpp
   test_nlist.cpp)
+# The AoSoA relocation tests call aosoa_avx512's kernels: x86-64 code, which only an x86-64
+# build holds (test_nlist.cpp keeps its own such tests under #if).
+if(NOT MPS_X86_64)
+  list(REMOVE_ITEM test_sources test_relocation.cpp)
+endif()
+add_executable(mps_tests ${test_sources})
 target_link_libraries(mps_tests PRIVATE mps_harness GTest::gtest_main)
 target_compile_definitions(mps_tests PRIVATE MPS_BINARY="$<TARGET_FILE:mps>")
 add_dependencies(mps_tests mps)
@@ -27,5 +33,8 @@ foreach(variant_target ${variant_targets})
     add_test(NAME isa_isolation_${variant_target}
              COMMAND ${CMAKE_SOURCE_DIR}/tests/check_isa_isolation.sh --dispatched $<TARGET_OBJECTS:${variant_target}>
              COMMAND_EXPAND_LISTS)
+    if(CMAKE_CROSSCOMPILING)  # the objects' own binutils (aarch64-linux-gnu-objdump, ...)
+      set_tests_properties(isa_isolation_${variant_target} PROPERTIES ENVIRONMENT "NM=${CMAKE_NM};OBJDUMP=${CMAKE_OBJDUMP}")
+    endif()
   endif()
 endforeach()

@@ -17,6 +17,13 @@ namespace mps::test {
 inline std::filesystem::path scenes_dir() { return std::filesystem::path(MPS_SOURCE_DIR) / "scenes"; }
 inline Scene reference_scene(const char* name) { return load_scene(name, scenes_dir()); }
 
+// A variant's availability; a variant this build does not hold (x86-64 code, on another
+// processor) is unavailable, with that reason.
+inline Availability availability_of(const std::string& name) {
+  const VariantEntry* v = find_variant(name);
+  return v ? v->availability() : Availability{false, name + " is not built for this processor"};
+}
+
 // A variant to run: a Highway variant once per target.
 struct Runnable {
   const VariantEntry* v;

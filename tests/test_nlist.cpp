@@ -26,6 +26,9 @@
 namespace mps {
 namespace {
 
+// Most tests here call nlist_avx512's kernels themselves: x86-64 code, built only there; the
+// Highway ones run everywhere.
+#if defined(__x86_64__)
 // Whether sorted particle k's padded list holds sorted particle j.
 bool padded_list_holds(const NlistState& s, int k, int j) {
   const int g = k / 8, lane = k % 8;
@@ -147,12 +150,8 @@ TEST(NeighbourList, PartialRebuildRelistsEveryListThatCanMissAPair) {
   EXPECT_EQ(s.particles_relisted, 2);  // not the resting particle
 }
 
+#endif  // __x86_64__
 
-// The walls' number densities, against brute force over the cloud (long double). Walls never
-// move: their wall-wall part is summed once and no wall lists a wall. In nlist_avx512 walls
-// have no lists at all: every fluid-wall pair inside re is in the fluid's list and the fluid's
-// walk adds it to the wall, in fixed point, so the walls' densities are the same bits for any
-// thread count and schedule. nlist_avx512_mixed keeps the walls' lists of their fluid.
 // The affinity schedule gives every group to exactly one thread in each kernel (its share's
 // front, or a thief at the back): the same bits as the runtime's schedule at any thread count,
 // including 3 threads (two victims to steal from) and more threads than cores. A chunk skipped
@@ -163,7 +162,7 @@ TEST(NeighbourList, AffinityScheduleGivesTheSameBitsForAnyThreadCount) {
   const ParticleSet initial = generate_particles(scene);
   const long steps = 12;
   for (const char* variant : {"nlist_hwy", "nlist_hwy_mixed", "nlist_avx512", "nlist_avx512_mixed"}) {
-    if (const Availability a = find_variant(variant)->availability(); !a.available)
+    if (const Availability a = test::availability_of(variant); !a.available)
       GTEST_SKIP() << variant << " and what follows: " << a.reason;
     const ParticleSet reference = run_steps(resolve_choice(variant, "dynamic,64", 1), params, initial, steps);
     for (int threads : {1, 2, 3, 4}) {
@@ -174,6 +173,12 @@ TEST(NeighbourList, AffinityScheduleGivesTheSameBitsForAnyThreadCount) {
   omp_set_num_threads(1);
 }
 
+#if defined(__x86_64__)
+// The walls' number densities, against brute force over the cloud (long double). Walls never
+// move: their wall-wall part is summed once and no wall lists a wall. In nlist_avx512 walls
+// have no lists at all: every fluid-wall pair inside re is in the fluid's list and the fluid's
+// walk adds it to the wall, in fixed point, so the walls' densities are the same bits for any
+// thread count and schedule. nlist_avx512_mixed keeps the walls' lists of their fluid.
 TEST(NeighbourList, WallDensitiesMatchBruteForceWithOrWithoutWallLists) {
   if (!find_variant("nlist_avx512")->availability().available) GTEST_SKIP() << "no AVX-512";
   const reference::Cloud cloud = reference::make_cloud({.wall_layers = 3, .jitter = 0.2, .seed = 5});
@@ -325,6 +330,8 @@ TEST(NeighbourList, InverseDistanceIsWithinFourUlp) {
   EXPECT_LT(worst, 4 * 0x1p-52) << "largest relative error " << worst;
 }
 
+#endif  // __x86_64__
+
 // Every r^2 a kernel can see (the separation floor to beyond the list radius, at several
 // spacings), in float.
 std::vector<float> float_distances2() {
@@ -347,6 +354,7 @@ double worst_float_inverse_error(const std::vector<float>& dist2, const std::vec
   return worst;
 }
 
+#if defined(__x86_64__)
 // The float 1/r of nlist_avx512_mixed (one Newton step): within 4 float ulp. Without the Newton
 // step it is about 6e-5 and fails.
 TEST(NeighbourList, FloatInverseDistanceIsWithinFourUlp) {
@@ -357,6 +365,8 @@ TEST(NeighbourList, FloatInverseDistanceIsWithinFourUlp) {
   const double worst = worst_float_inverse_error(dist2, inv);
   EXPECT_LT(worst, 4 * 0x1p-23) << "largest relative error " << worst;
 }
+
+#endif  // __x86_64__
 
 // nlist_hwy_mixed's float 1/r on every Highway target this CPU runs (the estimate and one Newton
 // step on AVX-512, a square root and division elsewhere): within 4 float ulp on each.
@@ -377,9 +387,9 @@ TEST(NeighbourList, HighwayFloatInverseDistanceIsWithinFourUlpOnEveryTarget) {
 TEST(NeighbourList, PressureTakesCollisionsDensityOnlyWhileNothingMoved) {
   for (const char* name : {"nlist_hwy", "nlist_hwy_mixed", "nlist_avx512", "nlist_avx512_mixed"}) {
     SCOPED_TRACE(name);
+    if (const Availability a = test::availability_of(name); !a.available)
+      GTEST_SKIP() << name << " and what follows: " << a.reason;
     const VariantEntry* v = find_variant(name);
-    ASSERT_NE(v, nullptr);
-    if (!v->availability().available) GTEST_SKIP() << name << " and what follows: " << v->availability().reason;
     const reference::Cloud cloud = reference::make_cloud({.jitter = 0.2, .speed = 2.0, .seed = 5});
     auto pressures = [](Solver& s) { return s.canonical().prs; };
     auto run = [](Solver& s, std::initializer_list<Kernel> ks) {

@@ -39,7 +39,7 @@ void print(const std::string& what, const StateDifference& d) {
 }
 
 TEST(Precision, MixedDoesNotDependOnWhereTheTankSits) {
-  if (!find_variant("aosoa_avx512_mixed")->availability().available) GTEST_SKIP() << "no AVX-512";
+  if (!test::availability_of("aosoa_avx512_mixed").available) GTEST_SKIP() << "no AVX-512";
   const long steps = 40;
   for (const std::string layout : {"aosoa_avx512", "soa_avx512"}) {
     const Differences near = at_origin(layout, 0.0, steps), far = at_origin(layout, 1000.0, steps);
@@ -66,7 +66,7 @@ TEST(Precision, MixedDoesNotDependOnWhereTheTankSits) {
 TEST(Precision, NlistMixedDoesNotDependOnWhereTheTankSits) {
   const long steps = 40;
   for (const std::string layout : {"nlist_hwy", "nlist_avx512"}) {
-    if (const Availability a = find_variant(layout + "_mixed")->availability(); !a.available)
+    if (const Availability a = test::availability_of(layout + "_mixed"); !a.available)
       GTEST_SKIP() << layout << "_mixed: " << a.reason;
     const Differences near = at_origin(layout, 0.0, steps), far = at_origin(layout, 1000.0, steps);
     std::printf("%s, against fp64 after %ld steps of dambreak_41352:\n", layout.c_str(), steps);

@@ -27,12 +27,13 @@ inline void leave(NlistState& s, int k) {
 }
 
 // outside_domain lane by lane, negated: inside where every bound holds (a NaN is outside).
-HWY_INLINE M inside_domain(const Params& p, const V (&at)[3]) {
+// (Vectors one by one, not in arrays: SVE vectors are sizeless.)
+HWY_INLINE M inside_domain(const Params& p, V x, V y, V z) {
   const D d;
-  M inside = hn::Not(hn::FirstN(d, 0));
-  for (int a = 0; a < 3; ++a)
-    inside = hn::And(inside, hn::And(hn::Le(at[a], hn::Set(d, p.domain_max[a])), hn::Ge(at[a], hn::Set(d, p.domain_min[a]))));
-  return inside;
+  const auto within = [&](V at, int a) HWY_ATTR {
+    return hn::And(hn::Le(at, hn::Set(d, p.domain_max[a])), hn::Ge(at, hn::Set(d, p.domain_min[a])));
+  };
+  return hn::And(hn::And(hn::And(hn::Not(hn::FirstN(d, 0)), within(x, 0)), within(y, 1)), within(z, 2));
 }
 
 // The lanes of m (from particle k) become ghosts: they left the domain (rare).
@@ -52,16 +53,17 @@ HWY_INLINE void provisional_move_lanes(NlistState& s, int k, unsigned lanes) {
   double* const velocity[3] = {s.u.data() + k, s.v.data() + k, s.w.data() + k};
   double* const position[3] = {s.x.data() + k, s.y.data() + k, s.z.data() + k};
   double* const acceleration[3] = {s.ax.data() + k, s.ay.data() + k, s.az.data() + k};
-  V moved[3];
-  for (int a = 0; a < 3; ++a) {
+  const auto move = [&](int a) HWY_ATTR {  // axis a; returns the new coordinates
     const V gained = hn::Mul(hn::Add(load_lanes(acceleration[a], have), hn::Set(d, p.gravity[a])), dt);
     const V u = hn::Add(load_lanes(velocity[a], have), gained);
     store_lanes(u, fluid, velocity[a], have);
-    moved[a] = hn::Add(load_lanes(position[a], have), hn::Mul(u, dt));
-    store_lanes(moved[a], fluid, position[a], have);
+    const V moved = hn::Add(load_lanes(position[a], have), hn::Mul(u, dt));
+    store_lanes(moved, fluid, position[a], have);
     store_lanes(hn::Zero(d), fluid, acceleration[a], have);
-  }
-  const M gone = hn::AndNot(inside_domain(p, moved), fluid);
+    return moved;
+  };
+  const V x = move(0), y = move(1), z = move(2);
+  const M gone = hn::AndNot(inside_domain(p, x, y, z), fluid);
   if (!hn::AllFalse(d, gone)) leave_lanes(s, k, gone);
 }
 
@@ -77,17 +79,19 @@ HWY_INLINE double correct_lanes(NlistState& s, int k, unsigned lanes) {
   double* const position[3] = {s.x.data() + k, s.y.data() + k, s.z.data() + k};
   double* const acceleration[3] = {s.ax.data() + k, s.ay.data() + k, s.az.data() + k};
   const double* const listed_at[3] = {s.x0.data() + k, s.y0.data() + k, s.z0.data() + k};
-  V dist2 = hn::Zero(d), moved[3];
-  for (int a = 0; a < 3; ++a) {
+  V dist2 = hn::Zero(d);
+  const auto correct = [&](int a) HWY_ATTR {  // axis a, in order; returns the new coordinates
     const V gained = hn::Mul(load_lanes(acceleration[a], have), dt);
     store_lanes(hn::Add(load_lanes(velocity[a], have), gained), fluid, velocity[a], have);
-    moved[a] = hn::Add(load_lanes(position[a], have), hn::Mul(gained, dt));
-    store_lanes(moved[a], fluid, position[a], have);
+    const V moved = hn::Add(load_lanes(position[a], have), hn::Mul(gained, dt));
+    store_lanes(moved, fluid, position[a], have);
     store_lanes(hn::Zero(d), fluid, acceleration[a], have);
-    const V delta = hn::Sub(moved[a], load_lanes(listed_at[a], have));
+    const V delta = hn::Sub(moved, load_lanes(listed_at[a], have));
     dist2 = hn::Add(dist2, hn::Mul(delta, delta));  // (dx dx + dy dy) + dz dz, as the scalar
-  }
-  const M inside = inside_domain(s.params, moved), stay = hn::And(fluid, inside), gone = hn::AndNot(inside, fluid);
+    return moved;
+  };
+  const V x = correct(0), y = correct(1), z = correct(2);
+  const M inside = inside_domain(s.params, x, y, z), stay = hn::And(fluid, inside), gone = hn::AndNot(inside, fluid);
   const V distance = hn::Sqrt(dist2);
   store_lanes(distance, stay, s.moved_by.data() + k, s.live - k);
   if (!hn::AllFalse(d, gone)) leave_lanes(s, k, gone);

@@ -24,8 +24,8 @@ void collision_on(NlistHwyMixedState& s) {
         const int k = 8 * g + l0;
         const VF rlim2 = hn::Set(d, static_cast<float>(p.rlim2)), cm = hn::Set(d, mass);
         const VF re = hn::Set(d, static_cast<float>(p.re)), re2 = hn::Set(d, static_cast<float>(p.re2));
-        const Pair uv = own_pairs(s.uv.data(), k);
-        const VF wi = own_pairs(s.zw.data(), k).b;
+        const VF ui = own_first(s.uv.data(), k), vi = own_second(s.uv.data(), k);
+        const VF wi = own_second(s.zw.data(), k);
         VF ni = hn::Zero(d), rx = ni, ry = ni, rz = ni;
         for_each_slot_pair(s, g, l0, lanes, s.zw.data(), [&](const Slots& b) HWY_ATTR {
           add_number_density(mine, b, re, re2, ni);
@@ -33,8 +33,9 @@ void collision_on(NlistHwyMixedState& s) {
           if (hn::AllFalse(d, m)) return;
           // collision_pair lane by lane, du = u_i - u_j: approaching (f > 0) pairs add
           // d f (collision_mass / r^2) to what is removed.
-          const Pair vel = gather_pairs(b, m, s.uv.data());
-          const VF du = hn::Sub(uv.a, vel.a), dv = hn::Sub(uv.b, vel.b), dw = hn::Sub(wi, b.second);
+          VF uj, vj;
+          gather_pairs(b, m, s.uv.data(), uj, vj);
+          const VF du = hn::Sub(ui, uj), dv = hn::Sub(vi, vj), dw = hn::Sub(wi, b.second);
           VF f = hn::Add(hn::Add(hn::Mul(du, b.dx), hn::Mul(dv, b.dy)), hn::Mul(dw, b.dz));
           m = hn::And(m, hn::Gt(f, hn::Zero(d)));
           f = hn::Mul(f, hn::Div(cm, b.dist2));

@@ -103,37 +103,45 @@ HWY_INLINE V lower_to_double(VF v) {
 #endif
 }
 
-// The first and second floats of a vector of pairs.
-struct Pair {
-  VF a, b;
-};
-
-// The own pairs of the N particles from k, in both halves.
-HWY_INLINE Pair own_pairs(const float* pairs, int k) {
+// The first (second) floats of the own pairs of the N particles from k, in both halves. (Pairs
+// of vectors are never a struct here: SVE vectors are sizeless.)
+HWY_INLINE VF own_first(const float* pairs, int k) {
   const DF d;
 #if HWY_TARGET == HWY_SCALAR
-  return {hn::Set(d, pairs[2 * k]), hn::Set(d, pairs[2 * k + 1])};
+  return hn::Set(d, pairs[2 * k]);
 #else
   const VF v = hn::LoadU(d, pairs + 2 * k);
-  return {hn::ConcatEven(d, v, v), hn::ConcatOdd(d, v, v)};
+  return hn::ConcatEven(d, v, v);
+#endif
+}
+HWY_INLINE VF own_second(const float* pairs, int k) {
+  const DF d;
+#if HWY_TARGET == HWY_SCALAR
+  return hn::Set(d, pairs[2 * k + 1]);
+#else
+  const VF v = hn::LoadU(d, pairs + 2 * k);
+  return hn::ConcatOdd(d, v, v);
 #endif
 }
 
 // Two slots of the padded lists for N particles (one on SCALAR): the entries (the upper slot's
 // are the lower's again when t is the last), the lanes holding a neighbour, the separation in
 // float and the second float of the z pair (w or P) of each live entry.
+// References to the walk's own vectors (SVE vectors cannot be members); inlined, the same code
+// as a struct of values.
 struct Slots {
-  hn::Vec<DI32> lo, hi;
-  hn::Vec<DFI> idx;  // lo then hi
-  MF live;
-  VF dx, dy, dz, dist2, second;
+  const hn::Vec<DI32> &lo, &hi;
+  const hn::Vec<DFI>& idx;  // lo then hi
+  const MF& live;
+  const VF &dx, &dy, &dz, &dist2, &second;
 };
 
 // The pairs of the entries in m. AVX2 and AVX-512: each pair one 64-bit element, fetched by
 // nlist_hwy's gather_at (masked on AVX-512, loads on AVX2) with the lists' 32-bit indices, then
 // the even and odd floats. Elsewhere two float gathers of every lane (the padding lanes load
 // their own particle's pair).
-HWY_INLINE Pair gather_pairs(const Slots& b, MF m, const float* pairs) {
+HWY_INLINE void gather_pairs_at(hn::Vec<DI32> lo_idx, hn::Vec<DI32> hi_idx, hn::Vec<DFI> idx, MF m,
+                                const float* pairs, VF& first, VF& second) {
   const DF d;
 #if MPS_HWY_AVX512 || HWY_TARGET == HWY_AVX2
   const double* p = reinterpret_cast<const double*>(pairs);  // read by the load instructions only
@@ -145,14 +153,20 @@ HWY_INLINE Pair gather_pairs(const Slots& b, MF m, const float* pairs) {
   const M lo_mask = hn::FirstN(D(), hn::Lanes(D())), hi_mask = lo_mask;  // the loads take every lane
   (void)m;
 #endif
-  const VF lo = hn::BitCast(d, fp64::gather_at(b.lo, hn::PromoteTo(di, b.lo), lo_mask, p));
-  const VF hi = hn::BitCast(d, fp64::gather_at(b.hi, hn::PromoteTo(di, b.hi), hi_mask, p));
-  return {hn::ConcatEven(d, hi, lo), hn::ConcatOdd(d, hi, lo)};
+  (void)idx;
+  const VF lo = hn::BitCast(d, fp64::gather_at(lo_idx, hn::PromoteTo(di, lo_idx), lo_mask, p));
+  const VF hi = hn::BitCast(d, fp64::gather_at(hi_idx, hn::PromoteTo(di, hi_idx), hi_mask, p));
+  first = hn::ConcatEven(d, hi, lo);
+  second = hn::ConcatOdd(d, hi, lo);
 #else
-  (void)m;
-  const hn::Vec<DFI> at = hn::Add(b.idx, b.idx);
-  return {hn::GatherIndex(d, pairs, at), hn::GatherIndex(d, pairs + 1, at)};
+  (void)lo_idx, (void)hi_idx, (void)m;
+  const hn::Vec<DFI> at = hn::Add(idx, idx);
+  first = hn::GatherIndex(d, pairs, at);
+  second = hn::GatherIndex(d, pairs + 1, at);
 #endif
+}
+HWY_INLINE void gather_pairs(const Slots& b, MF m, const float* pairs, VF& first, VF& second) {
+  gather_pairs_at(b.lo, b.hi, b.idx, m, pairs, first, second);
 }
 
 // Walks the padded lists of lanes l0 .. l0 + N - 1 of group g two slots at a time: the lanes in
@@ -164,8 +178,8 @@ HWY_INLINE void for_each_slot_pair(const NlistHwyMixedState& s, int g, int l0, u
   const DFI di;
   const DI32 di32;
   [[maybe_unused]] const int n = static_cast<int>(hn::Lanes(D())), k = 8 * g + l0;
-  const Pair own = own_pairs(s.xy.data(), k);
-  const VF zi = own_pairs(z_pairs, k).a;
+  const VF xi = own_first(s.xy.data(), k), yi = own_second(s.xy.data(), k);
+  const VF zi = own_first(z_pairs, k);
 #if HWY_TARGET == HWY_SCALAR
   const hn::Vec<DFI> self = hn::Set(di, k);
 #else
@@ -175,26 +189,24 @@ HWY_INLINE void for_each_slot_pair(const NlistHwyMixedState& s, int g, int l0, u
   const unsigned targets = lanes & (s.lane_mask >> l0);
   const int* slot = s.ell.data() + s.ell_offset[g] + l0;
   for (int t = 0, slots = s.ell_length[g]; t < slots; t += kSlotsPerStep, slot += 8 * kSlotsPerStep) {
-    Slots b;
-    b.lo = hn::LoadU(di32, slot);
+    const hn::Vec<DI32> lo = hn::LoadU(di32, slot);
 #if HWY_TARGET == HWY_SCALAR
-    b.hi = b.lo;
-    b.idx = b.lo;
+    const hn::Vec<DI32> hi = lo;
+    const hn::Vec<DFI> idx = lo;
     const unsigned have = targets;
 #else
     const bool both = t + 1 < slots;
-    b.hi = both ? hn::LoadU(di32, slot + 8) : b.lo;
-    b.idx = hn::Combine(di, b.hi, b.lo);
+    const hn::Vec<DI32> hi = both ? hn::LoadU(di32, slot + 8) : lo;
+    const hn::Vec<DFI> idx = hn::Combine(di, hi, lo);
     const unsigned have = both ? targets | targets << n : targets;
 #endif
-    b.live = hn::And(float_mask_of(have), hn::RebindMask(d, hn::Ne(b.idx, self)));
-    const Pair pos = gather_pairs(b, b.live, s.xy.data()), zs = gather_pairs(b, b.live, z_pairs);
-    b.dx = hn::Sub(pos.a, own.a);
-    b.dy = hn::Sub(pos.b, own.b);
-    b.dz = hn::Sub(zs.a, zi);
-    b.second = zs.b;
-    b.dist2 = separation2(b.dx, b.dy, b.dz, floor2);
-    f(b);
+    const MF live = hn::And(float_mask_of(have), hn::RebindMask(d, hn::Ne(idx, self)));
+    VF x, y, z, second;
+    gather_pairs_at(lo, hi, idx, live, s.xy.data(), x, y);
+    gather_pairs_at(lo, hi, idx, live, z_pairs, z, second);
+    const VF dx = hn::Sub(x, xi), dy = hn::Sub(y, yi), dz = hn::Sub(z, zi);
+    const VF dist2 = separation2(dx, dy, dz, floor2);
+    f(Slots{lo, hi, idx, live, dx, dy, dz, dist2, second});
   }
 }
 

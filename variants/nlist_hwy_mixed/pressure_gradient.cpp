@@ -28,7 +28,7 @@ void pressure_gradient_on(NlistHwyMixedState& s) {
       const DF d;
       const int k = 8 * g + l0;
       const VF re = hn::Set(d, static_cast<float>(p.re)), re2 = hn::Set(d, static_cast<float>(p.re2));
-      const VF pi = own_pairs(s.zp.data(), k).b;
+      const VF pi = own_second(s.zp.data(), k);
       VF lowest = pi;
       VF ax = hn::Zero(d), ay = ax, az = ax, bx = ax, by = ax, bz = ax;
       for_each_slot_pair(s, g, l0, lanes, s.zp.data(), [&](const Slots& b) HWY_ATTR {

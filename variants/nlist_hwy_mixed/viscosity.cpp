@@ -21,16 +21,17 @@ void viscosity_on(NlistHwyMixedState& s) {
       const DF d;
       const int k = 8 * g + l0;
       const VF re = hn::Set(d, static_cast<float>(p.re)), re2 = hn::Set(d, static_cast<float>(p.re2));
-      const Pair uv = own_pairs(s.uv.data(), k);
-      const VF wi = own_pairs(s.zw.data(), k).b;
+      const VF ui = own_first(s.uv.data(), k), vi = own_second(s.uv.data(), k);
+      const VF wi = own_second(s.zw.data(), k);
       VF sx = hn::Zero(d), sy = sx, sz = sx;
       for_each_slot_pair(s, g, l0, lanes, s.zw.data(), [&](const Slots& b) HWY_ATTR {
         const MF m = hn::And(b.live, hn::Lt(b.dist2, re2));
-        const Pair vel = gather_pairs(b, m, s.uv.data());
+        VF uj, vj;
+        gather_pairs(b, m, s.uv.data(), uj, vj);
         // viscosity_pair_from_inverse lane by lane: s += (u_j - u_i) w.
         const VF w = weight_from_inverse(m, inverse_distance(b.dist2), re);
-        sx = add_where(m, sx, hn::Mul(hn::Sub(vel.a, uv.a), w));
-        sy = add_where(m, sy, hn::Mul(hn::Sub(vel.b, uv.b), w));
+        sx = add_where(m, sx, hn::Mul(hn::Sub(uj, ui), w));
+        sy = add_where(m, sy, hn::Mul(hn::Sub(vj, vi), w));
         sz = add_where(m, sz, hn::Mul(hn::Sub(b.second, wi), w));
       });
       const M fluid = fp64::mask_of(lanes);

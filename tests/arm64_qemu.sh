@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# make test-arm64's runs: the aarch64 build's checks and tests under qemu-user, once per emulated CPU.
+# Usage: tests/arm64_qemu.sh BUILD_DIR [JOBS]. Each CPU setting names the Highway target that
+# nlist_hwy must choose there (Highway 1.0.3 on qemu 7.2's `max`, which has SVE2), so a run on
+# another target than the one meant fails instead of passing on NEON.
+set -euo pipefail
+build=$(cd "${1:?usage: tests/arm64_qemu.sh BUILD_DIR [JOBS]}" && pwd)
+jobs=${2:-$(nproc)}
+export MPS_NO_PROGRESS=1
+# The binding mps would otherwise set by restarting itself (execv of /proc/self/exe), which
+# fails under qemu-user without binfmt_misc.
+export OMP_PROC_BIND=${OMP_PROC_BIND:-close} OMP_PLACES=${OMP_PLACES:-cores}
+mps() { qemu-aarch64 "$build/mps" "$@"; }
+
+# The Highway variants' tests: brute force, extremes and kernel benchmarks at every target the
+# CPU runs, the list tests at the one it chooses.
+hwy_tests='^AllVariants/KernelsAgainstBruteForce\.|^Extremes\.|^KernelBenchmarks\.|^NeighbourList\.'
+# Too slow under emulation (half a minute or more each; `make test` runs them on x86-64) and not
+# about the instruction set: the physics validation, the whole-scene comparison of every variant
+# (mps check makes it on a small scene), the checker's own fault injections, the textbook
+# scene's bucket and determinism tests, the 40-step dam breaks of the precision tests.
+slow_tests='^validate_quick$|^Check\.EveryAvailableVariantAgreesAtOneAndTwoThreads$|^Check\.Flags|^Buckets\.EveryNeighbourIsACandidateInTheTextbookScene$|^Simulation\.DeterministicAndWallsStayFixed$|^Precision\.'
+# The OpenMP schedules are the same C++ on every processor: the Highway variants' default and
+# the paper's.
+tunings="--tunings affinity dynamic,64"
+start=$SECONDS
+ran=""
+# run CPU TARGET CHECK_ARGS CTEST_ARGS: under qemu-aarch64 -cpu CPU.
+run() {
+  local cpu=$1 want=$2 check_args=$3 ctest_args=$4 t0=$SECONDS
+  export QEMU_CPU=$cpu
+  echo "=== qemu-aarch64 -cpu $cpu"
+  mps list | awk '/^[a-z]/ { name = $1 } /Highway target:/ { print name ":" $0 }'
+  local chosen
+  chosen=$(mps list --json | python3 -c 'import json, sys
+print(next(v["target"] for v in json.load(sys.stdin)["variants"] if v["name"] == "nlist_hwy"))')
+  if [ "$chosen" != "$want" ]; then
+    echo "FAIL: under -cpu $cpu nlist_hwy chose the Highway target $chosen, not $want"
+    exit 1
+  fi
+  # shellcheck disable=SC2086  # word lists on purpose
+  mps check --scene hydrostatic --steps 10 --threads 1,2 $check_args
+  # shellcheck disable=SC2086
+  (cd "$build" && ctest -j "$jobs" --output-on-failure $ctest_args)
+  ran="$ran $cpu: $want, $((SECONDS - t0)) s;"
+}
+
+# NEON only: every variant built here, and every test but the slow ones.
+run max,sve=off NEON "$tunings" "-E $slow_tests"
+# SVE at 128, 256 and 512 bits: the Highway variants at every target the CPU runs (SVE2_128 or
+# SVE_256 or neither, SVE2, SVE, NEON; at 256 bits SVE_256 alone, the others run at 128 and
+# 512), and their tests.
+hwy=$(QEMU_CPU=max mps list --names simd | tr '\n' ' ')
+run max,sve128=on SVE2_128 "--variants $hwy $tunings" "-R $hwy_tests"
+run max,sve256=on SVE_256 "--variants $hwy $tunings --isa SVE_256" "-R $hwy_tests"
+run max,sve512=on SVE2 "--variants $hwy $tunings" "-R $hwy_tests"
+echo "test-arm64 passed in $((SECONDS - start)) s under qemu-aarch64:$ran"
