@@ -353,6 +353,10 @@ def figure_roofline(results: Results, summary: pd.DataFrame, out: pathlib.Path):
             if cache:
                 ax.plot(x, np.minimum(peak, cache * x) / 1e9, color="k", lw=1.2, ls="--",
                         label=f"from cache: {cache / 1e9:.0f} GB/s per core")
+            # Each SIMD width's own peak (no FMA), for the Highway targets.
+            for test, gflops in stats.peaks_by_width_per_core(results).items():
+                ax.axhline(gflops / 1e9, color="0.45", lw=0.9, ls=":")
+                ax.annotate(f"{test}", (x[0], gflops / 1e9), fontsize=6, color="0.3", va="bottom")
         for r in rows.itertuples():
             ax.scatter(r.intensity, r.gflops_per_core, color=colours.get(r.variant, "0.5"),
                        marker=markers.get(r.kernel, "o"), s=55, edgecolors="k", linewidths=0.4, zorder=3)

@@ -50,6 +50,10 @@ def context_section(results: Results) -> str:
          + _fmt(ceil.get("gathered_floats_per_second_per_core"), ".3g", " floats/s per core")
          + f" ({ceil.get('gather_test', 'not measured')}; mps_gather_ceiling"
          + (f", at {ceil['gather_target']}" if ceil.get("gather_target") else "") + ")"],
+        ["peak by target", "; ".join(
+            f"{t}: {g['gflops_per_second']:.1f} GFLOP/s ({g['test']})"
+            for t, g in (ceil.get("peak_gflops_by_target") or {}).items())
+         + (f" on {ceil.get('threads')} cores, no FMA, likwid-bench" if ceil.get("peak_gflops_by_target") else "not measured")],
         ["gather ceiling by target", "; ".join(
             f"{t}: " + _fmt(g.get("gathered_doubles_per_second"), ".3g", " doubles/s, ")
             + _fmt(g.get("gathered_floats_per_second"), ".3g", " floats/s")

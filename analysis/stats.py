@@ -230,6 +230,14 @@ def roofline(results: Results) -> pd.DataFrame:
     return out[columns].reset_index(drop=True)
 
 
+def peaks_by_width_per_core(results: Results) -> dict[str, float]:
+    """Each SIMD width's measured peak without FMA (likwid-bench test name: flop/s per core),
+    from the Highway targets' ceilings in context.json; empty when not measured."""
+    c = results.context.get("ceilings", {})
+    by_target = c.get("peak_gflops_by_target") or {}
+    return {g["test"]: g["gflops_per_second"] * 1e9 / c.get("threads", 1) for g in by_target.values()}
+
+
 def compute_ceiling_per_core(results: Results) -> float | None:
     """The measured peak (likwid-bench) in flop/s per core, or None when not measured."""
     c = results.context.get("ceilings", {})

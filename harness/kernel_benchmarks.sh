@@ -35,6 +35,29 @@ else
   echo "ceilings: likwid-bench is not installed; context.json gets no ceilings"
 fi
 
+# The peak of each SIMD width without FMA (the Highway kernels multiply and add apart), on all
+# cores, so each Highway target is held against its own width's peak.
+if command -v likwid-bench > /dev/null; then
+  widths=""
+  for test in peakflops peakflops_sse peakflops_avx $(grep -qw avx512f /proc/cpuinfo && echo peakflops_avx512); do
+    mflops=$(likwid-bench -t $test -W N:512kB:"$cores" 2>&1 | awk '/^MFlops\/s/ {print $2}')
+    widths="$widths $test=${mflops:-}"
+  done
+  echo "peaks by width (MFLOP/s, $cores cores):$widths"
+  "$python" - "$out/context.json" $widths <<'PY'
+import json, sys
+path, pairs = sys.argv[1], sys.argv[2:]
+ctx = json.load(open(path))
+# Highway's targets and the likwid-bench test of their width.
+width_of = {"SCALAR": "peakflops", "SSSE3": "peakflops_sse", "SSE4": "peakflops_sse", "AVX2": "peakflops_avx",
+            "AVX3": "peakflops_avx512", "AVX3_DL": "peakflops_avx512"}
+measured = {k: float(v) / 1e3 for k, v in (p.split("=", 1) for p in pairs) if v}
+ctx.setdefault("ceilings", {})["peak_gflops_by_target"] = {
+    t: {"test": test, "gflops_per_second": measured[test]} for t, test in width_of.items() if test in measured}
+json.dump(ctx, open(path, "w"), indent=2)
+PY
+fi
+
 # The gather ceiling of the list kernels (one core), merged into the same ceilings.
 if [ -x "$build/mps_gather_ceiling" ]; then
   gather=$("$build/mps_gather_ceiling")
