@@ -1,1 +1,1 @@
-"""Analysis of benchmark results (figures and reports); filled in by the analysis issue."""
+"""Analysis of benchmark results: loading, statistics, figures, REPORT.md and comparisons."""

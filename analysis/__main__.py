@@ -9,6 +9,8 @@ from analysis.results import ResultsError, latest, load
 
 
 def main(argv=None) -> int:
+    """0 done (compare: no change beyond the noise), 1 compare --fail-on-change found one,
+    2 a results directory that cannot be analysed (one line on stderr: the file, the line, why)."""
     parser = argparse.ArgumentParser(prog="python -m analysis", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
     rep = sub.add_parser("report", help="figures/*.png and REPORT.md into a results directory")
@@ -29,10 +31,13 @@ def main(argv=None) -> int:
         flagged = compare.run(load(args.old), load(args.new))
         return 1 if flagged and args.fail_on_change else 0
     except ResultsError as e:
-        print(f"python -m analysis: {e}", file=sys.stderr)
+        print(f"error: {e}", file=sys.stderr)
         return 2
     except BrokenPipeError:  # output piped into head and the like
         return 0
+    except OSError as e:  # writing the figures or REPORT.md (a read-only directory, a full disk)
+        print(f"error: {e.filename or ''}: {e.strerror or e}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 """The report's figures: the paper's Figure 4 and what a performance engineer reads next."""
 from __future__ import annotations
 
+import os
 import pathlib
 
 import matplotlib
@@ -31,8 +32,10 @@ def _finish(fig, results: Results, path: pathlib.Path, title: str, bottom=0.03):
     fig.suptitle(title, fontsize=13, fontweight="bold")
     fig.text(0.01, 0.005, results.footnote(), fontsize=7, color="0.35", ha="left", va="bottom")
     fig.tight_layout(rect=(0, bottom, 1, 0.95))
-    fig.savefig(path, dpi=110)
+    tmp = path.with_name(f".{path.name}.tmp")  # renamed over the old figure: never half a PNG
+    fig.savefig(tmp, dpi=110, format=path.suffix.lstrip("."))
     plt.close(fig)
+    os.replace(tmp, path)
     return path
 
 

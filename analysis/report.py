@@ -7,7 +7,8 @@ import pathlib
 import pandas as pd
 
 from analysis import figures, stats
-from analysis.results import BASELINE, Results
+from analysis.safe_write import replace_text
+from analysis.results import BASELINE, NOT_MEASURED, Results
 
 
 def _fmt(value, spec=".3f", suffix=""):
@@ -118,7 +119,9 @@ def failed_section(results: Results) -> str:
         return "## Runs that did not complete\n\nNone: every run completed."
     rows = [[r.scene, r.variant, r.tuning, r.precision, r.threads, r.steps, r.repeat, r.status,
              (r.message or "").replace("|", "/")] for r in bad.itertuples()]
-    return ("## Runs that did not complete\n\nLeft out of every time, median and figure.\n\n"
+    note = (f" Status \"{NOT_MEASURED}\": recorded as ok, but no step was timed after the warm-up."
+            if (bad["status"] == NOT_MEASURED).any() else "")
+    return (f"## Runs that did not complete\n\nLeft out of every time, median and figure.{note}\n\n"
             + table(["scene", "variant", "tuning", "precision", "threads", "steps", "repeat", "status",
                      "message"], rows))
 
@@ -281,10 +284,14 @@ def write(results: Results, summary: pd.DataFrame, written: dict[str, pathlib.Pa
     inline = "\n\n".join(f"### {title}\n\n![{title}](figures/{name})" for name, title in every.items()
                          if name in written)
     n_ok = int((results.runs["status"] == "ok").sum())
+    n_unmeasured = int((results.runs["status"] == NOT_MEASURED).sum())
+    unmeasured = (f" {n_unmeasured} record{'s' if n_unmeasured != 1 else ''} with no measured step "
+                  "(status ok but measured_steps < 1 or wall_seconds 0: only the warm-up step ran) "
+                  "left out of every median." if n_unmeasured else "")
     parts = [
         f"# Benchmark report: {results.directory.name}",
         f"{n_ok} completed runs of {len(results.runs)} records, {len(summary)} configurations; "
-        f"{len(results.kernel_benchmarks)} kernel benchmarks. Written by `python -m analysis report`; "
+        f"{len(results.kernel_benchmarks)} kernel benchmarks.{unmeasured} Written by `python -m analysis report`; "
         "regenerate rather than edit.",
         "Figures:\n\n" + figs,
         context_section(results),
@@ -296,7 +303,7 @@ def write(results: Results, summary: pd.DataFrame, written: dict[str, pathlib.Pa
     if not stats.sweep_points(results).empty:
         parts.append(sweep_section(results))
     parts.append("## Figures\n\n" + inline)
-    path.write_text("\n\n".join(parts) + "\n")
+    replace_text(path, "\n\n".join(parts) + "\n")  # whole or the old one, never half
     return path
 
 

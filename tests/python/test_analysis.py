@@ -271,3 +271,47 @@ def test_report_shows_the_machines_own_scaling(results_dir):
     section = text.split("## Parallel scaling against the machine's own")[1].split("\n## ")[0]
     assert "| peak flops | peakflops_avx512_fma, 16 kB a thread | 2 | 1.90x | 0.95 | 1.70-2.00x (3 pairs) |" in section
     assert "| dambreak_41352 | aos_omp | dynamic,64 | 2 | 0.90 | 0.90 (0.90-0.91, 3 pairs) |" in section
+
+
+def test_the_results_schemas_are_valid_and_describe_every_key():
+    """analysis/schemas/*.schema.json: JSON Schema 2020-12, and every key they list described."""
+    from jsonschema import Draft202012Validator
+
+    def undescribed(schema, where):
+        for key, sub in schema.get("properties", {}).items():
+            if not sub.get("description"):
+                yield f"{where}.{key}"
+            yield from undescribed(sub, f"{where}.{key}")
+        for child in ("items", "additionalProperties"):
+            if isinstance(schema.get(child), dict):
+                yield from undescribed(schema[child], f"{where}[]")
+        for name, sub in schema.get("$defs", {}).items():
+            yield from undescribed(sub, f"{where}#{name}")
+
+    names = sorted(p.name for p in (ROOT / "analysis" / "schemas").glob("*.schema.json"))
+    assert names == ["context.schema.json", "kernels.schema.json", "run_record.schema.json"]
+    for name in names:
+        schema = json.loads((ROOT / "analysis" / "schemas" / name).read_text())
+        assert schema["$schema"] == "https://json-schema.org/draft/2020-12/schema"
+        Draft202012Validator.check_schema(schema)
+        assert schema.get("description") and not list(undescribed(schema, name)), name
+
+
+def test_the_schemas_refuse_what_the_analysis_cannot_use():
+    """Integers written 2.0, NaN and Infinity where a finite number is needed; extra keys pass."""
+    from analysis.results import schema_problem
+    rec = raw_records(FIXTURE)[0]
+    assert schema_problem(rec, "run_record") is None
+    assert schema_problem(dict(rec, some_new_key=[1, "x"]), "run_record") is None
+    assert schema_problem(dict(rec, steps=2.0), "run_record") == (("steps",), "steps is a number (2.0), not an integer")
+    assert schema_problem(dict(rec, threads=True), "run_record")[1] == "threads is a boolean (true), not an integer"
+    assert schema_problem(dict(rec, warmup_seconds=float("-inf")), "run_record")[1] == \
+        "warmup_seconds is a number (-Infinity), not a finite number"
+    assert schema_problem(dict(rec, warmup_seconds=10 ** 400), "run_record")[1] == \
+        "warmup_seconds is an integer, not a finite number"
+    assert schema_problem(dict(rec, front={"mean_error_experiment": "x"}), "run_record")[1] == \
+        'front.mean_error_experiment is a string ("x"), not a finite number or null'
+    assert schema_problem(dict(rec, pressure_l2_reference=[{"time": 0.1}]), "run_record") == \
+        (("pressure_l2_reference", 0), "pressure_l2_reference[0] lacks ['relative_l2']")
+    assert schema_problem(dict(rec, particles=float("nan"), ghosts=None), "run_record") is None
+
