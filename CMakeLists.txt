@@ -87,7 +87,7 @@ target_link_libraries(mps_variants PUBLIC mps_core ${variant_targets})
 add_library(mps_harness STATIC
   harness/kernel_timer.cpp harness/progress.cpp harness/simulation.cpp harness/vtu_writer.cpp
   harness/kernel_check.cpp harness/validate.cpp harness/scene_info.cpp harness/choice.cpp harness/check.cpp
-  harness/context.cpp harness/cost_model.cpp harness/bench.cpp harness/sweep.cpp)
+  harness/context.cpp harness/cost_model.cpp harness/bench.cpp harness/sweep.cpp harness/safe_io.cpp)
 target_include_directories(mps_harness PUBLIC ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(mps_harness PUBLIC MPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(mps_harness PUBLIC mps_variants OpenMP::OpenMP_CXX)

@@ -1,17 +1,23 @@
 // The full-run benchmark driver: plan, estimate, progress, records, resume, summary.
 #include "harness/bench.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "harness/choice.hpp"
 #include "harness/context.hpp"
@@ -19,6 +25,8 @@
 #include "harness/simulation.hpp"
 #include "kernels/particles.hpp"
 #include "kernels/scene.hpp"
+#include "harness/safe_io.hpp"
+#include "harness/scene_info.hpp"
 
 namespace mps {
 
@@ -39,21 +47,99 @@ std::string record_key(const std::string& scene, const std::string& variant, con
          std::to_string(steps) + "|" + std::to_string(repeat);
 }
 
-std::vector<json> read_records(const fs::path& file) {
-  std::vector<json> out;
-  std::ifstream in(file);
-  std::string line;
-  while (std::getline(in, line)) {
+// A record is a line holding a JSON object with the keys that identify its run.
+bool is_record(const json& j) {
+  if (!j.is_object()) return false;
+  for (const char* k : {"scene", "variant", "tuning", "status"})
+    if (!j.contains(k) || !j[k].is_string()) return false;
+  for (const char* k : {"threads", "steps", "repeat"})
+    if (!j.contains(k) || !j[k].is_number_integer()) return false;
+  return true;
+}
+
+struct RecordFile {
+  std::vector<json> records;
+  std::vector<std::string> good_lines;                     // verbatim
+  std::vector<std::pair<long, std::string>> damaged;       // line number, text
+  bool ends_cut = false;                                   // no newline after the last line
+};
+
+RecordFile read_record_file(const fs::path& file) {
+  RecordFile out;
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  out.ends_cut = !text.empty() && text.back() != '\n';
+  std::size_t at = 0;
+  long number = 0;
+  while (at < text.size()) {
+    std::size_t nl = text.find('\n', at);
+    if (nl == std::string::npos) nl = text.size();
+    const std::string line = text.substr(at, nl - at);
+    at = nl + 1;
+    ++number;
     if (line.empty()) continue;
-    try {
-      out.push_back(json::parse(line));
-    } catch (const json::parse_error&) {
-      // A line cut short by a kill mid-write is not a record; resume redoes it.
+    json j = json::parse(line, nullptr, false);
+    // The last line without its newline was cut short by a kill or a full disk, even if it
+    // happens to parse: it is set aside with the junk.
+    const bool cut = out.ends_cut && at > text.size();
+    if (!j.is_discarded() && is_record(j) && !cut) {
+      out.records.push_back(std::move(j));
+      out.good_lines.push_back(line);
+    } else {
+      out.damaged.emplace_back(number, line);
     }
   }
   return out;
 }
 
+std::vector<json> read_records(const fs::path& file) { return read_record_file(file).records; }
+
+std::string utc_stamp() {
+  const std::time_t now = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", std::gmtime(&now));
+  return stamp;
+}
+
+// Damaged lines of runs.jsonl go to runs.damaged-<stamp>.jsonl (kept, named), and runs.jsonl
+// keeps the whole records, so appending starts on a line of its own.
+void set_damaged_lines_aside(const fs::path& dir) {
+  const fs::path runs = dir / "runs.jsonl";
+  if (!fs::exists(runs)) return;
+  const RecordFile f = read_record_file(runs);
+  if (f.damaged.empty()) return;
+  const fs::path aside = dir / ("runs.damaged-" + utc_stamp() + ".jsonl");
+  std::string bad, numbers, good;
+  for (const auto& [n, line] : f.damaged) bad += line + "\n", numbers += (numbers.empty() ? "" : ", ") + std::to_string(n);
+  for (const auto& line : f.good_lines) good += line + "\n";
+  replace_file(aside, bad);
+  replace_file(runs, good);
+  std::printf("runs.jsonl: line%s %s %s not a whole record (cut short or damaged): moved to %s; "
+              "%zu records kept\n",
+              f.damaged.size() > 1 ? "s" : "", numbers.c_str(), f.damaged.size() > 1 ? "were" : "was",
+              aside.filename().c_str(), f.records.size());
+}
+
+// A file-safe name for a configuration (labels hold '/', ',' and ':').
+std::string file_safe(std::string s) {
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '.' && c != '@') c = '_';
+  return s;
+}
+
+// FNV-1a of the running binary: the same bits, or not.
+std::string binary_hash() {
+  std::ifstream in("/proc/self/exe", std::ios::binary);
+  std::uint64_t h = 1469598103934665603ull;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    for (std::streamsize i = 0; i < in.gcount(); ++i) h = (h ^ static_cast<unsigned char>(buf[i])) * 1099511628211ull;
+    if (!in) break;
+  }
+  return hex(h);
+}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -168,6 +254,7 @@ fs::path default_results_dir(const std::string& suffix) {
 
 json measure_run(const MeasureRequest& q, bool& interrupted) {
   interrupted = false;
+  if (q.steps < 2) throw BadInput("a measured run needs at least 2 steps (the first is the warm-up)");
   const Params& params = *q.params;
   const ParticleSet& initial = *q.initial;
   json rec = {{"schema", 1},
@@ -186,6 +273,8 @@ json measure_run(const MeasureRequest& q, bool& interrupted) {
     RunSettings warm;
     warm.steps = 1;
     warm.stop = q.stop;
+    warm.unstable_dir = q.unstable_dir;
+    warm.output_stem = q.unstable_stem;
     if (q.observe) warm.after_step = q.observe;
     const RunResult w = run_simulation(*solver, params, warm);
     // Work counts sampled on the state every 100 steps (untimed), averaged.
@@ -201,6 +290,8 @@ json measure_run(const MeasureRequest& q, bool& interrupted) {
     measured.steps = q.steps - 1;
     measured.progress = q.progress;
     measured.stop = q.stop;
+    measured.unstable_dir = q.unstable_dir;
+    measured.output_stem = q.unstable_stem;
     measured.after_step = [&](long step, double time, Solver& s) {
       if (step % 100 == 0) sample(s);
       if (q.observe) q.observe(step + 1, time + params.dt, s);  // steps and time of the whole run
@@ -228,6 +319,8 @@ json measure_run(const MeasureRequest& q, bool& interrupted) {
       const long step = w.instability ? w.unstable_step : r.unstable_step + 1;
       rec["unstable_step"] = step;
       rec["message"] = "step " + std::to_string(step) + ": particle " + std::to_string(bad.particle) + ": " + bad.reason;
+      const fs::path file = w.instability ? w.unstable_file : r.unstable_file;
+      if (!file.empty()) rec["unstable_state"] = file.string();
     }
     rec["warmup_seconds"] = w.wall_seconds;
     rec["measured_steps"] = measured_steps;
@@ -251,14 +344,122 @@ json measure_run(const MeasureRequest& q, bool& interrupted) {
   return rec;
 }
 
-int run_bench(const BenchConfig& cfg) {
+namespace {
+
+json request_json(const BenchConfig& c) {
+  return {{"scene", c.scene}, {"variants", c.variants}, {"tunings", c.tunings}, {"threads", c.threads},
+          {"isa", c.isas},    {"steps", c.steps},       {"repeat", c.repeat}};
+}
+
+json binary_json() {
+  const json ctx_build = build_json();
+  const std::string src = MPS_SOURCE_DIR;
+  return {{"commit", command_output("git -C '" + src + "' rev-parse HEAD")},
+          {"dirty", !command_output("git -C '" + src + "' status --porcelain -- . ':(exclude)results'").empty()},
+          {"build", ctx_build},
+          {"hash", binary_hash()}};
+}
+
+json parse_json_file(const fs::path& file, const std::string& what) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw BadInput(file.string() + ": cannot be read (" + what + ")");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  json j = json::parse(ss.str(), nullptr, false);
+  if (j.is_discarded() || !j.is_object())
+    throw BadInput(file.string() + " is damaged (not a JSON object): refused and left as it is; restore it, "
+                   "or start a new directory with --out");
+  return j;
+}
+
+// What of the plan's binary this one contradicts: another commit or build; the same commit
+// from a tree with edits counts only when the bits differ.
+std::vector<std::string> binary_differences(const json& stored, const json& now) {
+  std::vector<std::string> out;
+  if (stored.value("commit", "") != now.value("commit", ""))
+    out.push_back("commit " + stored.value("commit", "?") + " in the plan, " + now.value("commit", "?") + " here");
+  if (stored.value("build", json()) != now.value("build", json()))
+    out.push_back("build " + stored.value("build", json()).dump() + " in the plan, " + now.value("build", json()).dump() + " here");
+  if ((stored.value("dirty", false) || now.value("dirty", false)) && stored.value("hash", "") != now.value("hash", ""))
+    out.push_back("binary (a tree with uncommitted edits) " + stored.value("hash", "?") + " in the plan, " +
+                  now.value("hash", "?") + " here");
+  return out;
+}
+
+// One mps bench writes a directory at a time: a second is refused rather than interleaved.
+class DirectoryLock {
+ public:
+  DirectoryLock() = default;
+  explicit DirectoryLock(const fs::path& dir) {
+    const fs::path file = dir / ".lock";
+    fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw IoError("cannot open " + file.string() + ": " + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0)
+      throw BadInput(dir.string() + ": another mps bench is writing this directory");
+  }
+  DirectoryLock(DirectoryLock&& o) noexcept : fd_(std::exchange(o.fd_, -1)) {}
+  DirectoryLock& operator=(DirectoryLock&& o) noexcept {
+    std::swap(fd_, o.fd_);
+    return *this;
+  }
+  ~DirectoryLock() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+
+ private:
+  int fd_ = -1;
+};
+
+std::string joined(const std::vector<std::string>& items, const std::string& sep) {
+  std::string out;
+  for (const auto& i : items) out += (out.empty() ? "" : sep) + i;
+  return out;
+}
+
+}  // namespace
+
+int run_bench(const BenchConfig& asked) {
+  BenchConfig cfg = asked;
   const bool resuming = !cfg.resume.empty();
   const fs::path dir = resuming ? cfg.resume : (cfg.out.empty() ? default_results_dir() : cfg.out);
-  if (resuming && !fs::exists(dir / "runs.jsonl"))
-    throw BadInput("--resume " + dir.string() + ": no runs.jsonl there");
-  if (!resuming && fs::exists(dir))
+  json stored;
+  if (resuming) {
+    if (!fs::is_directory(dir)) throw BadInput("--resume " + dir.string() + ": no such results directory");
+    if (!fs::exists(dir / "plan.json"))
+      throw BadInput("--resume " + dir.string() + ": no plan.json there (not made by mps bench, or made before "
+                     "plans were stored), so what it was meant to hold is unknown; start a new directory with --out");
+    stored = parse_json_file(dir / "plan.json", "the plan");
+    if (!stored.contains("request") || !stored["request"].is_object())
+      throw BadInput((dir / "plan.json").string() + " is damaged (no request): refused and left as it is");
+    // Arguments given with --resume must be the plan's; the plan supplies the rest.
+    const json given = request_json(cfg);
+    std::vector<std::string> differ;
+    for (const auto& key : cfg.given)
+      if (given[key] != stored["request"][key])
+        differ.push_back("--" + key + " " + given[key].dump() + " (the plan has " + stored["request"][key].dump() + ")");
+    if (!differ.empty())
+      throw BadInput("--resume " + dir.string() + ": " + joined(differ, "; ") +
+                     ": contradicts the directory's plan; give --resume DIR alone to continue it, or --out NEW "
+                     "for another plan");
+    try {
+      const json& q = stored["request"];
+      cfg.scene = q.at("scene").get<std::string>();
+      cfg.variants = q.at("variants").get<std::vector<std::string>>();
+      cfg.tunings = q.at("tunings").get<std::vector<std::string>>();
+      cfg.threads = q.at("threads").get<std::vector<int>>();
+      cfg.isas = q.at("isa").get<std::vector<std::string>>();
+      cfg.steps = q.at("steps").get<long>();
+      cfg.repeat = q.at("repeat").get<int>();
+    } catch (const json::exception& e) {
+      throw BadInput((dir / "plan.json").string() + " is damaged (" + e.what() + "): refused and left as it is");
+    }
+  } else if (fs::exists(dir)) {
     throw BadInput("output directory " + dir.string() + " exists; results are never overwritten "
                    "(use --resume to continue it)");
+  }
+  if (cfg.steps < 2)
+    throw BadInput("--steps " + std::to_string(cfg.steps) + ": at least 2 (the first step is a warm-up timed "
+                   "apart, so one step measures nothing)");
 
   const Scene scene = load_scene(cfg.scene, fs::path(MPS_SOURCE_DIR) / "scenes");
   const Params params = make_params(scene);
@@ -308,23 +509,68 @@ int run_bench(const BenchConfig& cfg) {
   for (const auto& name : cfg.variants) resolve_choice(name, "", 1);  // unknown: exit 2
   if (plan.empty()) throw BadInput("nothing to run: no available variant matches");
 
+  json labels = json::array();
+  for (const SolverChoice& c : configurations) labels.push_back(c.label());
+  const json plan_json = {{"schema", 1},
+                          {"request", request_json(cfg)},
+                          {"configurations", labels},
+                          {"records", plan.size()},
+                          {"scene", {{"name", scene.name}, {"particles", initial.size()}, {"initial_checksum", hex(checksum(initial))}}},
+                          {"binary", binary_json()}};
+  if (resuming) {
+    std::vector<std::string> differ = binary_differences(stored.value("binary", json::object()), plan_json["binary"]);
+    if (stored.value("scene", json::object()) != plan_json["scene"])
+      differ.push_back("scene " + stored.value("scene", json::object()).dump() + " in the plan, " + plan_json["scene"].dump() + " here");
+    if (stored.value("configurations", json::array()) != labels)
+      differ.push_back("configurations " + stored.value("configurations", json::array()).dump() + " in the plan, " +
+                       labels.dump() + " on this machine");
+    if (!differ.empty())
+      throw BadInput("--resume " + dir.string() + ": this binary or machine contradicts the directory's plan: " +
+                     joined(differ, "; ") + "; results from two builds or machines are not mixed in one directory");
+  }
+
+  DirectoryLock lock;
+  if (resuming) lock = DirectoryLock(dir);  // before anything in it changes
+  if (!resuming) {
+    // The directory appears whole (plan, context, empty records) or not at all.
+    const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
+    if (const std::string why = writable_directory_problem(parent); !why.empty())
+      throw BadInput("results directory " + dir.string() + ": " + why);
+    const fs::path staging = parent / ("." + dir.filename().string() + ".creating");
+    std::error_code ec;
+    fs::remove_all(staging, ec);
+    try {
+      fs::create_directory(staging);
+      replace_file(staging / "plan.json", plan_json.dump(2) + "\n");
+      replace_file(staging / "context.json", machine_context(threads).dump(2) + "\n");
+      RecordLog{staging / "runs.jsonl"}.sync();
+      fs::rename(staging, dir);
+      lock = DirectoryLock(dir);
+    } catch (const fs::filesystem_error& e) {
+      fs::remove_all(staging, ec);
+      throw IoError(std::string("cannot create ") + dir.string() + ": " + e.code().message());
+    } catch (...) {
+      fs::remove_all(staging, ec);
+      throw;
+    }
+  } else {
+    // Temporaries of a write a kill cut short (.<file>.tmp.<pid>) are not results.
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const std::string name = e.path().filename().string();
+      if (name.size() > 1 && name[0] == '.' && name.find(".tmp.") != std::string::npos) fs::remove(e.path());
+    }
+    json ctx = parse_json_file(dir / "context.json", "the machine context");
+    if (!ctx["resumed"].is_array()) ctx["resumed"] = json::array();
+    ctx["resumed"].push_back(machine_context({})["date"]);
+    set_damaged_lines_aside(dir);
+    replace_file(dir / "context.json", ctx.dump(2) + "\n");
+  }
+
   std::set<std::string> done;
   if (resuming)
     for (const json& r : read_records(dir / "runs.jsonl"))
       done.insert(record_key(r.value("scene", ""), r.value("variant", ""), r.value("tuning", ""),
                              r.value("threads", 0), r.value("steps", 0L), r.value("repeat", 0)));
-  fs::create_directories(dir);
-  if (!resuming) {
-    std::ofstream(dir / "context.json") << machine_context(threads).dump(2) << "\n";
-  } else {
-    json ctx = json::parse(std::ifstream(dir / "context.json"), nullptr, false);
-    if (ctx.is_discarded()) ctx = json::object();
-    const json now = machine_context({});
-    if (ctx["git"] != now["git"] || ctx["build"] != now["build"])
-      std::printf("WARNING: resuming with a different build or commit than the directory's context\n");
-    ctx["resumed"].push_back(now["date"]);
-    std::ofstream(dir / "context.json") << ctx.dump(2) << "\n";
-  }
 
   // Estimate from a two-step calibration of each configuration; the developing surge makes
   // later steps dearer (about 1.6x the first ones on the dam breaks).
@@ -352,8 +598,9 @@ int run_bench(const BenchConfig& cfg) {
   std::printf("estimate: %.1f minutes (2-step calibration x 1.6 for the developing flow)\n", estimate / 60);
   std::fflush(stdout);
 
-  std::ofstream records(dir / "runs.jsonl", std::ios::app);
+  RecordLog records(dir / "runs.jsonl");
   int index_in_plan = 0;
+  std::size_t written = done.size();
   for (const PlanItem& it : plan) {
     ++index_in_plan;
     const std::string variant = it.choice.variant_name(), tuning = it.choice.tuning.name();
@@ -362,15 +609,22 @@ int run_bench(const BenchConfig& cfg) {
     std::printf("[%d/%zu] %s repeat %d ... ", index_in_plan, plan.size(), it.choice.label().c_str(), it.repeat);
     std::fflush(stdout);
     bool interrupted = false;
-    const json rec = measure_run({scene.name, &params, &initial, it.choice, cfg.steps, it.repeat, cfg.progress,
-                                  cfg.stop, {}},
-                                 interrupted);
+    MeasureRequest request{scene.name, &params, &initial, it.choice, cfg.steps, it.repeat, cfg.progress, cfg.stop, {}, {}, {}};
+    request.unstable_dir = dir / "unstable";
+    request.unstable_stem = file_safe(scene.name + "_" + it.choice.label() + "_repeat" + std::to_string(it.repeat));
+    const json rec = measure_run(request, interrupted);
     if (interrupted) {
       std::printf("interrupted: record discarded\n");
       return 130;
     }
-    records << rec.dump() << "\n";
-    records.flush();
+    try {
+      records.append(rec.dump());
+      records.sync();  // a crash or power cut after this keeps the record
+    } catch (const IoError& e) {
+      throw IoError(std::string(e.what()) + "; the " + std::to_string(written) + " records before it are intact: " +
+                    "free space and continue with mps bench --resume " + dir.string());
+    }
+    ++written;
   }
   summarize_results(dir, true);
   std::printf("results in %s\n", dir.string().c_str());

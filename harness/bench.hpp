@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,9 @@ struct BenchConfig {
   std::filesystem::path resume;  // continue this directory instead
   bool progress = false;
   const std::atomic<bool>* stop = nullptr;
+  // Request keys the user gave (scene, variants, tunings, threads, isa, steps, repeat): with
+  // --resume they must agree with the stored plan.
+  std::set<std::string> given;
 };
 
 // 1, 2, 4, ... below cores, then cores.
@@ -47,10 +51,13 @@ struct MeasureRequest {
   bool progress = false;
   const std::atomic<bool>* stop = nullptr;
   std::function<void(long, double, Solver&)> observe;
+  std::filesystem::path unstable_dir;  // where an unstable run's last state goes (empty: nowhere)
+  std::string unstable_stem = "unstable";
 };
 nlohmann::json measure_run(const MeasureRequest& request, bool& interrupted);
 
-// Runs the plan; returns the exit code (0, 2 bad input, 130 interrupted).
+// Runs the plan, stored as plan.json in the directory so that --resume DIR alone continues it;
+// returns the exit code (0, 2 bad input, 130 interrupted); IoError when a write fails.
 int run_bench(const BenchConfig& config);
 
 // The summary of a directory's records: per configuration median, min, CV, speed-ups;

@@ -10,6 +10,7 @@
 #include "harness/choice.hpp"
 #include "harness/cost_model.hpp"
 #include "harness/kernel_timer.hpp"
+#include "harness/safe_io.hpp"
 #include "harness/simulation.hpp"
 #include "kernels/particles.hpp"
 #include "kernels/scene.hpp"
@@ -23,18 +24,14 @@ constexpr const char* kScene = "dambreak_41352";
 constexpr long kFrozenStep = 600;  // t = 0.3 s at dt = 0.0005 s: the surge is under way
 
 void write_state(const fs::path& file, const ParticleSet& s) {
-  const fs::path tmp = file.string() + ".part";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    const std::uint64_t n = s.size();
-    out.write("MPSSTATE", 8);
-    out.write(reinterpret_cast<const char*>(&n), sizeof n);
-    for (const auto* v : {&s.pos, &s.vel, &s.acc})
-      out.write(reinterpret_cast<const char*>(v->data()), 3 * n * sizeof(double));
-    out.write(reinterpret_cast<const char*>(s.prs.data()), n * sizeof(double));
-    out.write(reinterpret_cast<const char*>(s.type.data()), n * sizeof(int));
-  }
-  fs::rename(tmp, file);
+  const std::uint64_t n = s.size();
+  std::string bytes("MPSSTATE");
+  auto put = [&bytes](const void* data, std::size_t size) { bytes.append(static_cast<const char*>(data), size); };
+  put(&n, sizeof n);
+  for (const auto* v : {&s.pos, &s.vel, &s.acc}) put(v->data(), 3 * n * sizeof(double));
+  put(s.prs.data(), n * sizeof(double));
+  put(s.type.data(), n * sizeof(int));
+  replace_file(file, bytes);  // whole or not at all: a cache read later must not be half a state
 }
 
 bool read_state(const fs::path& file, std::size_t expected, ParticleSet& s) {

@@ -7,6 +7,8 @@
 set -euo pipefail
 out=$1 min_time=$2 likwid=${3:-0} filter=${4:-.} repetitions=${5:-1}
 build=${BUILD:-build}
+# The context updates below import analysis.safe_write (atomic replacement) from the source tree.
+export PYTHONPATH="$(cd "$(dirname "$0")/.." && pwd)${PYTHONPATH:+:$PYTHONPATH}"
 python=${VENV_PYTHON:-.venv/bin/python}
 [ -f "$out/context.json" ] || { echo "kernel_benchmarks.sh: $out/context.json missing (run mps bench first)"; exit 2; }
 cores=$("$python" -c "import json,sys; print(json.load(open(sys.argv[1]))['cpu']['physical_cores'])" "$out/context.json")
@@ -22,6 +24,7 @@ if command -v likwid-bench > /dev/null; then
   cache_mbytes=$(likwid-bench -t $copy -W N:$((512 * cores))kB:"$cores" 2>&1 | awk '/^MByte\/s/ {print $2}')
   "$python" - "$out/context.json" "$peak" "${mflops:-}" "$copy" "${mbytes:-}" "$cores" "${cache_mbytes:-}" <<'PY'
 import json, sys
+from analysis.safe_write import replace_json
 path, peak, mflops, copy, mbytes, cores, cache_mbytes = sys.argv[1:]
 ctx = json.load(open(path))
 ctx["ceilings"] = {"source": "likwid-bench", "threads": int(cores),
@@ -29,7 +32,7 @@ ctx["ceilings"] = {"source": "likwid-bench", "threads": int(cores),
                    "bandwidth_test": copy, "bandwidth_gbytes_per_second": float(mbytes) / 1e3 if mbytes else None,
                    "cache_bandwidth_test": f"{copy}, 512 kB per core",
                    "cache_bandwidth_gbytes_per_second": float(cache_mbytes) / 1e3 if cache_mbytes else None}
-json.dump(ctx, open(path, "w"), indent=2)
+replace_json(path, ctx)
 PY
 else
   echo "ceilings: likwid-bench is not installed; context.json gets no ceilings"
@@ -46,6 +49,7 @@ if command -v likwid-bench > /dev/null; then
   echo "peaks by width (MFLOP/s, $cores cores):$widths"
   "$python" - "$out/context.json" $widths <<'PY'
 import json, sys
+from analysis.safe_write import replace_json
 path, pairs = sys.argv[1], sys.argv[2:]
 ctx = json.load(open(path))
 # Highway's targets and the likwid-bench test of their width.
@@ -54,7 +58,7 @@ width_of = {"SCALAR": "peakflops", "SSSE3": "peakflops_sse", "SSE4": "peakflops_
 measured = {k: float(v) / 1e3 for k, v in (p.split("=", 1) for p in pairs) if v}
 ctx.setdefault("ceilings", {})["peak_gflops_by_target"] = {
     t: {"test": test, "gflops_per_second": measured[test]} for t, test in width_of.items() if test in measured}
-json.dump(ctx, open(path, "w"), indent=2)
+replace_json(path, ctx)
 PY
 fi
 
@@ -64,6 +68,7 @@ if [ -x "$build/mps_gather_ceiling" ]; then
   echo "gather ceiling: $gather"
   "$python" - "$out/context.json" "$gather" <<'PY'
 import json, sys
+from analysis.safe_write import replace_json
 path, gather = sys.argv[1:]
 ctx = json.load(open(path))
 g = json.loads(gather)
@@ -73,7 +78,7 @@ ctx["ceilings"]["gathered_floats_per_second_per_core"] = g.get("gathered_floats_
 ctx["ceilings"]["gather_test"] = g.get("test") or g.get("reason")
 ctx["ceilings"]["gather_target"] = g.get("target")
 ctx["ceilings"]["gather_by_target"] = g.get("targets", {})
-json.dump(ctx, open(path, "w"), indent=2)
+replace_json(path, ctx)
 PY
 fi
 
@@ -88,9 +93,12 @@ if [ "$likwid" = 1 ]; then
     for group in FLOPS_DP MEM; do
       echo "likwid-perfctr -m -g $group on cores 0-$((cores - 1))"
       likwid-perfctr -C 0-$((cores - 1)) -g $group -m -o "$out/likwid_$group.txt" \
-        "$build/mps_kernels" "${args[@]}" --benchmark_out="$out/kernels_likwid_$group.json"
+        "$build/mps_kernels" "${args[@]}" --benchmark_out="$out/.kernels_likwid_$group.json.tmp"
+      mv "$out/.kernels_likwid_$group.json.tmp" "$out/kernels_likwid_$group.json"
     done
   fi
 fi
-"$build/mps_kernels" "${args[@]}" --benchmark_out="$out/kernels.json"
+# Written beside and renamed: kernels.json is whole or absent, even if the run is killed.
+"$build/mps_kernels" "${args[@]}" --benchmark_out="$out/.kernels.json.tmp"
+mv "$out/.kernels.json.tmp" "$out/kernels.json"
 echo "kernel benchmarks in $out/kernels.json"

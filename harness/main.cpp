@@ -1,6 +1,10 @@
 // build/mps: the suite's command line (info, run, validate).
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
+#include <new>
+
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
@@ -18,10 +22,12 @@
 #include "harness/choice.hpp"
 #include "harness/context.hpp"
 #include "harness/progress.hpp"
+#include "harness/safe_io.hpp"
 #include "harness/scene_info.hpp"
 #include "harness/simulation.hpp"
 #include "harness/sweep.hpp"
 #include "harness/validate.hpp"
+#include "harness/vtu_writer.hpp"
 #include "kernels/particles.hpp"
 #include "kernels/scene.hpp"
 #include "variants/common/hwy_targets.hpp"
@@ -48,7 +54,8 @@ std::string validation_groups() {
 }
 namespace fs = std::filesystem;
 
-enum Exit { kOk = 0, kFailedCheck = 1, kBadInput = 2, kUnstable = 3, kInterrupted = 130 };
+// The README lists these codes; tests/python/test_faults.py holds each to its cause.
+enum Exit { kOk = 0, kFailedCheck = 1, kBadInput = 2, kUnstable = 3, kIoFailure = 4, kInterrupted = 130 };
 
 std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop = true; }
@@ -74,6 +81,7 @@ int cmd_info(const std::string& scene_name, bool json) {
 
 struct RunArgs {
   std::string scene, variant = "aos_serial", tuning, output, json_file;
+  bool overwrite = false;
   int threads = 1, bucket_capacity = 0;
   long steps = -1, every = -1;
   double time = -1;
@@ -94,6 +102,23 @@ int cmd_run(const RunArgs& a) {
   }
   if (steps < 1) throw BadInput("--steps/--time must give at least one step");
   const long every = a.every > 0 ? a.every : s.output_every();
+  // Where the run will write is checked now, not after it.
+  if (!a.output.empty()) {
+    if (const std::string why = writable_directory_problem(a.output); !why.empty()) throw BadInput("--output: " + why);
+    const auto old = series_files(a.output, s.name);
+    if (!old.empty() && !a.overwrite)
+      throw BadInput("--output " + a.output + " already holds " + std::to_string(old.size()) + " file(s) of a " +
+                     s.name + " series (" + old.front().filename().string() +
+                     "): frames of two runs would mix; give an empty directory, or --overwrite to remove them first");
+    for (const auto& f : old) fs::remove(f);
+  }
+  if (!a.json_file.empty()) {
+    const fs::path parent = fs::path(a.json_file).parent_path().empty() ? fs::path(".") : fs::path(a.json_file).parent_path();
+    if (fs::is_directory(a.json_file)) throw BadInput("--json " + a.json_file + " is a directory");
+    if (!fs::is_directory(parent)) throw BadInput("--json " + a.json_file + ": directory " + parent.string() + " does not exist");
+    if (access(parent.c_str(), W_OK | X_OK) != 0)
+      throw BadInput("--json " + a.json_file + ": cannot write in " + parent.string() + ": " + std::strerror(errno));
+  }
 
   ParticleSet particles = generate_particles(s);
   const Params params = make_params(s);
@@ -137,13 +162,12 @@ int cmd_run(const RunArgs& a) {
   std::string status = "ok";
   if (r.instability) {
     status = "unstable";
-    std::fprintf(stderr,
-                 "UNSTABLE at step %ld (t = %.4f s): particle %s: %s\nlast state written to %s\n",
-                 r.unstable_step, r.unstable_step * params.dt,
-                 r.instability->particle == Instability::many
-                     ? "(many)"
-                     : std::to_string(r.instability->particle).c_str(),
-                 r.instability->reason.c_str(), r.unstable_file.string().c_str());
+    std::fprintf(stderr, "UNSTABLE at step %ld (t = %.4f s): particle %s: %s\n%s%s\n", r.unstable_step,
+                 r.unstable_step * params.dt,
+                 r.instability->particle == Instability::many ? "(many)" : std::to_string(r.instability->particle).c_str(),
+                 r.instability->reason.c_str(), r.unstable_file.empty() ? "" : "last state written to ",
+                 r.unstable_file.empty() ? "the last state was not written (give --output DIR to keep it)"
+                                         : r.unstable_file.string().c_str());
   } else if (r.interrupted) {
     status = "interrupted";
     std::fprintf(stderr, "interrupted after step %ld\n", r.steps_done);
@@ -184,9 +208,7 @@ int cmd_run(const RunArgs& a) {
                           {"particle", r.instability->particle},
                           {"reason", r.instability->reason},
                           {"state_file", r.unstable_file.string()}};
-    std::ofstream out(a.json_file);
-    if (!out) throw BadInput("cannot write --json file " + a.json_file);
-    out << j.dump(2) << "\n";
+    replace_file(a.json_file, j.dump(2) + "\n");
   }
   if (r.instability) return kUnstable;
   if (r.interrupted) return kInterrupted;
@@ -391,8 +413,16 @@ int main(int argc, char** argv) {
   bind_openmp_threads(argv);
   if (const char* f = std::getenv("MPS_INJECT_FAULT"); f && *f)
     std::fprintf(stderr, "WARNING: MPS_INJECT_FAULT=%s: kernels are deliberately broken (tests only)\n", f);
+  if (injected_io_limit() >= 0)
+    std::fprintf(stderr, "WARNING: MPS_IO_FAIL_AFTER_BYTES=%lld: writes fail as on a full disk (tests only)\n",
+                 injected_io_limit());
   CLI::App app{"mps: explicit MPS (EMPS) benchmark suite"};
   app.require_subcommand(1);
+  app.fallthrough();  // options of mps itself may follow the subcommand
+  long long max_particles_option = 0;
+  app.add_option("--max-particles", max_particles_option,
+                 "refuse scenes with more particles than this (default 10000000, or MPS_MAX_PARTICLES)")
+      ->check(CLI::PositiveNumber);
 
   std::string info_scene;
   bool info_json = false;
@@ -421,6 +451,8 @@ int main(int argc, char** argv) {
       ->check(kPositive)
       ->needs(output);
   run->add_option("--json", run_args.json_file, "write the summary as JSON to FILE");
+  run->add_flag("--overwrite", run_args.overwrite, "remove an earlier series of this scene from --output first")
+      ->needs(output);
 
   bool quick = false;
   std::string validate_variant = "aos_serial";
@@ -465,7 +497,9 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   bench->add_option("--repeat", bench_cfg.repeat, "repeats of each configuration (default 1)")->check(kPositive);
   bench->add_option("--out", bench_cfg.out, "new results directory (default results/<date>-<time>-<host>)");
-  bench->add_option("--resume", bench_cfg.resume, "continue this results directory, skipping records done");
+  bench->add_option("--resume", bench_cfg.resume,
+                    "continue this results directory's stored plan (plan.json), skipping records done; "
+                    "other arguments, if given, must agree with the plan");
   bench->add_option("--summarize", summarize_dir, "only print the summary of an existing results directory");
 
   SweepConfig sweep_cfg;
@@ -501,6 +535,7 @@ int main(int argc, char** argv) {
     return code == 0 ? kOk : kBadInput;
   }
   if (!one_isa.empty()) setenv("MPS_ISA", one_isa.c_str(), 1);
+  if (max_particles_option > 0) set_max_particles(max_particles_option);
   try {
     if (*info) return cmd_info(info_scene, info_json);
     if (*list) return cmd_list(list_args);
@@ -533,6 +568,8 @@ int main(int argc, char** argv) {
         }
       }
       if (!bench_cfg.out.empty() && !bench_cfg.resume.empty()) throw BadInput("give --out or --resume, not both");
+      for (const char* key : {"scene", "variants", "tunings", "threads", "isa", "steps", "repeat"})
+        if (bench->get_option(std::string("--") + key)->count() > 0) bench_cfg.given.insert(key);
       bench_cfg.progress = progress_wanted();
       bench_cfg.stop = &g_stop;
       std::signal(SIGINT, on_signal);
@@ -547,8 +584,15 @@ int main(int argc, char** argv) {
   } catch (const BadInput& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kBadInput;
+  } catch (const IoError& e) {  // a write failed mid-run: what was written before is intact
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kIoFailure;
   } catch (const std::filesystem::filesystem_error& e) {  // e.g. an unwritable --output
     std::fprintf(stderr, "error: %s\n", e.what());
+    return kBadInput;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "error: out of memory: the scene or run needs more than this machine gives "
+                         "(a smaller scene, or fewer particles via --max-particles, is refused before allocating)\n");
     return kBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

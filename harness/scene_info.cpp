@@ -30,6 +30,7 @@ SceneInfo scene_info(const Scene& s, const ParticleSet& p) {
   // pos, vel, acc (3 doubles each), prs, type, next per particle; first and last per bucket.
   i.memory_bytes = static_cast<double>(i.total) * (10 * sizeof(double) + 2 * sizeof(int)) +
                    static_cast<double>(q.buckets) * 2 * sizeof(int);
+  i.memory_bound_bytes = estimate_size(s).bytes;
   return i;
 }
 
@@ -51,6 +52,7 @@ nlohmann::json to_json(const Scene& s, const SceneInfo& i) {
        {{"u_max", i.u_max}, {"acoustic_courant", i.acoustic_courant},
         {"flow_courant", i.flow_courant}, {"viscous_number", i.viscous_number}, {"mach", i.mach}}},
       {"memory_bytes", i.memory_bytes},
+      {"memory_bound_bytes", i.memory_bound_bytes},
       {"terms", {{"viscosity", q.viscosity_term}, {"collision", q.collision_term}}},
       {"skip_dry_walls", q.skip_dry_walls},
   };
@@ -72,14 +74,14 @@ std::string to_text(const Scene& s, const SceneInfo& i) {
       "stability    acoustic Courant c dt/l0 = %.3f, flow Courant u dt/l0 = %.3f (u = sqrt(2gH) = "
       "%.2f m/s)\n"
       "             viscous nu dt/l0^2 = %.2g, Mach u/c = %.3f\n"
-      "memory       %.1f MiB (reference layout)\n"
+      "memory       %.1f MiB (reference layout); bound for any variant %.1f MiB\n"
       "terms        viscosity %s, collision %s; dry walls %s\n",
       s.name.c_str(), s.source.string().c_str(), i.total, i.fluid, i.wall, q.l0, q.re, q.re / q.l0,
       q.rlim, q.domain_min[0], q.domain_min[1], q.domain_min[2], q.domain_max[0], q.domain_max[1],
       q.domain_max[2], q.bucket_edge, q.nbx, q.nby, q.nbz, q.buckets, q.n0, q.lambda,
       q.lambda / (q.l0 * q.l0), q.A1, q.A2, q.A3, q.dt, i.steps, s.end_time, i.output_every,
       i.acoustic_courant, i.flow_courant, i.u_max, i.viscous_number, i.mach,
-      i.memory_bytes / (1024.0 * 1024.0), q.viscosity_term ? "on" : "off (not run)",
+      i.memory_bytes / (1024.0 * 1024.0), i.memory_bound_bytes / (1024.0 * 1024.0), q.viscosity_term ? "on" : "off (not run)",
       q.collision_term ? "on" : "off (not run)",
       q.skip_dry_walls ? "skipped in pressure (P = 0)" : "computed");
   return buf;

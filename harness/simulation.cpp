@@ -30,14 +30,15 @@ RunResult run_simulation(Solver& solver, const Params& params, const RunSettings
     series->write(solver.canonical(), 0, 0.0);
     r.pvd = series->pvd_path();
   }
-  // An unstable state is written beside the output (or here) for a look in ParaView.
+  // An unstable state is written where the caller said, for a look in ParaView.
   auto stop_unstable = [&](long step, double time) {
     r.unstable_step = step;
-    std::filesystem::path dir = cfg.output_dir.empty() ? "." : cfg.output_dir;
+    const std::filesystem::path dir = cfg.unstable_dir.empty() ? cfg.output_dir : cfg.unstable_dir;
+    if (dir.empty()) return;
     std::filesystem::create_directories(dir);
-    char name[96];
-    std::snprintf(name, sizeof name, "%s_unstable_step%06ld.vtu", cfg.output_stem.c_str(), step);
-    r.unstable_file = dir / name;
+    char digits[48];
+    std::snprintf(digits, sizeof digits, "_unstable_step%06ld.vtu", step);
+    r.unstable_file = dir / (cfg.output_stem + digits);
     write_vtu(r.unstable_file, solver.canonical(), time);
   };
   // The initial state too: a particle started faster than sound would leave the domain within

@@ -20,6 +20,9 @@ struct RunSettings {
   long output_every = 0;               // 0: no output files
   std::filesystem::path output_dir;    // where .vtu/.pvd go (empty: none)
   std::string output_stem = "particles";
+  // Where the last state of an unstable run is written (empty: output_dir; both empty: nowhere,
+  // so a run never writes where it was not told to).
+  std::filesystem::path unstable_dir;
   bool progress = false;
   // Called after every completed step (validation diagnostics); not timed as a kernel.
   std::function<void(long step, double time, Solver&)> after_step;
@@ -36,7 +39,7 @@ struct RunResult {
   bool interrupted = false;
   std::optional<Instability> instability;  // set when the guard stopped the run
   long unstable_step = 0;
-  std::filesystem::path unstable_file;     // the last state, written on instability
+  std::filesystem::path unstable_file;     // the last state, written on instability (if asked)
   std::filesystem::path pvd;               // the series, when output was written
   std::uint64_t checksum = 0;              // of the final canonical state
 };

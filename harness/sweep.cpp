@@ -13,6 +13,7 @@
 #include "harness/bench.hpp"
 #include "harness/choice.hpp"
 #include "harness/context.hpp"
+#include "harness/safe_io.hpp"
 #include "harness/validate.hpp"
 #include "kernels/params.hpp"
 #include "kernels/scene.hpp"
@@ -216,9 +217,10 @@ int run_sweep(const SweepConfig& asked) {
   const fs::path experiment = fs::path(MPS_SOURCE_DIR) / "scenes" / "data" / "martin_moyce_1952_a2.25in.csv";
   const bool stop_when_unstable = cfg.kind == "dt" || cfg.kind == "stability";
 
-  fs::create_directories(dir);
-  std::ofstream(dir / "context.json") << machine_context({threads}).dump(2) << "\n";
-  std::ofstream records(dir / "runs.jsonl");
+  if (const std::string why = writable_directory_problem(dir); !why.empty())
+    throw BadInput("results directory " + dir.string() + ": " + why);
+  replace_file(dir / "context.json", machine_context({threads}).dump(2) + "\n");
+  RecordLog records(dir / "runs.jsonl");
   std::printf("mps sweep --kind %s: %s, %zu runs, %d threads%s -> %s\n", cfg.kind.c_str(), base.name.c_str(),
               points.size(), threads, stop_when_unstable ? " (each group stops after its first unstable run)" : "",
               dir.string().c_str());
@@ -264,8 +266,10 @@ int run_sweep(const SweepConfig& asked) {
         }
       }
     };
-    json rec = measure_run({base.name, &params, &initial, choices[k], steps, 0, cfg.progress, cfg.stop, observe},
-                           interrupted);
+    MeasureRequest request{base.name, &params, &initial, choices[k], steps, 0, cfg.progress, cfg.stop, observe, {}, {}};
+    request.unstable_dir = dir / "unstable";
+    request.unstable_stem = "point" + std::to_string(k + 1);
+    json rec = measure_run(request, interrupted);
     if (interrupted) {
       std::printf("interrupted: record discarded; the %zu records before it are in %s\n", k, dir.string().c_str());
       return 130;
@@ -304,8 +308,8 @@ int run_sweep(const SweepConfig& asked) {
                             {"relative_l2", l2[q] ? json(*l2[q]) : json(nullptr)},
                             {"relative_l2_cells", *l2_binned[q]}});
     rec["pressure_l2_reference"] = pressure;
-    records << rec.dump() << "\n";
-    records.flush();
+    records.append(rec.dump());
+    records.sync();
     std::printf("    front error %s vs experiment", c.rows.empty() ? "-" : fmt("%.1f %%", 100 * c.mean_relative).c_str());
     if (!is_reference) {
       std::printf(", %s vs reference", fmt("%.2f %%", 100 * front_difference(c, ref->front)).c_str());

@@ -1,13 +1,15 @@
 // VTU and PVD writing (little-endian raw appended data, UInt64 block headers).
 #include "harness/vtu_writer.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
+
+#include "harness/safe_io.hpp"
 
 namespace mps {
 
@@ -31,6 +33,20 @@ Block block(const char* vtk_type, const char* name, int components, const std::v
   std::memcpy(b.bytes.data(), &size, sizeof size);
   if (size) std::memcpy(b.bytes.data() + sizeof size, v.data(), size);
   return b;
+}
+
+// File names are checked scene names, but an attribute is escaped whatever it holds.
+std::string xml_escaped(const std::string& s) {
+  std::string out;
+  for (char c : s) switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  return out;
 }
 
 }  // namespace
@@ -58,10 +74,8 @@ void write_vtu(const std::filesystem::path& file, const ParticleSet& s, double t
   add(cells, block("Int64", "offsets", 1, offsets, offset));
   add(cells, block("UInt8", "types", 1, cell_types, offset));
 
-  const std::filesystem::path tmp = file.string() + ".part";
+  std::ostringstream out(std::ios::binary);
   {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
     out << "<?xml version=\"1.0\"?>\n"
         << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
            "header_type=\"UInt64\">\n"
@@ -82,9 +96,29 @@ void write_vtu(const std::filesystem::path& file, const ParticleSet& s, double t
     for (const auto* group : {&point_data, &points, &cells})
       for (const auto& b : *group) out.write(b.bytes.data(), static_cast<std::streamsize>(b.bytes.size()));
     out << "\n  </AppendedData>\n</VTKFile>\n";
-    if (!out) throw std::runtime_error("error writing " + tmp.string());
   }
-  std::filesystem::rename(tmp, file);
+  replace_file(file, out.str());
+}
+
+std::string frame_name(const std::string& stem, long step) {
+  char digits[32];
+  std::snprintf(digits, sizeof digits, "_%06ld.vtu", step);
+  return stem + digits;
+}
+
+std::vector<std::filesystem::path> series_files(const std::filesystem::path& dir, const std::string& stem) {
+  std::vector<std::filesystem::path> found;
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) return found;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    const bool frame = name.size() == stem.size() + 11 && name.compare(0, stem.size() + 1, stem + "_") == 0 &&
+                       name.compare(name.size() - 4, 4, ".vtu") == 0 &&
+                       name.find_first_not_of("0123456789", stem.size() + 1) == name.size() - 4;
+    if (frame || name == stem + ".pvd") found.push_back(e.path());
+  }
+  std::sort(found.begin(), found.end());
+  return found;
 }
 
 PvdSeries::PvdSeries(std::filesystem::path dir, std::string stem)
@@ -93,8 +127,7 @@ PvdSeries::PvdSeries(std::filesystem::path dir, std::string stem)
 }
 
 std::filesystem::path PvdSeries::write(const ParticleSet& state, long step, double time) {
-  char name[64];
-  std::snprintf(name, sizeof name, "%s_%06ld.vtu", stem_.c_str(), step);
+  const std::string name = frame_name(stem_, step);
   const std::filesystem::path file = dir_ / name;
   write_vtu(file, state, time);
   entries_.emplace_back(time, name);
@@ -103,18 +136,16 @@ std::filesystem::path PvdSeries::write(const ParticleSet& state, long step, doub
 }
 
 void PvdSeries::write_collection() const {
-  const std::filesystem::path tmp = pvd_.string() + ".part";
+  std::ostringstream out;
   {
-    std::ofstream out(tmp);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
     out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\" "
            "byte_order=\"LittleEndian\">\n  <Collection>\n";
     out << std::setprecision(10);
     for (const auto& [t, f] : entries_)
-      out << "    <DataSet timestep=\"" << t << "\" part=\"0\" file=\"" << f << "\"/>\n";
+      out << "    <DataSet timestep=\"" << t << "\" part=\"0\" file=\"" << xml_escaped(f) << "\"/>\n";
     out << "  </Collection>\n</VTKFile>\n";
   }
-  std::filesystem::rename(tmp, pvd_);
+  replace_file(pvd_, out.str());
 }
 
 }  // namespace mps

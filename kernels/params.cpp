@@ -1,6 +1,8 @@
 // Lattice sums (n0, lambda), the model coefficients A1..A3, the domain box and bucket grid.
 #include "kernels/params.hpp"
 
+#include "kernels/particles.hpp"
+
 #include <cmath>
 
 #include "kernels/pair_interactions.hpp"
@@ -72,6 +74,7 @@ std::vector<Kernel> step_kernels(const Params& p) {
 }
 
 Params make_params(const Scene& s) {
+  check_scene_size(s);  // the bucket grid below must fit an int
   const double l0 = s.spacing;
   const double margin = s.wall_layers * l0;
   std::array<double, 3> lo{-margin, -margin, -margin};

@@ -20,8 +20,26 @@ struct ParticleSet {
   std::size_t count(int t) const;
 };
 
+// What a scene makes, counted from its geometry in 64-bit arithmetic before anything is built:
+// the generator's exact particle counts, the bucket grid, and a bound on a solver's memory.
+struct SceneSize {
+  long long fluid = 0, wall = 0, buckets = 0;
+  double bytes = 0;  // upper bound over the variants (bytes per particle and per bucket, measured)
+  long long particles() const { return fluid + wall; }
+};
+SceneSize estimate_size(const Scene& scene);
+
+// The largest scene built: at most this many particles (default 10 million; MPS_MAX_PARTICLES
+// or mps --max-particles), and no more memory than the machine has available.
+void set_max_particles(long long n);
+long long max_particles();
+
+// Throws SceneError (exit 2) naming the estimate when the scene exceeds a bound or its expect
+// block disagrees with the counts. Called before every generation and parameter set-up.
+void check_scene_size(const Scene& scene);
+
 // Lattice generation on integer indices (emps-algorithm.md, "Particle generation").
-// Throws SceneError when the scene's expect block disagrees with what was generated.
+// Throws SceneError when the scene is too large or its expect block disagrees.
 ParticleSet generate_particles(const Scene& scene);
 
 // True when the point lies outside the domain box (the particle must become a ghost).

@@ -2,6 +2,8 @@
 #include "kernels/scene.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <cstdint>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -69,6 +71,9 @@ class ObjectReader {
     if (!v.is_number()) fail(key(k), "must be a number (got " + std::string(v.type_name()) + ")");
     double d = v.get<double>();
     if (!std::isfinite(d) || !ok(d)) fail(key(k), rule + " (got " + fmt(d) + ")");
+    // Squares and products of scene numbers must stay finite (c^2, re^2 / l0^2, ...).
+    if (std::abs(d) > kLargestNumber || (d != 0 && std::abs(d) < 1 / kLargestNumber))
+      fail(key(k), "is out of range: magnitudes from 1e-100 to 1e100 are accepted (got " + fmt(d) + ")");
     return d;
   }
   double number_or(const std::string& k, double fallback, const std::function<bool(double)>& ok,
@@ -79,8 +84,11 @@ class ObjectReader {
     const json& v = get(k);
     if (!v.is_number_integer())
       fail(key(k), "must be an integer (got " + std::string(v.type_name()) + ")");
+    if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(kMaxCount))
+      fail(key(k), "is out of range: at most 2^31 - 1 (got " + v.dump() + ")");
     long n = v.get<long>();
     if (n < lo) fail(key(k), rule + " (got " + std::to_string(n) + ")");
+    if (n > kMaxCount) fail(key(k), "is out of range: at most 2^31 - 1 (got " + std::to_string(n) + ")");
     return n;
   }
   std::string string(const std::string& k) {
@@ -100,8 +108,9 @@ class ObjectReader {
       fail(key(k), "must be an array of 3 numbers [x, y, z]");
     std::array<double, 3> out{};
     for (int a = 0; a < 3; ++a) {
-      if (!v[a].is_number() || !std::isfinite(v[a].get<double>()))
-        fail(key(k), "element " + std::to_string(a) + " must be a finite number");
+      if (!v[a].is_number() || !std::isfinite(v[a].get<double>()) ||
+          std::abs(v[a].get<double>()) > kLargestNumber)
+        fail(key(k), "element " + std::to_string(a) + " must be a finite number within 1e100 of 0");
       out[a] = v[a].get<double>();
     }
     return out;
@@ -133,12 +142,29 @@ class ObjectReader {
   std::set<std::string> known_;
 };
 
+}  // namespace
+
+std::string scene_name_problem(const std::string& name) {
+  if (name.size() > kMaxSceneName)
+    return "must be at most " + std::to_string(kMaxSceneName) + " characters (got " + std::to_string(name.size()) + ")";
+  for (char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
+      return std::string("names output files, so it may hold only letters, digits, '_', '-' and '.' (got '") +
+             c + "' in \"" + name + "\")";
+  if (!std::isalnum(static_cast<unsigned char>(name[0])))
+    return "must start with a letter or digit (got \"" + name + "\")";
+  return "";
+}
+
+namespace {
+
 const auto positive = [](double v) { return v > 0.0; };
 const auto non_negative = [](double v) { return v >= 0.0; };
 
 // n when value == n * unit to within round-off, else -1.
 long exact_multiple(double value, double unit) {
   double q = value / unit;
+  if (!(q < 1e15)) return -1;  // beyond exact integers in a double (and any count we take)
   double n = std::round(q);
   return std::abs(q - n) <= 1e-6 * std::max(1.0, n) ? static_cast<long>(n) : -1;
 }
@@ -185,12 +211,17 @@ Scene parse_scene(const std::string& text, const std::string& file) {
     root = json::parse(text, track);
   } catch (const json::parse_error& e) {
     throw SceneError(file, "(syntax)", std::string("not valid JSON: ") + e.what());
+  } catch (const json::exception& e) {  // e.g. 1e400: a number a double cannot hold
+    std::string key;
+    for (const auto& k : path) key += (key.empty() ? "" : ".") + k;
+    throw SceneError(file, key.empty() ? "(syntax)" : key, std::string("number out of range: ") + e.what());
   }
   if (!duplicate.empty()) throw SceneError(file, duplicate, "appears twice in the same object");
   ObjectReader r(root, "", file);
   Scene s;
   s.name = r.string("name");
   if (s.name.empty()) r.fail("name", "must not be empty");
+  if (const std::string why = scene_name_problem(s.name); !why.empty()) r.fail("name", why);
   s.description = r.has("description") ? r.string("description") : "";
 
   s.spacing = r.number("spacing", positive, "must be > 0");
@@ -200,6 +231,9 @@ Scene parse_scene(const std::string& text, const std::string& file) {
     const char* names[3] = {"length", "width", "height"};
     for (int a = 0; a < 3; ++a) {
       s.tank[a] = t.number(names[a], positive, "must be > 0");
+      if (s.tank[a] / s.spacing > kMaxLatticeCells)
+        t.fail(t.key(names[a]), "holds " + fmt(s.tank[a] / s.spacing) + " spacings (" + fmt(s.spacing) +
+                                    " m): more than " + std::to_string(kMaxLatticeCells) + " along one axis");
       if (exact_multiple(s.tank[a], s.spacing) < 1)
         t.fail(t.key(names[a]), "must be a whole number of spacings (" + fmt(s.spacing) +
                                     " m), got " + fmt(s.tank[a] / s.spacing));
@@ -254,6 +288,7 @@ Scene parse_scene(const std::string& text, const std::string& file) {
     ObjectReader t = r.object("time");
     s.dt = t.number("dt", positive, "must be > 0");
     s.end_time = t.number("end", positive, "must be > 0");
+    if (s.end_time / s.dt > 1e12) t.fail(t.key("end"), "is more than 1e12 time steps (dt = " + fmt(s.dt) + " s)");
     if (s.steps() < 1) t.fail(t.key("end"), "must be a whole number of time steps (dt = " + fmt(s.dt) + " s)");
     s.output_interval = t.number("output_interval", positive, "must be > 0");
     if (s.output_every() < 1)

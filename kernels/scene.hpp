@@ -17,6 +17,16 @@ class SceneError : public std::runtime_error {
   const std::string file, key, rule;
 };
 
+// Input bounds: numbers whose squares stay finite, counts an int holds, file-safe names.
+inline constexpr double kLargestNumber = 1e100;
+inline constexpr long kMaxCount = 2147483647;          // 2^31 - 1
+inline constexpr double kMaxLatticeCells = 1e6;        // spacings along one tank axis
+inline constexpr std::size_t kMaxSceneName = 64;
+
+// Empty when name is safe as a file name (it names output frames): 1 to 64 of letters, digits,
+// '_', '-', '.', starting with a letter or digit; else the rule it breaks.
+std::string scene_name_problem(const std::string& name);
+
 struct Box {
   std::array<double, 3> min{}, max{};
 };

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <random>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -63,6 +64,55 @@ TEST(Generation, WallCountFormulaForOtherTanks) {
     EXPECT_EQ(static_cast<long>(p.count(kWall)), want) << nx << " " << ny << " " << nz;
     EXPECT_EQ(static_cast<long>(p.count(kFluid)), 2L * ny * 2);  // x and z: 0 and 0.01
   }
+}
+
+// The size check before generation counts from the geometry alone; generation is the
+// brute-force reference: random tanks, lids, layers and overlapping columns touching walls.
+TEST(Generation, SizeEstimateCountsExactlyWhatGenerationMakes) {
+  std::mt19937 rng(20261220);
+  auto cells = [&rng](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  for (int trial = 0; trial < 60; ++trial) {
+    const double l0 = 0.01;
+    const int n[3] = {cells(1, 14), cells(1, 9), cells(1, 12)};
+    nlohmann::json columns = nlohmann::json::array();
+    for (int c = cells(1, 4); c > 0; --c) {
+      nlohmann::json lo = nlohmann::json::array(), hi = nlohmann::json::array();
+      for (int a = 0; a < 3; ++a) {
+        const int i = cells(0, n[a] - 1), j = cells(i + 1, n[a]);
+        lo.push_back(i * l0), hi.push_back(j * l0);
+      }
+      columns.push_back({{"min", lo}, {"max", hi}});
+    }
+    nlohmann::json j = {
+        {"name", "e"}, {"spacing", l0},
+        {"tank", {{"length", n[0] * l0}, {"width", n[1] * l0}, {"height", n[2] * l0}, {"closed_top", cells(0, 1) == 1}}},
+        {"wall_layers", cells(1, 4)}, {"headroom_layers", cells(0, 12)}, {"columns", columns},
+        {"time", {{"dt", 1e-4}, {"end", 1e-3}, {"output_interval", 1e-3}}}};
+    SCOPED_TRACE(j.dump());
+    const Scene scene = parse_scene(j.dump(), "e.json");
+    const SceneSize size = estimate_size(scene);
+    const ParticleSet p = generate_particles(scene);
+    EXPECT_EQ(size.fluid, static_cast<long long>(p.count(kFluid)));
+    EXPECT_EQ(size.wall, static_cast<long long>(p.count(kWall)));
+    EXPECT_EQ(size.buckets, make_params(scene).buckets);
+  }
+}
+
+TEST(Generation, TooLargeAScaleIsRefusedBeforeBuilding) {
+  Scene s = test::reference_scene("dambreak_41352");
+  s.expect_fluid.reset(), s.expect_wall.reset();
+  s.spacing /= 10;  // about 15 million particles, above the default limit
+  const SceneSize size = estimate_size(s);
+  EXPECT_GT(size.particles(), 10'000'000);
+  EXPECT_LT(size.particles(), 20'000'000);
+  try {
+    generate_particles(s);
+    FAIL() << "generated " << size.particles() << " particles";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find(std::to_string(size.fluid) + " fluid"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--max-particles"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(make_params(s), SceneError);
 }
 
 TEST(Generation, InsideTestUsesIndicesNotRoundedFloats) {

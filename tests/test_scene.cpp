@@ -185,7 +185,7 @@ TEST(SceneParsing, ExpectBlockGuardsGeneratedCounts) {
     FAIL();
   } catch (const SceneError& e) {
     EXPECT_EQ(e.key, "expect.fluid");
-    EXPECT_NE(e.rule.find("generation made 660"), std::string::npos) << e.what();
+    EXPECT_NE(e.rule.find("the geometry makes 660"), std::string::npos) << e.what();
   }
 }
 
