@@ -159,7 +159,6 @@ figures: venv
 bench-smoke: build venv
 	@dir=$$(mktemp -d)/smoke; \
 	MPS_NO_PROGRESS=1 $(BUILD)/mps bench --steps 50 --threads 2 --out $$dir && \
-	MPS_NO_PROGRESS=1 $(BUILD)/mps bench --steps 50 --threads 1 --variants aos_serial --resume $$dir && \
 	BUILD=$(BUILD) VENV_PYTHON=$(VENV)/bin/python harness/kernel_benchmarks.sh $$dir 0.005 0 '/(none|dynamic,64)/' && \
 	VENV_PYTHON=$(VENV)/bin/python harness/scaling_ceiling.sh $$dir 1 && \
 	$(VENV)/bin/python -m analysis.schema $$dir && \

@@ -497,9 +497,10 @@ int run_bench(const BenchConfig& asked) {
         tunings.push_back(t);
       }
     }
+    // A serial variant (the baseline every speed-up divides) runs at 1 thread whatever the list.
+    const std::vector<int> its_threads = v.info.tunable ? threads : std::vector<int>{1};
     for (const auto& t : tunings)
-      for (int n : threads) {
-        if (!v.info.tunable && n != 1) continue;
+      for (int n : its_threads) {
         for (const std::string& isa : targets_to_run(v, cfg.isas, false))
           configurations.push_back(resolve_choice(name, t, n, isa));
       }
