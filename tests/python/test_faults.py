@@ -311,8 +311,8 @@ def test_a_second_bench_on_the_same_directory_is_refused(mps_bin, run_mps, tmp_p
 def test_bench_killed_at_20_random_points_then_resumed_holds_every_record_once(mps_bin, tmp_path):
     rng = random.Random(20261220)  # fixed: the same kill points every time
     out = tmp_path / "r"
-    args = [*plan(20), "--repeat", "12"]
-    planned = CONFIGURATIONS * 12
+    args = [*plan(20), "--repeat", "24"]  # long enough that 20 kills land before it ends, even on a fast host
+    planned = CONFIGURATIONS * 24
     phases = []  # where each kill landed: before the directory, before any record, after n records
     for kill in range(20):
         cmd = ["bench", "--resume", str(out)] if out.exists() else ["bench", *args, "--out", str(out)]
