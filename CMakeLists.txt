@@ -36,6 +36,22 @@ else()
   string(APPEND CMAKE_CXX_FLAGS " -ffp-contract=off")
 endif()
 
+# MPS_AVX512_VARIANTS=OFF leaves the AVX-512 folders out on x86-64 too: the sanitizer build on a
+# CPU without AVX-512 does, since instrumented code outlines std:: templates into weak copies
+# compiled for AVX-512 that baseline callers may be linked to (tests/check_isa_isolation.sh
+# holds the optimised build to having none).
+option(MPS_AVX512_VARIANTS "build the AVX-512 variant folders (x86-64 only)" ON)
+if(MPS_X86_64 AND MPS_AVX512_VARIANTS)
+  set(MPS_BUILD_AVX512 ON)
+else()
+  set(MPS_BUILD_AVX512 OFF)
+endif()
+if(MPS_X86_64)
+  set(MPS_NOT_BUILT_REASON "left out of this build (cmake -DMPS_AVX512_VARIANTS=OFF)")
+else()
+  set(MPS_NOT_BUILT_REASON "x86-64 only (AVX-512 intrinsics), not built for ${CMAKE_SYSTEM_PROCESSOR}")
+endif()
+
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
 set(MPS_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}}")
 string(STRIP "${MPS_CXX_FLAGS}" MPS_CXX_FLAGS)
@@ -57,7 +73,7 @@ set(MPS_NOT_BUILT_VARIANTS "")
 foreach(marker ${variant_markers})
   get_filename_component(dir ${marker} DIRECTORY)
   get_filename_component(variant ${dir} NAME)
-  if(NOT MPS_X86_64 AND variant MATCHES "avx512")
+  if(NOT MPS_BUILD_AVX512 AND variant MATCHES "avx512")
     list(APPEND MPS_NOT_BUILT_VARIANTS ${variant})
     continue()
   endif()
@@ -71,7 +87,7 @@ configure_file(${CMAKE_BINARY_DIR}/generated/variant_list.inc.tmp
 
 # nlist_avx512's state (baseline code) is the Highway list variants' too: built on its own where
 # that folder's kernels are not.
-if(NOT MPS_X86_64 AND "nlist_avx512" IN_LIST MPS_NOT_BUILT_VARIANTS)
+if(NOT MPS_BUILD_AVX512 AND "nlist_avx512" IN_LIST MPS_NOT_BUILT_VARIANTS)
   add_library(mps_nlist_state OBJECT variants/nlist_avx512/state.cpp)
   target_link_libraries(mps_nlist_state PUBLIC mps_core OpenMP::OpenMP_CXX)
   list(APPEND variant_targets mps_nlist_state)

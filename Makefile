@@ -80,11 +80,13 @@ test-arm64: deps-arm64 $(ARM64_BUILD)/build.ninja
 
 # The variant checks under AddressSanitizer and UBSan (valgrind cannot run AVX-512 code),
 # so an out-of-bounds AoSoA write cannot hide; bucket capacity 8 forces the overflow path;
-# then a short run of every SIMD variant this CPU can run.
+# then a short run of every SIMD variant this CPU can run. On a CPU without AVX-512 the AVX-512
+# folders are left out of this build (see MPS_AVX512_VARIANTS in CMakeLists.txt).
 ASAN_BUILD ?= build-asan
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 sanitize: deps
-	cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=$(SANITIZE_FLAGS)"
+	cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=$(SANITIZE_FLAGS)" \
+	  -DMPS_AVX512_VARIANTS=$(if $(shell grep -qw avx512f /proc/cpuinfo && echo yes),ON,OFF)
 	cmake --build $(ASAN_BUILD) -j $(JOBS) --target mps mps_tests
 	$(ASAN_BUILD)/tests/mps_tests --gtest_filter='AllVariants*:Check.*:Relocation.*:Buckets.*:StabilityGuard.*:Extremes.*'
 	MPS_NO_PROGRESS=1 $(ASAN_BUILD)/mps check --scene hydrostatic --steps 10 --threads 1,2 --tunings dynamic,64 static

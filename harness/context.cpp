@@ -164,7 +164,7 @@ nlohmann::json catalogue_json() {
   std::istringstream not_built(build::not_built_variants);
   for (std::string folder; not_built >> folder;) j["not_built"]["folders"].push_back("variants/" + folder);
   if (j.contains("not_built"))
-    j["not_built"]["reason"] = std::string("x86-64 only (AVX-512 intrinsics), not built for ") + build::processor;
+    j["not_built"]["reason"] = build::not_built_reason;
   return j;
 }
 

@@ -5,11 +5,12 @@ set(test_sources
   test_check.cpp test_relocation.cpp test_bench.cpp test_extremes.cpp test_precision.cpp
   test_nlist.cpp)
 # The AoSoA relocation tests call aosoa_avx512's kernels: x86-64 code, which only an x86-64
-# build holds (test_nlist.cpp keeps its own such tests under #if).
-if(NOT MPS_X86_64)
+# build with the AVX-512 folders holds (test_nlist.cpp keeps its own such tests under #if).
+if(NOT MPS_BUILD_AVX512)
   list(REMOVE_ITEM test_sources test_relocation.cpp)
 endif()
 add_executable(mps_tests ${test_sources})
+target_compile_definitions(mps_tests PRIVATE MPS_AVX512_VARIANTS_BUILT=$<BOOL:${MPS_BUILD_AVX512}>)
 target_link_libraries(mps_tests PRIVATE mps_harness GTest::gtest_main)
 target_compile_definitions(mps_tests PRIVATE MPS_BINARY="$<TARGET_FILE:mps>")
 add_dependencies(mps_tests mps)

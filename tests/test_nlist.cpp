@@ -28,7 +28,7 @@ namespace {
 
 // Most tests here call nlist_avx512's kernels themselves: x86-64 code, built only there; the
 // Highway ones run everywhere.
-#if defined(__x86_64__)
+#if defined(__x86_64__) && MPS_AVX512_VARIANTS_BUILT
 // Whether sorted particle k's padded list holds sorted particle j.
 bool padded_list_holds(const NlistState& s, int k, int j) {
   const int g = k / 8, lane = k % 8;
@@ -150,7 +150,7 @@ TEST(NeighbourList, PartialRebuildRelistsEveryListThatCanMissAPair) {
   EXPECT_EQ(s.particles_relisted, 2);  // not the resting particle
 }
 
-#endif  // __x86_64__
+#endif  // __x86_64__ && MPS_AVX512_VARIANTS_BUILT
 
 // The affinity schedule gives every group to exactly one thread in each kernel (its share's
 // front, or a thief at the back): the same bits as the runtime's schedule at any thread count,
@@ -173,7 +173,7 @@ TEST(NeighbourList, AffinityScheduleGivesTheSameBitsForAnyThreadCount) {
   omp_set_num_threads(1);
 }
 
-#if defined(__x86_64__)
+#if defined(__x86_64__) && MPS_AVX512_VARIANTS_BUILT
 // The walls' number densities, against brute force over the cloud (long double). Walls never
 // move: their wall-wall part is summed once and no wall lists a wall. In nlist_avx512 walls
 // have no lists at all: every fluid-wall pair inside re is in the fluid's list and the fluid's
@@ -330,7 +330,7 @@ TEST(NeighbourList, InverseDistanceIsWithinFourUlp) {
   EXPECT_LT(worst, 4 * 0x1p-52) << "largest relative error " << worst;
 }
 
-#endif  // __x86_64__
+#endif  // __x86_64__ && MPS_AVX512_VARIANTS_BUILT
 
 // Every r^2 a kernel can see (the separation floor to beyond the list radius, at several
 // spacings), in float.
@@ -354,7 +354,7 @@ double worst_float_inverse_error(const std::vector<float>& dist2, const std::vec
   return worst;
 }
 
-#if defined(__x86_64__)
+#if defined(__x86_64__) && MPS_AVX512_VARIANTS_BUILT
 // The float 1/r of nlist_avx512_mixed (one Newton step): within 4 float ulp. Without the Newton
 // step it is about 6e-5 and fails.
 TEST(NeighbourList, FloatInverseDistanceIsWithinFourUlp) {
@@ -366,7 +366,7 @@ TEST(NeighbourList, FloatInverseDistanceIsWithinFourUlp) {
   EXPECT_LT(worst, 4 * 0x1p-23) << "largest relative error " << worst;
 }
 
-#endif  // __x86_64__
+#endif  // __x86_64__ && MPS_AVX512_VARIANTS_BUILT
 
 // nlist_hwy_mixed's float 1/r on every Highway target this CPU runs (the estimate and one Newton
 // step on AVX-512, a square root and division elsewhere): within 4 float ulp on each.
