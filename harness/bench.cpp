@@ -352,12 +352,10 @@ json request_json(const BenchConfig& c) {
 }
 
 json binary_json() {
-  const json ctx_build = build_json();
-  const std::string src = MPS_SOURCE_DIR;
-  return {{"commit", command_output("git -C '" + src + "' rev-parse HEAD")},
-          {"dirty", !command_output("git -C '" + src + "' status --porcelain -- . ':(exclude)results'").empty()},
-          {"build", ctx_build},
-          {"hash", binary_hash()}};
+  json b = git_json();
+  b["build"] = build_json();
+  b["hash"] = binary_hash();
+  return b;
 }
 
 json parse_json_file(const fs::path& file, const std::string& what) {

@@ -168,6 +168,14 @@ nlohmann::json catalogue_json() {
   return j;
 }
 
+nlohmann::json git_json() {
+  const std::string src = MPS_SOURCE_DIR;
+  return {{"commit", command_output("git -C '" + src + "' rev-parse HEAD")},
+          // results/ is data, and the directory being written is already there: only changes
+          // to the code count.
+          {"dirty", !command_output("git -C '" + src + "' status --porcelain -- . ':(exclude)results'").empty()}};
+}
+
 nlohmann::json machine_context(const std::vector<int>& thread_counts) {
   nlohmann::json c;
   utsname u{};
@@ -187,11 +195,7 @@ nlohmann::json machine_context(const std::vector<int>& thread_counts) {
   c["os"] = {{"name", os_name()}, {"kernel", std::string(u.release)}, {"host", std::string(u.nodename)}};
   c["build"] = build_json();
   c["catalogue"] = catalogue_json();  // kernel, variant and tuning tables: results describe themselves
-  const std::string src = MPS_SOURCE_DIR;
-  c["git"] = {{"commit", command_output("git -C '" + src + "' rev-parse HEAD")},
-              // results/ is data, and the directory being written is already there: only
-              // changes to the code count.
-              {"dirty", !command_output("git -C '" + src + "' status --porcelain -- . ':(exclude)results'").empty()}};
+  c["git"] = git_json();
   c["openmp"] = {{"OMP_PROC_BIND", env_or_empty("OMP_PROC_BIND")},
                  {"OMP_PLACES", env_or_empty("OMP_PLACES")},
                  {"OMP_NUM_THREADS", env_or_empty("OMP_NUM_THREADS")},

@@ -11,6 +11,9 @@ namespace mps {
 // settings and the CPU each thread actually ran on for the given thread counts, likwid, date.
 nlohmann::json machine_context(const std::vector<int>& thread_counts);
 
+// The source tree's commit and whether its code (results/ aside) has uncommitted edits.
+nlohmann::json git_json();
+
 // The kernel table (with cost models), the variants and the tunings, in table order: what
 // `mps list --json` prints and context.json carries, so analysis needs no list of its own.
 nlohmann::json catalogue_json();
