@@ -59,11 +59,14 @@ string(STRIP "${MPS_CXX_FLAGS}" MPS_CXX_FLAGS)
 # Physics contract, scenes, particles, reference helpers.
 add_library(mps_core STATIC
   kernels/scene.cpp kernels/params.cpp kernels/particles.cpp kernels/reference.cpp
-  kernels/dry_walls.cpp)
+  kernels/dry_walls.cpp kernels/phase.cpp)
 target_include_directories(mps_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(mps_core PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen)
 
-# Variants: every folder with a variant.cpp is one; its own CMakeLists.txt sets its flags.
+# Variants: every folder with a variant.cpp is one; its CMakeLists.txt calls mps_add_variant()
+# with its flags, which also adds the folder's ISA isolation test (hence testing enabled first).
+include(cmake/MpsVariant.cmake)
+enable_testing()
 file(GLOB variant_markers CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/variants/*/variant.cpp)
 # A folder named for AVX-512 holds x86-64 intrinsics (as tests/CMakeLists.txt reads the name
 # too): elsewhere it is not built, and `mps list` names it (MPS_NOT_BUILT_VARIANTS).
@@ -102,8 +105,9 @@ target_link_libraries(mps_variants PUBLIC mps_core ${variant_targets})
 # Harness: timers, the time-step loop, output, validation, the CLI.
 add_library(mps_harness STATIC
   harness/kernel_timer.cpp harness/progress.cpp harness/simulation.cpp harness/vtu_writer.cpp
-  harness/kernel_check.cpp harness/validate.cpp harness/scene_info.cpp harness/choice.cpp harness/check.cpp
-  harness/context.cpp harness/cost_model.cpp harness/bench.cpp harness/sweep.cpp harness/safe_io.cpp)
+  harness/kernel_check.cpp harness/validate.cpp harness/scene_info.cpp harness/choice.cpp
+  harness/check.cpp harness/context.cpp harness/cost_model.cpp harness/plan.cpp
+  harness/run_record.cpp harness/bench.cpp harness/sweep.cpp harness/safe_io.cpp)
 target_include_directories(mps_harness PUBLIC ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(mps_harness PUBLIC MPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(mps_harness PUBLIC mps_variants OpenMP::OpenMP_CXX)
@@ -116,7 +120,10 @@ else()
   message(STATUS "likwid not found: Marker regions compile to nothing")
 endif()
 
-add_executable(mps harness/main.cpp)
+# One file per subcommand (harness/commands/), assembled by main.cpp.
+add_executable(mps harness/main.cpp harness/commands/common.cpp harness/commands/info.cpp
+  harness/commands/run.cpp harness/commands/validate.cpp harness/commands/list.cpp
+  harness/commands/check.cpp harness/commands/bench.cpp harness/commands/sweep.cpp)
 target_link_libraries(mps PRIVATE mps_harness CLI11::CLI11)
 
 # The gather ceiling of the list kernels: nlist_hwy's own gather, once per Highway target.
@@ -127,5 +134,4 @@ add_executable(mps_kernels harness/kernel_bench.cpp)
 target_link_libraries(mps_kernels PRIVATE mps_harness benchmark::benchmark)
 target_compile_definitions(mps_kernels PRIVATE MPS_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
-enable_testing()
 add_subdirectory(tests)

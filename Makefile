@@ -6,11 +6,12 @@ VENV := .venv
 JOBS ?= $(shell nproc)
 # Debian 12 packages the suite builds and runs with.
 APT_PACKAGES := cmake ninja-build g++ make pkg-config libgtest-dev libbenchmark-dev \
-  libeigen3-dev likwid nlohmann-json3-dev libcli11-dev libhwy-dev python3-venv
+  libeigen3-dev likwid nlohmann-json3-dev libcli11-dev libhwy-dev python3-venv clang-format libbenchmark-tools
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 STAMP := $(shell date -u +%Y%m%d-%H%M%S)-$(shell hostname -s)
 
-.PHONY: all setup deps deps-arm64 venv configure build test test-arm64 sanitize bench bench-smoke sweeps figures validate clean
+.PHONY: all setup deps deps-arm64 venv configure build test test-bits test-arm64 sanitize bench bench-smoke \
+  sweeps figures validate format format-check clean
 
 all: build
 
@@ -66,10 +67,22 @@ test: build venv
 	MPS_BUILD_DIR=$(abspath $(BUILD)) $(VENV)/bin/python -m pytest -q tests/python
 	@$(BUILD)/mps list --untested
 
+# Every variant's final-state checksum against the committed table (tests/checksums.tsv), so a
+# restructuring moves no bit: the 100-step rows of every configuration this CPU runs, then the
+# 2,000-step dam break of the list variants at their best target (about 4 minutes on 2 cores).
+# BITS_STEPS=2000 checks every 2,000-step row instead (about 40 minutes: aos_serial and aos_omp
+# take 5 minutes a run); the AVX-512 rows are checked only on a CPU with AVX-512.
+BITS_STEPS ?= 100
+test-bits: build
+	tests/bit_identity.py --mps $(BUILD)/mps --steps $(BITS_STEPS)
+	$(if $(filter 100,$(BITS_STEPS)),tests/bit_identity.py --mps $(BUILD)/mps --steps 2000 --best-target-only \
+	  --variants $$($(BUILD)/mps list --json | $(PYTHON) -c 'import json, sys; print(",".join(v["name"] for v in json.load(sys.stdin)["variants"] if "list" in v["layout"]))'))
+
 # The suite cross-compiled for aarch64 (cmake/aarch64-linux-gnu.cmake) into ARM64_BUILD and run
 # under qemu-user, once per emulated CPU: NEON only, then SVE at 128, 256 and 512 bits. Each
 # time `mps check` on a small scene (hydrostatic, 10 steps, 1 and 2 threads) and the tests that
-# fit (tests/arm64_qemu.sh says which), and a check that nlist_hwy chose the target meant.
+# fit (tests/arm64_qemu.sh says which), and a check that every Highway variant chose the target
+# meant.
 ARM64_BUILD ?= build-arm64
 $(ARM64_BUILD)/build.ninja: CMakeLists.txt cmake/aarch64-linux-gnu.cmake | deps-arm64
 	cmake -S . -B $(ARM64_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_TOOLCHAIN_FILE=cmake/aarch64-linux-gnu.cmake
@@ -165,6 +178,17 @@ bench-smoke: build venv
 	VENV_PYTHON=$(VENV)/bin/python harness/scaling_ceiling.sh $$dir 1 && \
 	$(VENV)/bin/python -m analysis.schema $$dir && \
 	$(VENV)/bin/python -m analysis report $$dir
+
+# The C++ sources under .clang-format: every .cpp, .hpp and .h (Highway's -inl.h too) that git
+# tracks or would track (new files, less the ignored build trees), skipping ones deleted here.
+FORMAT_SOURCES = $(shell git ls-files --cached --others --exclude-standard \
+  -- '*.cpp' '*.hpp' '*.h' | while read -r f; do [ -e "$$f" ] && echo "$$f"; done)
+format: deps
+	clang-format -i $(FORMAT_SOURCES)
+
+# Non-zero, naming each file and line, when any source differs from its formatted self.
+format-check: deps
+	@clang-format --dry-run --Werror $(FORMAT_SOURCES) && echo "format-check: the C++ is formatted"
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) $(ARM64_BUILD)

@@ -1,32 +1,49 @@
-"""python -m analysis: report RESULTS_DIR | report --latest results/ | compare OLD NEW."""
+"""python -m analysis: report RESULTS_DIR | report --latest results/ | summary RESULTS_DIR |
+compare OLD NEW | quotes --check|--write FILE_OR_DIR..."""
 from __future__ import annotations
 
 import argparse
 import sys
 
-from analysis import compare, report
+from analysis import compare, quotes, report, stats
 from analysis.results import ResultsError, latest, load
 
 
 def main(argv=None) -> int:
-    """0 done (compare: no change beyond the noise), 1 compare --fail-on-change found one,
+    """0 done (compare: no change beyond the noise; quotes: every quote holds), 1 compare
+    --fail-on-change found a change or quotes --check a quote that does not hold,
     2 a results directory that cannot be analysed (one line on stderr: the file, the line, why)."""
     parser = argparse.ArgumentParser(prog="python -m analysis", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
     rep = sub.add_parser("report", help="figures/*.png and REPORT.md into a results directory")
     rep.add_argument("directory", help="a results directory, or with --latest the folder holding them")
     rep.add_argument("--latest", action="store_true", help="use the newest results directory under DIRECTORY")
+    summ = sub.add_parser("summary",
+                          help="the full runs' medians, min, CV and speed-ups, noisy ones flagged")
+    summ.add_argument("directory", help="a results directory")
     cmp = sub.add_parser("compare", help="ratio of medians per matching configuration")
     cmp.add_argument("old")
     cmp.add_argument("new")
     cmp.add_argument("--fail-on-change", action="store_true",
                      help="exit 1 when a change exceeds the noise (for regression gates)")
+    quo = sub.add_parser("quotes", help="check or rewrite the numbers Markdown quotes from results")
+    mode = quo.add_mutually_exclusive_group(required=True)
+    mode.add_argument("--check", action="store_true",
+                      help="exit 1 naming each drifted or unverifiable quote")
+    mode.add_argument("--write", action="store_true",
+                      help="recompute every quote and table in place")
+    quo.add_argument("paths", nargs="+", help="Markdown files, or folders searched for *.md")
     args = parser.parse_args(argv)
     try:
         if args.command == "report":
             directory = latest(args.directory) if args.latest else args.directory
             path = report.report(load(directory))
             print(f"wrote {path} and {path.parent / 'figures'}/*.png")
+            return 0
+        if args.command == "quotes":
+            return quotes.run(args.paths, write=args.write)
+        if args.command == "summary":
+            print("\n".join(stats.run_summary_lines(stats.run_summary(load(args.directory)))))
             return 0
         flagged = compare.run(load(args.old), load(args.new))
         return 1 if flagged and args.fail_on_change else 0

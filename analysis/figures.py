@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import os
 import pathlib
+import re
 
 import matplotlib
 
@@ -70,10 +71,17 @@ def paper_points() -> pd.DataFrame:
 
 
 def figure_paper(results: Results, summary: pd.DataFrame, out: pathlib.Path):
-    """1. The paper's Figure 4: time and speed-up against threads, its points beside ours."""
+    """1. The paper's Figure 4: time and speed-up against threads, its points beside ours. Our
+    runs of another length (BENCH_PROFILE=quick: 200 steps) are scaled linearly to the paper's
+    2,000 steps, and the legend and axis say so, so that both stand on one axis."""
+    paper_steps = 2000  # the paper's run: 1 s of simulated time at dt = 0.0005 s
     fig, (ax_t, ax_s) = plt.subplots(1, 2, figsize=(12, 5.8))
     ours = stats.default_tunings(results, summary)
     ours = ours[(ours["scene"] == FIG4_SCENE) & ours["variant"].isin(PAPER_LABELS)]
+    ours = ours.assign(median=ours["median"] * paper_steps / ours["steps"])
+    scaled = sorted({int(n) for n in ours["steps"] if n != paper_steps})
+    scaling = (f", {'/'.join(f'{n:,}' for n in scaled)}-step runs scaled to {paper_steps:,} steps"
+               if scaled else "")
     paper = paper_points()
     colours = _colours(list(PAPER_LABELS))
     threads = set(paper["threads"]) | set(ours["threads"])
@@ -81,7 +89,8 @@ def figure_paper(results: Results, summary: pd.DataFrame, out: pathlib.Path):
         mine = ours[ours["variant"] == variant].sort_values("threads")
         c = colours[variant]
         if not mine.empty:
-            ax_t.plot(mine["threads"], mine["median"], "o-", color=c, lw=2, label=f"{label}: this machine")
+            ax_t.plot(mine["threads"], mine["median"], "o-", color=c, lw=2,
+                      label=f"{label}: this machine{scaling}")
             one = mine.loc[mine["threads"] == 1, "median"]
             if not one.empty:
                 ax_s.plot(mine["threads"], one.iloc[0] / mine["median"], "o-", color=c, lw=2)
@@ -111,8 +120,9 @@ def figure_paper(results: Results, summary: pd.DataFrame, out: pathlib.Path):
     ax_t.yaxis.set_major_locator(FixedLocator([5, 10, 20, 50, 100, 200, 500]))
     ax_t.yaxis.set_major_formatter(ScalarFormatter())
     ax_t.yaxis.set_minor_locator(NullLocator())
-    steps = f"{int(ours['steps'].max()):,}-step " if not ours.empty else ""
-    ax_t.set_ylabel(f"execution time of the {steps}run [s]")
+    ax_t.set_ylabel(f"execution time of a {paper_steps:,}-step run [s]" +
+                    (f"\n(ours: {'/'.join(f'{n:,}' for n in scaled)}-step runs, scaled linearly)"
+                     if scaled else ""))
     ax_t.set_title(f"{FIG4_SCENE}: execution time (median)")
     ax_s.set_ylabel("speed-up over the same method at 1 thread")
     ax_s.set_yscale("log", base=2)
@@ -129,6 +139,17 @@ def figure_paper(results: Results, summary: pd.DataFrame, out: pathlib.Path):
                    "(hollow: the paper's published points)", bottom=0.13)
 
 
+FOLDED = re.compile(r"^in (\w+):")
+
+
+def folded_kernels(results: Results, variant: str) -> list[str]:
+    """What a variant does inside another kernel's row, from its catalogue notes: a note "in K:
+    ..." on kernel J reads "J in K" (e.g. nlist's move made in the sort's first pass)."""
+    notes = results.variant_info(variant).get("kernels", {})
+    return [f"{kernel} in {m.group(1)}" for kernel, note in notes.items()
+            if (m := FOLDED.match(str(note))) and m.group(1) in results.kernels]
+
+
 def figure_kernel_breakdown(results: Results, summary: pd.DataFrame, out: pathlib.Path):
     """2. Seconds per step per kernel, stacked, every variant at 1 thread and at the most threads."""
     rows = stats.default_tunings(results, summary)
@@ -140,7 +161,8 @@ def figure_kernel_breakdown(results: Results, summary: pd.DataFrame, out: pathli
     for ax, (scene, group) in zip(axes[0], rows.groupby("scene", sort=False)):
         order = [v for v in results.variants() if v in set(group["variant"])]
         group = group.assign(o=group["variant"].map(order.index)).sort_values(["threads", "o"])
-        labels = [f"{r.variant}\n{r.threads} thr" for r in group.itertuples()]
+        labels = [f"{r.variant}\n{r.threads} thr" + "".join(f"\n{f}" for f in folded_kernels(results, r.variant))
+                  for r in group.itertuples()]
         x = np.arange(len(group))
         bottom = np.zeros(len(group))
         for k in kernels + ["other"]:

@@ -1,4 +1,5 @@
-"""Statistics behind the figures and tables: medians over repeats, speed-ups, efficiency."""
+"""Statistics behind the figures, the tables and the end-of-bench summary: medians over repeats,
+speed-ups, efficiency; computed here only (the harness writes raw records)."""
 from __future__ import annotations
 
 import numpy as np
@@ -256,3 +257,52 @@ def tuning_order(results: Results, tunings) -> list[str]:
         return (1, {"none": -1, "static": 0, "dynamic": 1, "guided": 2}.get(head, 3),
                 int(chunk) if chunk.isdigit() else 0, t)
     return sorted(set(tunings), key=key)
+
+
+NOISY_CV = 0.05  # repeats spread wider than this: a median to quote with care
+
+
+def run_summary(results: Results) -> pd.DataFrame:
+    """The end-of-bench table: per configuration of the full runs, completed runs, median and
+    min seconds, CV, vs_baseline and vs_one_thread (with_speedups), and how many runs went
+    unstable or failed; a configuration with no completed run keeps a row of its counts."""
+    runs = results.runs[results.runs["sweep_kind"] == ""]
+    counts = (runs.assign(unstable=runs["status"] == "unstable",
+                          errors=~runs["status"].isin(["ok", "unstable"]))
+              .groupby(CONFIG, as_index=False, sort=False)[["unstable", "errors"]].sum())
+    speed = with_speedups(summarize(results))[CONFIG + ["n", "median", "min", "cv", "vs_baseline",
+                                                         "vs_one_thread"]]
+    out = counts.merge(speed, on=CONFIG, how="left")
+    out["n"] = out["n"].fillna(0).astype(int)
+    return out
+
+
+def noisy_configurations(summary: pd.DataFrame) -> pd.DataFrame:
+    """Rows of run_summary whose repeats spread by more than NOISY_CV."""
+    return summary[summary["cv"] > NOISY_CV]
+
+
+def _label(r) -> str:
+    return f"{r.variant}/{r.tuning}/threads:{r.threads}"
+
+
+def _ratio(value: float) -> str:
+    return f"{value:10.2f}x" if np.isfinite(value) else f"{'-':>11}"
+
+
+def run_summary_lines(summary: pd.DataFrame) -> list[str]:
+    """run_summary as the text table mps bench ends with, then one WARNING line per noisy
+    configuration."""
+    lines = [f"{'variant/tuning/threads':<34} {'runs':>5} {'median s':>10} {'min s':>10} {'CV':>6} "
+             f"{'vs serial':>11} {'vs 1 thread':>11}"]
+    for r in summary.itertuples():
+        if r.n == 0:
+            lines.append(f"{_label(r):<34} {0:5d}   ({r.unstable} unstable, {r.errors} errors)")
+            continue
+        cv = f"{100 * r.cv:5.1f}%" if np.isfinite(r.cv) else f"{'-':>6}"
+        lines.append(f"{_label(r):<34} {r.n:5d} {r.median:10.3f} {r.min:10.3f} {cv} "
+                     f"{_ratio(r.vs_baseline)} {_ratio(r.vs_one_thread)}")
+    for r in noisy_configurations(summary).itertuples():
+        lines.append(f"WARNING: {_label(r)}: CV {100 * r.cv:.1f} % over {r.n} repeats is above "
+                     f"{100 * NOISY_CV:.0f} %: noisy, quote with care")
+    return lines

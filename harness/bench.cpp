@@ -3,15 +3,16 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
-#include <chrono>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <map>
@@ -22,11 +23,13 @@
 #include "harness/choice.hpp"
 #include "harness/context.hpp"
 #include "harness/cost_model.hpp"
+#include "harness/plan.hpp"
+#include "harness/run_record.hpp"
+#include "harness/safe_io.hpp"
+#include "harness/scene_info.hpp"
 #include "harness/simulation.hpp"
 #include "kernels/particles.hpp"
 #include "kernels/scene.hpp"
-#include "harness/safe_io.hpp"
-#include "harness/scene_info.hpp"
 
 namespace mps {
 
@@ -35,14 +38,8 @@ using nlohmann::json;
 
 namespace {
 
-std::string hex(std::uint64_t v) {
-  char b[20];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(v));
-  return b;
-}
-
-std::string record_key(const std::string& scene, const std::string& variant, const std::string& tuning,
-                       int threads, long steps, int repeat) {
+std::string record_key(const std::string& scene, const std::string& variant,
+                       const std::string& tuning, int threads, long steps, int repeat) {
   return scene + "|" + variant + "|" + tuning + "|" + std::to_string(threads) + "|" +
          std::to_string(steps) + "|" + std::to_string(repeat);
 }
@@ -59,9 +56,9 @@ bool is_record(const json& j) {
 
 struct RecordFile {
   std::vector<json> records;
-  std::vector<std::string> good_lines;                     // verbatim
-  std::vector<std::pair<long, std::string>> damaged;       // line number, text
-  bool ends_cut = false;                                   // no newline after the last line
+  std::vector<std::string> good_lines;                // verbatim
+  std::vector<std::pair<long, std::string>> damaged;  // line number, text
+  bool ends_cut = false;                              // no newline after the last line
 };
 
 RecordFile read_record_file(const fs::path& file) {
@@ -94,7 +91,9 @@ RecordFile read_record_file(const fs::path& file) {
   return out;
 }
 
-std::vector<json> read_records(const fs::path& file) { return read_record_file(file).records; }
+std::vector<json> read_records(const fs::path& file) {
+  return read_record_file(file).records;
+}
 
 std::string utc_stamp() {
   const std::time_t now = std::time(nullptr);
@@ -112,14 +111,16 @@ void set_damaged_lines_aside(const fs::path& dir) {
   if (f.damaged.empty()) return;
   const fs::path aside = dir / ("runs.damaged-" + utc_stamp() + ".jsonl");
   std::string bad, numbers, good;
-  for (const auto& [n, line] : f.damaged) bad += line + "\n", numbers += (numbers.empty() ? "" : ", ") + std::to_string(n);
+  for (const auto& [n, line] : f.damaged)
+    bad += line + "\n", numbers += (numbers.empty() ? "" : ", ") + std::to_string(n);
   for (const auto& line : f.good_lines) good += line + "\n";
   replace_file(aside, bad);
   replace_file(runs, good);
-  std::printf("runs.jsonl: line%s %s %s not a whole record (cut short or damaged): moved to %s; "
-              "%zu records kept\n",
-              f.damaged.size() > 1 ? "s" : "", numbers.c_str(), f.damaged.size() > 1 ? "were" : "was",
-              aside.filename().c_str(), f.records.size());
+  std::printf(
+      "runs.jsonl: line%s %s %s not a whole record (cut short or damaged): moved to %s; "
+      "%zu records kept\n",
+      f.damaged.size() > 1 ? "s" : "", numbers.c_str(), f.damaged.size() > 1 ? "were" : "was",
+      aside.filename().c_str(), f.records.size());
 }
 
 // A file-safe name for a configuration (labels hold '/', ',' and ':').
@@ -135,22 +136,12 @@ std::string binary_hash() {
   std::uint64_t h = 1469598103934665603ull;
   char buf[1 << 16];
   while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-    for (std::streamsize i = 0; i < in.gcount(); ++i) h = (h ^ static_cast<unsigned char>(buf[i])) * 1099511628211ull;
+    for (std::streamsize i = 0; i < in.gcount(); ++i)
+      h = (h ^ static_cast<unsigned char>(buf[i])) * 1099511628211ull;
     if (!in) break;
   }
-  return hex(h);
+  return hex_checksum(h);
 }
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n == 0 ? NAN : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-struct PlanItem {
-  SolverChoice choice;
-  int repeat;
-};
 
 }  // namespace
 
@@ -161,86 +152,35 @@ std::vector<int> default_thread_list(int cores) {
   return t;
 }
 
-json summarize_results(const fs::path& dir, bool print) {
-  const std::vector<json> records = read_records(dir / "runs.jsonl");
-  struct Group {
-    std::string variant, tuning, scene;
-    int threads;
-    std::vector<double> seconds;
-    int unstable = 0, errors = 0;
-  };
-  std::map<std::tuple<std::string, std::string, std::string, int>, Group> groups;
-  for (const json& r : records) {
-    auto key = std::make_tuple(r.value("scene", ""), r.value("variant", ""), r.value("tuning", ""),
-                               r.value("threads", 0));
-    Group& g = groups[key];
-    g.scene = std::get<0>(key), g.variant = std::get<1>(key), g.tuning = std::get<2>(key);
-    g.threads = std::get<3>(key);
-    const std::string status = r.value("status", "");
-    if (status == "ok")
-      g.seconds.push_back(r.at("wall_seconds").get<double>());
-    else if (status == "unstable")
-      ++g.unstable;
-    else
-      ++g.errors;
+int print_summary(const fs::path& dir) {
+  const fs::path source(MPS_SOURCE_DIR);
+  const char* chosen =
+      std::getenv("MPS_PYTHON");  // another interpreter with the analysis's packages
+  const fs::path python =
+      chosen && *chosen ? fs::path(chosen) : source / ".venv" / "bin" / "python";
+  const std::string absolute = fs::absolute(dir).string();
+  if (!fs::exists(python)) {
+    std::printf(
+        "summary (medians, min, CV, speed-ups): no %s; cd %s && make venv && .venv/bin/python -m "
+        "analysis summary %s\n",
+        python.c_str(), source.c_str(), absolute.c_str());
+    return -1;
   }
-  json out = json::array();
-  std::map<std::tuple<std::string, std::string, std::string>, double> one_thread;
-  double serial = NAN;
-  for (auto& [key, g] : groups) {
-    const double m = median(g.seconds);
-    if (g.threads == 1) one_thread[{g.scene, g.variant, g.tuning}] = m;
-    if (g.variant == "aos_serial") serial = m;
+  std::printf("\n");
+  std::fflush(stdout);
+  const pid_t child = fork();
+  if (child < 0) throw IoError(std::string("cannot start the analysis: ") + std::strerror(errno));
+  if (child == 0) {
+    if (chdir(source.c_str()) == 0)
+      execl(python.c_str(), python.c_str(), "-m", "analysis", "summary", absolute.c_str(),
+            static_cast<char*>(nullptr));
+    std::fprintf(stderr, "cannot run %s: %s\n", python.c_str(), std::strerror(errno));
+    _exit(127);
   }
-  std::vector<std::string> warnings;
-  for (auto& [key, g] : groups) {
-    json row = {{"scene", g.scene}, {"variant", g.variant}, {"tuning", g.tuning},
-                {"threads", g.threads}, {"runs", g.seconds.size()}, {"unstable", g.unstable},
-                {"errors", g.errors}};
-    if (!g.seconds.empty()) {
-      const double m = median(g.seconds), lo = *std::min_element(g.seconds.begin(), g.seconds.end());
-      double mean = 0, var = 0;
-      for (double s : g.seconds) mean += s / g.seconds.size();
-      for (double s : g.seconds) var += (s - mean) * (s - mean) / std::max<std::size_t>(g.seconds.size() - 1, 1);
-      const double cv = g.seconds.size() > 1 ? std::sqrt(var) / mean : 0.0;
-      row["median_seconds"] = m;
-      row["min_seconds"] = lo;
-      row["cv"] = cv;
-      if (std::isfinite(serial)) row["speedup_vs_aos_serial"] = serial / m;
-      const auto base = one_thread.find({g.scene, g.variant, g.tuning});
-      if (base != one_thread.end() && std::isfinite(base->second)) row["speedup_vs_1_thread"] = base->second / m;
-      if (cv > 0.05)
-        warnings.push_back(g.variant + "/" + g.tuning + "/threads:" + std::to_string(g.threads) +
-                           ": CV " + std::to_string(100 * cv).substr(0, 4) +
-                           " % over " + std::to_string(g.seconds.size()) + " repeats is above 5 %: noisy, quote with care");
-    }
-    out.push_back(row);
+  int status = 0;
+  while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
   }
-  if (print) {
-    std::printf("\n%-34s %5s %10s %10s %6s %11s %11s\n", "variant/tuning/threads", "runs",
-                "median s", "min s", "CV", "vs serial", "vs 1 thread");
-    for (const json& r : out) {
-      const std::string label = r["variant"].get<std::string>() + "/" + r["tuning"].get<std::string>() +
-                                "/threads:" + std::to_string(r["threads"].get<int>());
-      if (!r.contains("median_seconds")) {
-        std::printf("%-34s %5d   (%d unstable, %d errors)\n", label.c_str(), 0, r["unstable"].get<int>(),
-                    r["errors"].get<int>());
-        continue;
-      }
-      auto ratio = [&r](const char* k) {
-        char b[32];
-        if (r.contains(k)) std::snprintf(b, sizeof b, "%10.2fx", r[k].get<double>());
-        else std::snprintf(b, sizeof b, "%11s", "-");
-        return std::string(b);
-      };
-      std::printf("%-34s %5zu %10.3f %10.3f %5.1f%% %s %s\n", label.c_str(),
-                  r["runs"].get<std::size_t>(), r["median_seconds"].get<double>(),
-                  r["min_seconds"].get<double>(), 100 * r["cv"].get<double>(),
-                  ratio("speedup_vs_aos_serial").c_str(), ratio("speedup_vs_1_thread").c_str());
-    }
-    for (const auto& w : warnings) std::printf("WARNING: %s\n", w.c_str());
-  }
-  return {{"rows", out}, {"warnings", warnings}};
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 fs::path default_results_dir(const std::string& suffix) {
@@ -254,19 +194,11 @@ fs::path default_results_dir(const std::string& suffix) {
 
 json measure_run(const MeasureRequest& q, bool& interrupted) {
   interrupted = false;
-  if (q.steps < 2) throw BadInput("a measured run needs at least 2 steps (the first is the warm-up)");
+  if (q.steps < 2)
+    throw BadInput("a measured run needs at least 2 steps (the first is the warm-up)");
   const Params& params = *q.params;
   const ParticleSet& initial = *q.initial;
-  json rec = {{"schema", 1},
-              {"scene", q.scene},
-              {"particles", initial.size()},
-              {"variant", q.choice.variant_name()},
-              {"target", q.choice.target()},
-              {"tuning", q.choice.tuning.name()},
-              {"precision", q.choice.variant->info.precision},
-              {"threads", q.choice.threads},
-              {"steps", q.steps},
-              {"repeat", q.repeat}};
+  RunRecordInput identity{q.scene, initial.size(), &q.choice, q.steps, "error", {}, {}, 0, {}};
   try {
     auto solver = q.choice.variant->make(params, q.choice.options());
     solver->load(initial);
@@ -282,7 +214,8 @@ json measure_run(const MeasureRequest& q, bool& interrupted) {
     int samples = 0;
     auto sample = [&](Solver& s) {
       const auto counts = count_work(s.canonical(), params);
-      for (std::size_t k = 0; k < kKernelCount; ++k) pairs[k] += counts[k].pairs, cands[k] += counts[k].candidates;
+      for (std::size_t k = 0; k < kKernelCount; ++k)
+        pairs[k] += counts[k].pairs, cands[k] += counts[k].candidates;
       ++samples;
     };
     sample(*solver);
@@ -296,59 +229,56 @@ json measure_run(const MeasureRequest& q, bool& interrupted) {
       if (step % 100 == 0) sample(s);
       if (q.observe) q.observe(step + 1, time + params.dt, s);  // steps and time of the whole run
     };
-    const RunResult r = q.steps > 1 && !w.instability ? run_simulation(*solver, params, measured) : RunResult{};
+    const RunResult r =
+        q.steps > 1 && !w.instability ? run_simulation(*solver, params, measured) : RunResult{};
     if ((q.stop && q.stop->load()) || w.interrupted || r.interrupted) {
       interrupted = true;
-      return rec;
+      return run_record(identity);
     }
     const long measured_steps = q.steps - 1;
     double pairs_per_step = 0, cands_per_step = 0;
-    json kernel_seconds, kernel_pairs;
+    json kernel_pairs;
     for (const auto& k : kKernels) {
       const std::size_t i = index(k.id);
-      kernel_seconds[std::string(k.name)] = r.kernels.seconds[i];
-      const double calls_per_step = measured_steps > 0 ? static_cast<double>(r.kernels.calls[i]) / measured_steps : 0;
+      const double calls_per_step =
+          measured_steps > 0 ? static_cast<double>(r.kernels.calls[i]) / measured_steps : 0;
       kernel_pairs[std::string(k.name)] = samples ? pairs[i] / samples * calls_per_step : 0;
       pairs_per_step += samples ? pairs[i] / samples * calls_per_step : 0;
       cands_per_step += samples ? cands[i] / samples * calls_per_step : 0;
     }
     const bool unstable = w.instability || r.instability;
-    rec["status"] = unstable ? "unstable" : "ok";
-    if (unstable) {
-      const Instability& bad = w.instability ? *w.instability : *r.instability;
-      const long step = w.instability ? w.unstable_step : r.unstable_step + 1;
-      rec["unstable_step"] = step;
-      rec["message"] = "step " + std::to_string(step) + ": particle " + std::to_string(bad.particle) + ": " + bad.reason;
-      const fs::path file = w.instability ? w.unstable_file : r.unstable_file;
-      if (!file.empty()) rec["unstable_state"] = file.string();
-    }
+    RunRecordInput in = identity;
+    in.status = unstable ? "unstable" : "ok";
+    in.timed = &r;
+    in.final_state = w.instability ? &w : &r;
+    in.unstable_step = w.instability ? w.unstable_step : r.unstable_step + 1;
+    in.counters = solver->counters();
+    json rec = run_record(in);
+    rec["repeat"] = q.repeat;
     rec["warmup_seconds"] = w.wall_seconds;
     rec["measured_steps"] = measured_steps;
-    rec["wall_seconds"] = r.wall_seconds;
-    rec["kernel_seconds"] = kernel_seconds;
     rec["in_range_pairs_per_step"] = kernel_pairs;
-    rec["particle_steps_per_second"] = r.wall_seconds > 0 ? initial.size() * r.steps_done / r.wall_seconds : 0.0;
-    rec["pairs_per_second"] = r.wall_seconds > 0 ? pairs_per_step * r.steps_done / r.wall_seconds : 0.0;
-    rec["candidates_per_second"] = r.wall_seconds > 0 ? cands_per_step * r.steps_done / r.wall_seconds : 0.0;
-    rec["ghosts"] = w.instability ? w.ghosts : r.ghosts;
-    rec["checksum"] = hex(w.instability ? w.checksum : r.checksum);
-    json counters = json::object();
-    for (const auto& [name, value] : solver->counters()) counters[name] = value;
-    rec["counters"] = counters;
-    std::printf("%.2f s (+%.3f s warm-up)%s\n", r.wall_seconds, w.wall_seconds, unstable ? " UNSTABLE" : "");
+    const double per_second = r.wall_seconds > 0 ? r.steps_done / r.wall_seconds : 0.0;
+    rec["pairs_per_second"] = pairs_per_step * per_second;
+    rec["candidates_per_second"] = cands_per_step * per_second;
+    std::printf("%.2f s (+%.3f s warm-up)%s\n", r.wall_seconds, w.wall_seconds,
+                unstable ? " UNSTABLE" : "");
+    return rec;
   } catch (const std::exception& e) {
-    rec["status"] = "error";
+    json rec = run_record(identity);
+    rec["repeat"] = q.repeat;
     rec["message"] = e.what();
     std::printf("error: %s\n", e.what());
+    return rec;
   }
-  return rec;
 }
 
 namespace {
 
 json request_json(const BenchConfig& c) {
-  return {{"scene", c.scene}, {"variants", c.variants}, {"tunings", c.tunings}, {"threads", c.threads},
-          {"isa", c.isas},    {"steps", c.steps},       {"repeat", c.repeat}};
+  return {{"scene", c.scene},     {"variants", c.variants}, {"tunings", c.tunings},
+          {"threads", c.threads}, {"isa", c.isas},          {"steps", c.steps},
+          {"repeat", c.repeat}};
 }
 
 json binary_json() {
@@ -365,7 +295,8 @@ json parse_json_file(const fs::path& file, const std::string& what) {
   ss << in.rdbuf();
   json j = json::parse(ss.str(), nullptr, false);
   if (j.is_discarded() || !j.is_object())
-    throw BadInput(file.string() + " is damaged (not a JSON object): refused and left as it is; restore it, "
+    throw BadInput(file.string() +
+                   " is damaged (not a JSON object): refused and left as it is; restore it, "
                    "or start a new directory with --out");
   return j;
 }
@@ -375,12 +306,15 @@ json parse_json_file(const fs::path& file, const std::string& what) {
 std::vector<std::string> binary_differences(const json& stored, const json& now) {
   std::vector<std::string> out;
   if (stored.value("commit", "") != now.value("commit", ""))
-    out.push_back("commit " + stored.value("commit", "?") + " in the plan, " + now.value("commit", "?") + " here");
+    out.push_back("commit " + stored.value("commit", "?") + " in the plan, " +
+                  now.value("commit", "?") + " here");
   if (stored.value("build", json()) != now.value("build", json()))
-    out.push_back("build " + stored.value("build", json()).dump() + " in the plan, " + now.value("build", json()).dump() + " here");
-  if ((stored.value("dirty", false) || now.value("dirty", false)) && stored.value("hash", "") != now.value("hash", ""))
-    out.push_back("binary (a tree with uncommitted edits) " + stored.value("hash", "?") + " in the plan, " +
-                  now.value("hash", "?") + " here");
+    out.push_back("build " + stored.value("build", json()).dump() + " in the plan, " +
+                  now.value("build", json()).dump() + " here");
+  if ((stored.value("dirty", false) || now.value("dirty", false)) &&
+      stored.value("hash", "") != now.value("hash", ""))
+    out.push_back("binary (a tree with uncommitted edits) " + stored.value("hash", "?") +
+                  " in the plan, " + now.value("hash", "?") + " here");
   return out;
 }
 
@@ -422,22 +356,28 @@ int run_bench(const BenchConfig& asked) {
   const fs::path dir = resuming ? cfg.resume : (cfg.out.empty() ? default_results_dir() : cfg.out);
   json stored;
   if (resuming) {
-    if (!fs::is_directory(dir)) throw BadInput("--resume " + dir.string() + ": no such results directory");
+    if (!fs::is_directory(dir))
+      throw BadInput("--resume " + dir.string() + ": no such results directory");
     if (!fs::exists(dir / "plan.json"))
-      throw BadInput("--resume " + dir.string() + ": no plan.json there (not made by mps bench, or made before "
-                     "plans were stored), so what it was meant to hold is unknown; start a new directory with --out");
+      throw BadInput("--resume " + dir.string() +
+                     ": no plan.json there (not made by mps bench, or made before "
+                     "plans were stored), so what it was meant to hold is unknown; start a new "
+                     "directory with --out");
     stored = parse_json_file(dir / "plan.json", "the plan");
     if (!stored.contains("request") || !stored["request"].is_object())
-      throw BadInput((dir / "plan.json").string() + " is damaged (no request): refused and left as it is");
+      throw BadInput((dir / "plan.json").string() +
+                     " is damaged (no request): refused and left as it is");
     // Arguments given with --resume must be the plan's; the plan supplies the rest.
     const json given = request_json(cfg);
     std::vector<std::string> differ;
     for (const auto& key : cfg.given)
       if (given[key] != stored["request"][key])
-        differ.push_back("--" + key + " " + given[key].dump() + " (the plan has " + stored["request"][key].dump() + ")");
+        differ.push_back("--" + key + " " + given[key].dump() + " (the plan has " +
+                         stored["request"][key].dump() + ")");
     if (!differ.empty())
       throw BadInput("--resume " + dir.string() + ": " + joined(differ, "; ") +
-                     ": contradicts the directory's plan; give --resume DIR alone to continue it, or --out NEW "
+                     ": contradicts the directory's plan; give --resume DIR alone to continue it, "
+                     "or --out NEW "
                      "for another plan");
     try {
       const json& q = stored["request"];
@@ -449,14 +389,17 @@ int run_bench(const BenchConfig& asked) {
       cfg.steps = q.at("steps").get<long>();
       cfg.repeat = q.at("repeat").get<int>();
     } catch (const json::exception& e) {
-      throw BadInput((dir / "plan.json").string() + " is damaged (" + e.what() + "): refused and left as it is");
+      throw BadInput((dir / "plan.json").string() + " is damaged (" + e.what() +
+                     "): refused and left as it is");
     }
   } else if (fs::exists(dir)) {
-    throw BadInput("output directory " + dir.string() + " exists; results are never overwritten "
+    throw BadInput("output directory " + dir.string() +
+                   " exists; results are never overwritten "
                    "(use --resume to continue it)");
   }
   if (cfg.steps < 2)
-    throw BadInput("--steps " + std::to_string(cfg.steps) + ": at least 2 (the first step is a warm-up timed "
+    throw BadInput("--steps " + std::to_string(cfg.steps) +
+                   ": at least 2 (the first step is a warm-up timed "
                    "apart, so one step measures nothing)");
 
   const Scene scene = load_scene(cfg.scene, fs::path(MPS_SOURCE_DIR) / "scenes");
@@ -465,47 +408,16 @@ int run_bench(const BenchConfig& asked) {
   const int cores = physical_cores();
   const std::vector<int> threads = cfg.threads.empty() ? default_thread_list(cores) : cfg.threads;
 
-  // The plan: repeats x (variants x tunings x threads), round-robin, so a busy spell on this
-  // shared machine slows one repeat of every configuration rather than all of one.
-  std::vector<SolverChoice> configurations;
-  std::vector<PlanItem> plan;
-  for (const auto& v : variants()) {
-    const std::string name(v.info.name);
-    if (!cfg.variants.empty() && std::find(cfg.variants.begin(), cfg.variants.end(), name) == cfg.variants.end()) continue;
-    if (Availability a = v.availability(); !a.available) {
-      if (!cfg.variants.empty()) throw BadInput("variant '" + name + "' cannot run on this machine: " + a.reason);
-      std::printf("skipping %s: %s\n", name.c_str(), a.reason.c_str());
-      continue;
-    }
-    std::vector<std::string> tunings;
-    if (!v.info.tunable) tunings = {kSerialTuning.name()};
-    else if (cfg.tunings.empty()) tunings = {default_tuning_of(v.info).name()};
-    else if (cfg.tunings.size() == 1 && cfg.tunings[0] == "all")
-      for (const Tuning& t : tunings_of(v)) tunings.push_back(t.name());
-    else {
-      const auto taken = tunings_of(v);
-      for (const auto& t : cfg.tunings) {
-        // A tuning only some variants implement (affinity) is skipped where absent; an unknown
-        // name still fails below.
-        const auto parsed = tuning_from_name(t);
-        if (parsed && std::find(taken.begin(), taken.end(), *parsed) == taken.end()) {
-          std::printf("skipping %s/%s: %s does not implement it\n", name.c_str(), t.c_str(), name.c_str());
-          continue;
-        }
-        tunings.push_back(t);
-      }
-    }
-    // A serial variant (the baseline every speed-up divides) runs at 1 thread whatever the list.
-    const std::vector<int> its_threads = v.info.tunable ? threads : std::vector<int>{1};
-    for (const auto& t : tunings)
-      for (int n : its_threads) {
-        for (const std::string& isa : targets_to_run(v, cfg.isas, false))
-          configurations.push_back(resolve_choice(name, t, n, isa));
-      }
-  }
-  for (int r = 0; r < cfg.repeat; ++r)
-    for (const SolverChoice& c : configurations) plan.push_back({c, r});
-  for (const auto& name : cfg.variants) resolve_choice(name, "", 1);  // unknown: exit 2
+  const PlanRequest plan_request{cfg.variants, cfg.tunings, threads,   cfg.isas,
+                                 false,        false,       cfg.repeat};
+  const Plan planned = make_plan(plan_request);
+  for (const auto& [name, why] : planned.unavailable)
+    std::printf("skipping %s: %s\n", name.c_str(), why.c_str());
+  for (const std::string& skipped : planned.not_implemented)
+    std::printf("skipping %s: %s does not implement it\n", skipped.c_str(),
+                skipped.substr(0, skipped.find('/')).c_str());
+  const std::vector<SolverChoice>& configurations = planned.configurations;
+  const std::vector<PlannedRun>& plan = planned.runs;
   if (plan.empty()) throw BadInput("nothing to run: no available variant matches");
 
   json labels = json::array();
@@ -514,18 +426,25 @@ int run_bench(const BenchConfig& asked) {
                           {"request", request_json(cfg)},
                           {"configurations", labels},
                           {"records", plan.size()},
-                          {"scene", {{"name", scene.name}, {"particles", initial.size()}, {"initial_checksum", hex(checksum(initial))}}},
+                          {"scene",
+                           {{"name", scene.name},
+                            {"particles", initial.size()},
+                            {"initial_checksum", hex_checksum(checksum(initial))}}},
                           {"binary", binary_json()}};
   if (resuming) {
-    std::vector<std::string> differ = binary_differences(stored.value("binary", json::object()), plan_json["binary"]);
+    std::vector<std::string> differ =
+        binary_differences(stored.value("binary", json::object()), plan_json["binary"]);
     if (stored.value("scene", json::object()) != plan_json["scene"])
-      differ.push_back("scene " + stored.value("scene", json::object()).dump() + " in the plan, " + plan_json["scene"].dump() + " here");
+      differ.push_back("scene " + stored.value("scene", json::object()).dump() + " in the plan, " +
+                       plan_json["scene"].dump() + " here");
     if (stored.value("configurations", json::array()) != labels)
-      differ.push_back("configurations " + stored.value("configurations", json::array()).dump() + " in the plan, " +
-                       labels.dump() + " on this machine");
+      differ.push_back("configurations " + stored.value("configurations", json::array()).dump() +
+                       " in the plan, " + labels.dump() + " on this machine");
     if (!differ.empty())
-      throw BadInput("--resume " + dir.string() + ": this binary or machine contradicts the directory's plan: " +
-                     joined(differ, "; ") + "; results from two builds or machines are not mixed in one directory");
+      throw BadInput(
+          "--resume " + dir.string() +
+          ": this binary or machine contradicts the directory's plan: " + joined(differ, "; ") +
+          "; results from two builds or machines are not mixed in one directory");
   }
 
   DirectoryLock lock;
@@ -556,7 +475,8 @@ int run_bench(const BenchConfig& asked) {
     // Temporaries of a write a kill cut short (.<file>.tmp.<pid>) are not results.
     for (const auto& e : fs::directory_iterator(dir)) {
       const std::string name = e.path().filename().string();
-      if (name.size() > 1 && name[0] == '.' && name.find(".tmp.") != std::string::npos) fs::remove(e.path());
+      if (name.size() > 1 && name[0] == '.' && name.find(".tmp.") != std::string::npos)
+        fs::remove(e.path());
     }
     json ctx = parse_json_file(dir / "context.json", "the machine context");
     if (!ctx["resumed"].is_array()) ctx["resumed"] = json::array();
@@ -576,7 +496,7 @@ int run_bench(const BenchConfig& asked) {
   std::map<std::string, double> per_step;
   double estimate = 0;
   int todo = 0;
-  for (const PlanItem& it : plan) {
+  for (const PlannedRun& it : plan) {
     if (done.count(record_key(scene.name, it.choice.variant_name(), it.choice.tuning.name(),
                               it.choice.threads, cfg.steps, it.repeat)))
       continue;
@@ -593,24 +513,30 @@ int run_bench(const BenchConfig& asked) {
     estimate += 1.6 * per_step[label] * cfg.steps;
   }
   std::printf("mps bench: %s (%zu particles), %ld steps, %zu runs planned, %d to do -> %s\n",
-              scene.name.c_str(), initial.size(), cfg.steps, plan.size(), todo, dir.string().c_str());
-  std::printf("estimate: %.1f minutes (2-step calibration x 1.6 for the developing flow)\n", estimate / 60);
+              scene.name.c_str(), initial.size(), cfg.steps, plan.size(), todo,
+              dir.string().c_str());
+  std::printf("estimate: %.1f minutes (2-step calibration x 1.6 for the developing flow)\n",
+              estimate / 60);
   std::fflush(stdout);
 
   RecordLog records(dir / "runs.jsonl");
   int index_in_plan = 0;
   std::size_t written = done.size();
-  for (const PlanItem& it : plan) {
+  for (const PlannedRun& it : plan) {
     ++index_in_plan;
     const std::string variant = it.choice.variant_name(), tuning = it.choice.tuning.name();
-    const std::string key = record_key(scene.name, variant, tuning, it.choice.threads, cfg.steps, it.repeat);
+    const std::string key =
+        record_key(scene.name, variant, tuning, it.choice.threads, cfg.steps, it.repeat);
     if (done.count(key)) continue;
-    std::printf("[%d/%zu] %s repeat %d ... ", index_in_plan, plan.size(), it.choice.label().c_str(), it.repeat);
+    std::printf("[%d/%zu] %s repeat %d ... ", index_in_plan, plan.size(), it.choice.label().c_str(),
+                it.repeat);
     std::fflush(stdout);
     bool interrupted = false;
-    MeasureRequest request{scene.name, &params, &initial, it.choice, cfg.steps, it.repeat, cfg.progress, cfg.stop, {}, {}, {}};
+    MeasureRequest request{scene.name,   &params,  &initial, it.choice, cfg.steps, it.repeat,
+                           cfg.progress, cfg.stop, {},       {},        {}};
     request.unstable_dir = dir / "unstable";
-    request.unstable_stem = file_safe(scene.name + "_" + it.choice.label() + "_repeat" + std::to_string(it.repeat));
+    request.unstable_stem =
+        file_safe(scene.name + "_" + it.choice.label() + "_repeat" + std::to_string(it.repeat));
     const json rec = measure_run(request, interrupted);
     if (interrupted) {
       std::printf("interrupted: record discarded\n");
@@ -620,12 +546,14 @@ int run_bench(const BenchConfig& asked) {
       records.append(rec.dump());
       records.sync();  // a crash or power cut after this keeps the record
     } catch (const IoError& e) {
-      throw IoError(std::string(e.what()) + "; the " + std::to_string(written) + " records before it are intact: " +
+      throw IoError(std::string(e.what()) + "; the " + std::to_string(written) +
+                    " records before it are intact: " +
                     "free space and continue with mps bench --resume " + dir.string());
     }
     ++written;
   }
-  summarize_results(dir, true);
+  if (const int code = print_summary(dir); code > 0)
+    std::printf("summary: the analysis exited %d; the records are intact\n", code);
   std::printf("results in %s\n", dir.string().c_str());
   return 0;
 }

@@ -20,7 +20,7 @@ struct BenchConfig {
   std::vector<std::string> variants;  // empty: every available
   std::vector<std::string> tunings;   // empty: each variant's default; "all": every tuning
   std::vector<int> threads;           // empty: 1, 2, 4, ... and the physical core count
-  std::vector<std::string> isas;      // dispatched variants: each of these targets (empty: the best)
+  std::vector<std::string> isas;  // dispatched variants: each of these targets (empty: the best)
   long steps = 2000;
   int repeat = 1;
   std::filesystem::path out;     // a new directory (default results/<date>-<time>-<host>)
@@ -60,8 +60,10 @@ nlohmann::json measure_run(const MeasureRequest& request, bool& interrupted);
 // returns the exit code (0, 2 bad input, 130 interrupted); IoError when a write fails.
 int run_bench(const BenchConfig& config);
 
-// The summary of a directory's records: per configuration median, min, CV, speed-ups;
-// warnings for CV above 5 %. Prints it and returns it.
-nlohmann::json summarize_results(const std::filesystem::path& dir, bool print);
+// The summary of a directory's records (per configuration median, min, CV, speed-ups; a warning
+// where the CV is above 5 %), printed by the analysis (`python -m analysis summary DIR`) with
+// the suite's venv (or MPS_PYTHON); without one, prints that command instead and returns -1.
+// Else the analysis's exit code.
+int print_summary(const std::filesystem::path& dir);
 
 }  // namespace mps

@@ -34,7 +34,9 @@ double precision_scale(std::string_view precision);
 
 // Kernel against brute force (one kernel, or a few steps): 1e-12 of the field's scale in
 // fp64, scaled as above.
-inline double kernel_tolerance(std::string_view precision) { return 1e-12 * precision_scale(precision); }
+inline double kernel_tolerance(std::string_view precision) {
+  return 1e-12 * precision_scale(precision);
+}
 
 struct CheckTolerances {
   double position_l0 = 1e-12;

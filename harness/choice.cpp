@@ -21,11 +21,16 @@ std::string upper(std::string s) {
 }
 }  // namespace
 
-std::string SolverChoice::variant_name() const { return std::string(variant->info.name) + (isa.empty() ? "" : "@" + isa); }
+std::string SolverChoice::variant_name() const {
+  return std::string(variant->info.name) + (isa.empty() ? "" : "@" + isa);
+}
 
-std::string SolverChoice::label() const { return variant_name() + "/" + tuning.name() + "/threads:" + std::to_string(threads); }
+std::string SolverChoice::label() const {
+  return variant_name() + "/" + tuning.name() + "/threads:" + std::to_string(threads);
+}
 
-std::vector<std::string> targets_to_run(const VariantEntry& v, const std::vector<std::string>& asked, bool every) {
+std::vector<std::string> targets_to_run(const VariantEntry& v,
+                                        const std::vector<std::string>& asked, bool every) {
   if (!v.targets) return {""};
   if (!asked.empty()) return asked;
   if (every) return v.targets();
@@ -46,7 +51,8 @@ std::vector<Tuning> tunings_of(const VariantEntry& v) {
   return out;
 }
 
-SolverChoice resolve_choice(const std::string& variant, const std::string& tuning, int threads, const std::string& isa) {
+SolverChoice resolve_choice(const std::string& variant, const std::string& tuning, int threads,
+                            const std::string& isa) {
   const VariantEntry* v = find_variant(variant);
   if (!v) {
     std::string known;
@@ -78,7 +84,8 @@ SolverChoice resolve_choice(const std::string& variant, const std::string& tunin
     if (found == runnable.end()) {
       std::string names;
       for (const auto& n : runnable) names += " " + n;
-      throw BadInput("variant '" + variant + "' cannot run target '" + asked + "' on this CPU; it runs:" + names);
+      throw BadInput("variant '" + variant + "' cannot run target '" + asked +
+                     "' on this CPU; it runs:" + names);
     }
     target = *found;
   }
@@ -88,8 +95,8 @@ SolverChoice resolve_choice(const std::string& variant, const std::string& tunin
 int physical_cores() {
   // With OMP_PLACES=cores, libgomp has already made one place per core this process may use
   // (and bound the initial thread to the first, so its affinity mask no longer tells).
-  if (const char* places = std::getenv("OMP_PLACES"); places && std::string(places) == "cores" &&
-                                                       omp_get_num_places() > 0)
+  if (const char* places = std::getenv("OMP_PLACES");
+      places && std::string(places) == "cores" && omp_get_num_places() > 0)
     return omp_get_num_places();
   // Otherwise: distinct (package, core) pairs among the CPUs this process may run on.
   cpu_set_t set;

@@ -36,7 +36,8 @@ SolverChoice resolve_choice(const std::string& variant, const std::string& tunin
 // The targets to run a variant on: "" (its default) for a variant of one instruction set; for
 // a dispatched one the targets asked for, else every target this CPU runs when `every` (mps
 // check, the tests), else "" (MPS_ISA or the best).
-std::vector<std::string> targets_to_run(const VariantEntry& v, const std::vector<std::string>& asked, bool every);
+std::vector<std::string> targets_to_run(const VariantEntry& v,
+                                        const std::vector<std::string>& asked, bool every);
 
 // The tunings a variant takes: "none" for serial ones, the table for OpenMP ones.
 std::vector<Tuning> tunings_of(const VariantEntry& v);

@@ -64,8 +64,10 @@ nlohmann::json caches() {
     const std::string dir = "/sys/devices/system/cpu/cpu0/cache/index" + std::to_string(k) + "/";
     const std::string size = read_file(dir + "size");
     if (size.empty()) break;
-    out.push_back({{"level", read_file(dir + "level")}, {"type", read_file(dir + "type")},
-                   {"size", size}, {"shared_with_cpus", read_file(dir + "shared_cpu_list")}});
+    out.push_back({{"level", read_file(dir + "level")},
+                   {"type", read_file(dir + "type")},
+                   {"size", size},
+                   {"shared_with_cpus", read_file(dir + "shared_cpu_list")}});
   }
   return out;
 }
@@ -120,8 +122,8 @@ CounterAccess likwid_counter_access() {
   if (command_output("command -v likwid-perfctr").empty())
     return {false, "likwid-perfctr is not installed"};
   const std::string probe = command_output("likwid-perfctr -g FLOPS_DP -C 0 true");
-  for (const char* sign : {"Cannot get access to MSRs", "perf_event", "not supported", "ERROR",
-                           "Error", "Cannot"})
+  for (const char* sign :
+       {"Cannot get access to MSRs", "perf_event", "not supported", "ERROR", "Error", "Cannot"})
     if (probe.find(sign) != std::string::npos) {
       std::string first = probe.substr(probe.find(sign));
       return {false, "likwid-perfctr cannot count here: " + first.substr(0, first.find('\n')) +
@@ -135,6 +137,7 @@ nlohmann::json catalogue_json() {
   for (const auto& k : kKernels)
     j["kernels"].push_back({{"name", k.name},
                             {"textbook_name", k.textbook_name},
+                            {"phase", k.phase},
                             {"passes", k.cost.neighbour_passes},
                             {"flops_per_candidate", k.cost.flops_per_candidate},
                             {"flops_per_pair", k.cost.flops_per_pair},
@@ -146,34 +149,47 @@ nlohmann::json catalogue_json() {
     nlohmann::json tunings = nlohmann::json::array();
     for (const Tuning& t : tunings_of(v)) tunings.push_back(t.name());
     nlohmann::json sharing = nlohmann::json::object();
-    for (const auto& k : kKernels) sharing[std::string(k.name)] = v.sharing[index(k.id)].empty() ? "own" : v.sharing[index(k.id)];
-    j["variants"].push_back({{"name", v.info.name}, {"layout", v.info.layout},
-                             {"parallelism", v.info.parallelism}, {"isa", v.info.isa},
-                             {"precision", v.info.precision}, {"description", v.info.description},
-                             {"available", a.available}, {"reason", a.reason},
-                             {"tunings", tunings}, {"default_tuning", default_tuning_of(v.info).name()},
+    // Empty: the variant's own code for a kernel, and no such work for a phase.
+    for (const auto& k : kKernels)
+      sharing[std::string(k.name)] = !v.sharing[index(k.id)].empty() ? v.sharing[index(k.id)]
+                                     : k.phase                       ? "none"
+                                                                     : "own";
+    j["variants"].push_back({{"name", v.info.name},
+                             {"family", v.info.family},
+                             {"layout", v.info.layout},
+                             {"parallelism", v.info.parallelism},
+                             {"isa", v.info.isa},
+                             {"precision", v.info.precision},
+                             {"description", v.info.description},
+                             {"available", a.available},
+                             {"reason", a.reason},
+                             {"tunings", tunings},
+                             {"default_tuning", default_tuning_of(v.info).name()},
                              {"kernels", sharing}});
     if (v.targets) {  // dispatched: what this CPU runs, best first, and what a run takes by default
       const auto targets = v.targets();
       j["variants"].back()["targets"] = targets;
-      j["variants"].back()["target"] = a.available ? resolve_choice(std::string(v.info.name), "", 1).target() : "";
+      j["variants"].back()["target"] =
+          a.available ? resolve_choice(std::string(v.info.name), "", 1).target() : "";
     }
   }
   for (const Tuning& t : kTunings) j["tunings"].push_back(t.name());
   // Variant folders this build left out (x86-64 code, on another processor): none on x86-64.
   std::istringstream not_built(build::not_built_variants);
-  for (std::string folder; not_built >> folder;) j["not_built"]["folders"].push_back("variants/" + folder);
-  if (j.contains("not_built"))
-    j["not_built"]["reason"] = build::not_built_reason;
+  for (std::string folder; not_built >> folder;)
+    j["not_built"]["folders"].push_back("variants/" + folder);
+  if (j.contains("not_built")) j["not_built"]["reason"] = build::not_built_reason;
   return j;
 }
 
 nlohmann::json git_json() {
   const std::string src = MPS_SOURCE_DIR;
-  return {{"commit", command_output("git -C '" + src + "' rev-parse HEAD")},
-          // results/ is data, and the directory being written is already there: only changes
-          // to the code count.
-          {"dirty", !command_output("git -C '" + src + "' status --porcelain -- . ':(exclude)results'").empty()}};
+  return {
+      {"commit", command_output("git -C '" + src + "' rev-parse HEAD")},
+      // results/ is data, and the directory being written is already there: only changes
+      // to the code count.
+      {"dirty", !command_output("git -C '" + src + "' status --porcelain -- . ':(exclude)results'")
+                     .empty()}};
 }
 
 nlohmann::json machine_context(const std::vector<int>& thread_counts) {
@@ -192,15 +208,18 @@ nlohmann::json machine_context(const std::vector<int>& thread_counts) {
               {"caches", caches()},
               {"hypervisor", flags.find("hypervisor") != std::string::npos}};
   c["memory_bytes"] = mem_total_kib() * 1024.0;
-  c["os"] = {{"name", os_name()}, {"kernel", std::string(u.release)}, {"host", std::string(u.nodename)}};
+  c["os"] = {
+      {"name", os_name()}, {"kernel", std::string(u.release)}, {"host", std::string(u.nodename)}};
   c["build"] = build_json();
-  c["catalogue"] = catalogue_json();  // kernel, variant and tuning tables: results describe themselves
+  c["catalogue"] =
+      catalogue_json();  // kernel, variant and tuning tables: results describe themselves
   c["git"] = git_json();
   c["openmp"] = {{"OMP_PROC_BIND", env_or_empty("OMP_PROC_BIND")},
                  {"OMP_PLACES", env_or_empty("OMP_PLACES")},
                  {"OMP_NUM_THREADS", env_or_empty("OMP_NUM_THREADS")},
                  {"set_by_harness", std::getenv("MPS_OMP_BINDING_SET") != nullptr}};
-  for (int t : thread_counts) c["openmp"]["observed_affinity"][std::to_string(t)] = observed_affinity(t);
+  for (int t : thread_counts)
+    c["openmp"]["observed_affinity"][std::to_string(t)] = observed_affinity(t);
   const CounterAccess likwid = likwid_counter_access();
   c["likwid"] = {
 #ifdef MPS_HAVE_LIKWID

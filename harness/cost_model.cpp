@@ -42,7 +42,8 @@ std::array<KernelCounts, kKernelCount> count_work(const ParticleSet& state, cons
       ++c;
       if (j == i || state.type[j] == kGhost) return;
       const double* y = &state.pos[3 * j];
-      const double d2 = (y[0] - x[0]) * (y[0] - x[0]) + (y[1] - x[1]) * (y[1] - x[1]) + (y[2] - x[2]) * (y[2] - x[2]);
+      const double d2 = (y[0] - x[0]) * (y[0] - x[0]) + (y[1] - x[1]) * (y[1] - x[1]) +
+                        (y[2] - x[2]) * (y[2] - x[2]);
       re += d2 < p.re2;
       rl += d2 < p.rlim2;
     });
@@ -54,11 +55,14 @@ std::array<KernelCounts, kKernelCount> count_work(const ParticleSet& state, cons
   for (const auto& k : kKernels) {
     KernelCounts& o = out[index(k.id)];
     o.kernel = k.id;
-    const int set = k.cost.targets == Targets::fluid ? 0 : k.cost.targets == Targets::non_ghost_wet ? 2 : 1;
+    const int set = k.cost.targets == Targets::fluid           ? 0
+                    : k.cost.targets == Targets::non_ghost_wet ? 2
+                                                               : 1;
     o.particles = n[set];
     if (k.cost.radius == Radius::none) continue;
     o.candidates = cand[set] * k.cost.neighbour_passes;
-    o.pairs = (k.cost.radius == Radius::collision ? in_rlim[set] : in_re[set]) * k.cost.neighbour_passes;
+    o.pairs =
+        (k.cost.radius == Radius::collision ? in_rlim[set] : in_re[set]) * k.cost.neighbour_passes;
   }
   return out;
 }

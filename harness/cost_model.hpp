@@ -12,8 +12,8 @@ namespace mps {
 
 struct KernelCounts {
   double particles = 0, candidates = 0, pairs = 0;  // per call, every neighbour pass counted
-  double flops() const;                            // from the kernel table's cost model
-  double bytes() const;                            // the same model's data traffic
+  double flops() const;                             // from the kernel table's cost model
+  double bytes() const;                             // the same model's data traffic
   Kernel kernel{};
 };
 

@@ -2,6 +2,8 @@
 // L2-resident array with neighbour-like indices, with nlist_hwy's own gather at every Highway
 // target this CPU runs: the ceiling of the list kernels, whose every slot gathers 3-4
 // coordinates, per SIMD width. Prints one JSON object: the best target's figures and each target's.
+#include "harness/gather_ceiling.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -9,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include "harness/gather_ceiling.hpp"
 #include "variants/common/hwy_targets.hpp"
 
 int main() {
@@ -44,17 +45,24 @@ int main() {
     }
     if (per_target.empty()) first_doubles = best, first_floats = best_float;
     char entry[160];
-    std::snprintf(entry, sizeof entry, "%s\"%s\": {\"gathered_doubles_per_second\": %.4e, \"gathered_floats_per_second\": %.4e}",
-                  per_target.empty() ? "" : ", ", t.name.c_str(), best, best_float);
+    std::snprintf(
+        entry, sizeof entry,
+        "%s\"%s\": {\"gathered_doubles_per_second\": %.4e, \"gathered_floats_per_second\": %.4e}",
+        per_target.empty() ? "" : ", ", t.name.c_str(), best, best_float);
     per_target += entry;
   }
   if (targets.empty()) {
-    std::printf("{\"gathered_doubles_per_second\": null, \"gathered_floats_per_second\": null, \"reason\": \"no Highway target runs here\"}\n");
+    std::printf(
+        "{\"gathered_doubles_per_second\": null, \"gathered_floats_per_second\": null, \"reason\": "
+        "\"no Highway target runs here\"}\n");
     return 0;
   }
-  std::printf("{\"gathered_doubles_per_second\": %.4e, \"gathered_floats_per_second\": %.4e, \"target\": \"%s\", "
-              "\"targets\": {%s}, \"test\": \"nlist_hwy's gather of doubles and a float gather at each Highway target, "
-              "324 and 162 kB, neighbour-like indices, 1 core, best of 5\", \"checksum\": %.6g}\n",
-              first_doubles, first_floats, targets.front().name.c_str(), per_target.c_str(), sink);
+  std::printf(
+      "{\"gathered_doubles_per_second\": %.4e, \"gathered_floats_per_second\": %.4e, \"target\": "
+      "\"%s\", "
+      "\"targets\": {%s}, \"test\": \"nlist_hwy's gather of doubles and a float gather at each "
+      "Highway target, "
+      "324 and 162 kB, neighbour-like indices, 1 core, best of 5\", \"checksum\": %.6g}\n",
+      first_doubles, first_floats, targets.front().name.c_str(), per_target.c_str(), sink);
   return 0;
 }

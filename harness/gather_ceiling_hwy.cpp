@@ -40,14 +40,16 @@ double gather_sum_float_on(const float* x, const int* idx, std::size_t n, int pa
   const hn::CappedTag<float, 16> d;
   const hn::RebindToSigned<decltype(d)> di;
   const std::size_t step = hn::Lanes(d);
-  const auto at = [&](std::size_t i) HWY_ATTR { return hn::GatherIndex(d, x, hn::LoadU(di, idx + i)); };
+  const auto at = [&](std::size_t i)
+                      HWY_ATTR { return hn::GatherIndex(d, x, hn::LoadU(di, idx + i)); };
   auto s0 = hn::Zero(d), s1 = s0, s2 = s0, s3 = s0;
   for (int r = 0; r < passes; ++r)
     for (std::size_t i = 0; i + 4 * step <= n; i += 4 * step) {
       s0 = hn::Add(s0, at(i)), s1 = hn::Add(s1, at(i + step));
       s2 = hn::Add(s2, at(i + 2 * step)), s3 = hn::Add(s3, at(i + 3 * step));
     }
-  return static_cast<double>(hn::GetLane(hn::SumOfLanes(d, hn::Add(hn::Add(s0, s1), hn::Add(s2, s3)))));
+  return static_cast<double>(
+      hn::GetLane(hn::SumOfLanes(d, hn::Add(hn::Add(s0, s1), hn::Add(s2, s3)))));
 }
 
 }  // namespace mps::gather_ceiling::HWY_NAMESPACE
@@ -57,10 +59,12 @@ HWY_AFTER_NAMESPACE();
 namespace mps::gather_ceiling {
 HWY_EXPORT(gather_sum_on);
 HWY_EXPORT(gather_sum_float_on);
-double gather_sum(std::size_t dispatch, const double* x, const int* idx, std::size_t n, int passes) {
+double gather_sum(std::size_t dispatch, const double* x, const int* idx, std::size_t n,
+                  int passes) {
   return HWY_DISPATCH_TABLE(gather_sum_on)[dispatch](x, idx, n, passes);
 }
-double gather_sum_float(std::size_t dispatch, const float* x, const int* idx, std::size_t n, int passes) {
+double gather_sum_float(std::size_t dispatch, const float* x, const int* idx, std::size_t n,
+                        int passes) {
   return HWY_DISPATCH_TABLE(gather_sum_float_on)[dispatch](x, idx, n, passes);
 }
 }  // namespace mps::gather_ceiling

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <optional>
 #include <string>
 
 #include "harness/choice.hpp"
@@ -26,7 +28,9 @@ constexpr long kFrozenStep = 600;  // t = 0.3 s at dt = 0.0005 s: the surge is u
 void write_state(const fs::path& file, const ParticleSet& s) {
   const std::uint64_t n = s.size();
   std::string bytes("MPSSTATE");
-  auto put = [&bytes](const void* data, std::size_t size) { bytes.append(static_cast<const char*>(data), size); };
+  auto put = [&bytes](const void* data, std::size_t size) {
+    bytes.append(static_cast<const char*>(data), size);
+  };
   put(&n, sizeof n);
   for (const auto* v : {&s.pos, &s.vel, &s.acc}) put(v->data(), 3 * n * sizeof(double));
   put(s.prs.data(), n * sizeof(double));
@@ -42,7 +46,8 @@ bool read_state(const fs::path& file, std::size_t expected, ParticleSet& s) {
       !in.read(reinterpret_cast<char*>(&n), sizeof n) || n != expected)
     return false;
   s.resize(n);
-  for (auto* v : {&s.pos, &s.vel, &s.acc}) in.read(reinterpret_cast<char*>(v->data()), 3 * n * sizeof(double));
+  for (auto* v : {&s.pos, &s.vel, &s.acc})
+    in.read(reinterpret_cast<char*>(v->data()), 3 * n * sizeof(double));
   in.read(reinterpret_cast<char*>(s.prs.data()), n * sizeof(double));
   in.read(reinterpret_cast<char*>(s.type.data()), n * sizeof(int));
   return static_cast<bool>(in);
@@ -57,10 +62,13 @@ const Frozen& frozen() {
   static const Frozen f = [] {
     const Scene scene = load_scene(kScene, fs::path(MPS_SOURCE_DIR) / "scenes");
     Frozen out{make_params(scene), generate_particles(scene)};
-    const fs::path file = fs::path(MPS_BINARY_DIR) / (std::string("frozen_") + kScene + "_step600.bin");
+    const fs::path file =
+        fs::path(MPS_BINARY_DIR) / (std::string("frozen_") + kScene + "_step600.bin");
     if (read_state(file, out.state.size(), out.state)) return out;
-    std::fprintf(stderr, "mps_kernels: making the frozen state (%s advanced %ld steps by aos_serial), "
-                 "once, into %s ...\n", kScene, kFrozenStep, file.string().c_str());
+    std::fprintf(stderr,
+                 "mps_kernels: making the frozen state (%s advanced %ld steps by aos_serial), "
+                 "once, into %s ...\n",
+                 kScene, kFrozenStep, file.string().c_str());
     const SolverChoice ref = resolve_choice("aos_serial", "", 1);
     auto solver = ref.variant->make(out.params, ref.options());
     solver->load(out.state);
@@ -80,28 +88,46 @@ bool drifts(Kernel k) {
   return k == Kernel::update1 || k == Kernel::collision || k == Kernel::update2;
 }
 
-void run_kernel(benchmark::State& st, SolverChoice choice, Kernel k) {
+// The kernel call a variant does phase `phase`'s work in (kernels/phase.hpp) in a step after
+// the first (a layout's first step sets up what later steps only update), found once per
+// variant from the frozen state; nullopt when the variant never enters that phase.
+std::optional<Kernel> caller_of_phase(const SolverChoice& choice, Kernel phase) {
+  static std::map<std::pair<std::string, Kernel>, std::optional<Kernel>> found;
+  const auto key = std::make_pair(choice.variant_name(), phase);
+  if (const auto it = found.find(key); it != found.end()) return it->second;
+  const Frozen& f = frozen();
+  auto solver = choice.variant->make(f.params, choice.options());
+  solver->load(f.state);
+  for (Kernel k : kStepKernels) solver->run(k);
+  std::optional<Kernel> caller;
+  for (Kernel k : kStepKernels) {
+    KernelTimes times;
+    timed_run(*solver, k, times);
+    if (!caller && times.calls[index(phase)] > 0) caller = k;
+  }
+  return found[key] = caller;
+}
+
+// Times `k` (a kernel, or a phase inside `call`) with manual time: a kernel's iteration time
+// leaves out the phases inside its call, a phase's is its own, as in a full run's rows.
+void run_kernel(benchmark::State& st, SolverChoice choice, Kernel k, Kernel call) {
   const Frozen& f = frozen();
   auto solver = choice.variant->make(f.params, choice.options());
   solver->load(f.state);
   // Bring the state to where the kernel runs in a step: the kernels before it, untimed.
   for (Kernel before : kStepKernels) {
-    if (before == k) break;
+    if (before == call) break;
     solver->run(before);
   }
-  if (k == Kernel::pressure_output)
+  if (call == Kernel::pressure_output)
     for (Kernel rest : kStepKernels) solver->run(rest);
   const auto work = count_work(solver->canonical(), f.params)[index(k)];
   const auto snapshot = solver->clone();
   for (auto _ : st) {
-    if (drifts(k)) {
-      st.PauseTiming();
-      solver->assign(*snapshot);
-      st.ResumeTiming();
-    }
-    marker_start(k);
-    solver->run(k);
-    marker_stop(k);
+    if (drifts(call)) solver->assign(*snapshot);  // outside the manual time
+    KernelTimes times;
+    timed_run(*solver, call, times);
+    st.SetIterationTime(times.seconds[index(k)]);
   }
   using C = benchmark::Counter;
   st.counters["particles_per_second"] = C(work.particles, C::kIsIterationInvariantRate);
@@ -112,7 +138,9 @@ void run_kernel(benchmark::State& st, SolverChoice choice, Kernel k) {
   st.counters["threads"] = choice.threads;
 }
 
-bool neighbour_kernel(Kernel k) { return info(k).cost.radius != Radius::none; }
+bool neighbour_kernel(Kernel k) {
+  return info(k).cost.radius != Radius::none;
+}
 
 }  // namespace
 
@@ -130,9 +158,12 @@ int main(int argc, char** argv) {
         for (int n : threads) {
           if (!v.info.tunable && n > 1) continue;
           const SolverChoice c = resolve_choice(std::string(v.info.name), t.name(), n);
+          std::optional<Kernel> call = k.id;
+          if (k.phase) call = caller_of_phase(c, k.id);
+          if (!call) continue;  // this variant does no such work
           const std::string name = std::string(k.name) + "/" + c.label();
-          benchmark::RegisterBenchmark(name.c_str(), run_kernel, c, k.id)
-              ->UseRealTime()
+          benchmark::RegisterBenchmark(name.c_str(), run_kernel, c, k.id, *call)
+              ->UseManualTime()
               ->Unit(benchmark::kMillisecond);
         }
     }

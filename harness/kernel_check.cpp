@@ -24,15 +24,24 @@ using ReferenceKernel = void (*)(ParticleSet&, const Params&);
 
 ReferenceKernel reference_of(Kernel k) {
   switch (k) {
-    case Kernel::viscosity: return reference::viscosity;
-    case Kernel::update1: return reference::update1;
-    case Kernel::collision: return reference::collision;
+    case Kernel::viscosity:
+      return reference::viscosity;
+    case Kernel::update1:
+      return reference::update1;
+    case Kernel::collision:
+      return reference::collision;
     case Kernel::pressure:
-    case Kernel::pressure_output: return reference::pressure;
-    case Kernel::pressure_gradient: return reference::pressure_gradient;
-    case Kernel::update2: return reference::update2;
+    case Kernel::pressure_output:
+      return reference::pressure;
+    case Kernel::pressure_gradient:
+      return reference::pressure_gradient;
+    case Kernel::update2:
+      return reference::update2;
     case Kernel::bucket:
-    case Kernel::relocate: return nullptr;
+    case Kernel::relocate:
+    case Kernel::sort:
+    case Kernel::list_build:
+      return nullptr;
   }
   return nullptr;
 }
@@ -53,8 +62,8 @@ KernelDifference compare(Kernel k, int step, const ParticleSet& got, const Parti
       {"pressure", max_relative(got.prs, want.prs, p.density * p.A2 * p.n0)},
   };
   if (acc_defined) fields.push_back({"acceleration", max_relative(got.acc, want.acc)});
-  const Field worst =
-      *std::max_element(fields.begin(), fields.end(), [](auto& a, auto& b) { return a.diff < b.diff; });
+  const Field worst = *std::max_element(fields.begin(), fields.end(),
+                                        [](auto& a, auto& b) { return a.diff < b.diff; });
   return {k, step, worst.name, worst.diff, got.type == want.type};
 }
 
@@ -65,8 +74,9 @@ std::vector<KernelDifference> compare_with_reference(const VariantEntry& variant
                                                      const SolverOptions& options) {
   std::vector<KernelDifference> out;
   for (const auto& info : kKernels) {
-    // The bucket build and relocation make the layout the others walk; checked through them.
-    if (info.id == Kernel::bucket || info.id == Kernel::relocate) continue;
+    // The bucket build, relocation and the phases make the layout the others walk; checked
+    // through them.
+    if (info.phase || info.id == Kernel::bucket || info.id == Kernel::relocate) continue;
     auto solver = variant.make(cloud.params, options);
     solver->load(cloud.state);
     solver->run(Kernel::bucket);
@@ -74,15 +84,15 @@ std::vector<KernelDifference> compare_with_reference(const VariantEntry& variant
     solver->run(info.id);
     ParticleSet want = cloud.state;
     reference_of(info.id)(want, cloud.params);
-    out.push_back(compare(info.id, 0, solver->canonical(), want, cloud.params,
-                          info.id != Kernel::collision));
+    out.push_back(
+        compare(info.id, 0, solver->canonical(), want, cloud.params, info.id != Kernel::collision));
   }
   return out;
 }
 
 std::vector<KernelDifference> compare_steps_with_reference(const VariantEntry& variant,
-                                                           const reference::Cloud& cloud,
-                                                           int steps, const SolverOptions& options) {
+                                                           const reference::Cloud& cloud, int steps,
+                                                           const SolverOptions& options) {
   std::vector<KernelDifference> out;
   auto solver = variant.make(cloud.params, options);
   solver->load(cloud.state);

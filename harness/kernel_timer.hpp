@@ -1,11 +1,13 @@
-// The one timer hook every kernel call goes through: wall time per kernel, and the likwid
-// Marker region of the same name when likwid is compiled in and the run is under likwid-perfctr.
+// The one timer hook every kernel call goes through: wall time per kernel (and per phase inside
+// it), and the likwid Marker region of the same name when likwid is compiled in and the run is
+// under likwid-perfctr.
 #pragma once
 
 #include <array>
 #include <chrono>
 
 #include "kernels/kernel_table.hpp"
+#include "kernels/phase.hpp"
 #include "variants/solver.hpp"
 
 namespace mps {
@@ -27,13 +29,54 @@ struct KernelTimes {
   }
 };
 
+// Times one kernel call. The phases entered during it (kernels/phase.hpp) are timed in rows
+// of their own and their time taken out of the kernel's, an inner phase's out of its parent's.
+class CallTimer final : public PhaseListener {
+ public:
+  using Clock = std::chrono::steady_clock;
+  explicit CallTimer(KernelTimes& times) : times_(times) {}
+  void begin(Kernel phase) override {
+    marker_start(phase);
+    if (depth_ < kDepth) frames_[depth_] = {phase, Clock::now(), 0.0};
+    ++depth_;
+  }
+  void end(Kernel phase) override {
+    --depth_;
+    marker_stop(phase);
+    if (depth_ >= kDepth) return;  // deeper than any layout nests: counted in its parent
+    const Frame& f = frames_[depth_];
+    const double elapsed = std::chrono::duration<double>(Clock::now() - f.start).count();
+    times_.seconds[index(phase)] += elapsed - f.inner;
+    times_.calls[index(phase)] += 1;
+    (depth_ > 0 ? frames_[depth_ - 1].inner : in_phases_) += elapsed;
+  }
+  double in_phases() const { return in_phases_; }
+
+ private:
+  struct Frame {
+    Kernel phase;
+    Clock::time_point start;
+    double inner;
+  };
+  static constexpr int kDepth = 4;
+  KernelTimes& times_;
+  Frame frames_[kDepth];
+  int depth_ = 0;
+  double in_phases_ = 0;
+};
+
 inline void timed_run(Solver& solver, Kernel k, KernelTimes& times) {
+  CallTimer call(times);
+  PhaseListener*& listener = phase_listener();
+  PhaseListener* const outer = listener;
+  listener = &call;
   marker_start(k);
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = CallTimer::Clock::now();
   solver.run(k);
-  const auto t1 = std::chrono::steady_clock::now();
+  const auto t1 = CallTimer::Clock::now();
   marker_stop(k);
-  times.seconds[index(k)] += std::chrono::duration<double>(t1 - t0).count();
+  listener = outer;
+  times.seconds[index(k)] += std::chrono::duration<double>(t1 - t0).count() - call.in_phases();
   times.calls[index(k)] += 1;
 }
 

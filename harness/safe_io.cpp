@@ -41,7 +41,8 @@ int write_all(int fd, const char* data, std::size_t size) {
 
 void sync_directory(const fs::path& dir) {
   const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY);
-  if (fd < 0) return;  // the rename has happened; a directory that cannot be opened cannot be synced
+  if (fd < 0)
+    return;  // the rename has happened; a directory that cannot be opened cannot be synced
   ::fsync(fd);
   ::close(fd);
 }

@@ -44,13 +44,22 @@ nlohmann::json to_json(const Scene& s, const SceneInfo& i) {
       {"domain", {{"min", q.domain_min}, {"max", q.domain_max}}},
       {"buckets", {{"edge", q.bucket_edge}, {"grid", {q.nbx, q.nby, q.nbz}}, {"count", q.buckets}}},
       {"constants",
-       {{"re", q.re}, {"rlim", q.rlim}, {"n0", q.n0}, {"lambda", q.lambda},
-        {"lambda_over_l0_squared", q.lambda / (q.l0 * q.l0)}, {"A1", q.A1}, {"A2", q.A2},
+       {{"re", q.re},
+        {"rlim", q.rlim},
+        {"n0", q.n0},
+        {"lambda", q.lambda},
+        {"lambda_over_l0_squared", q.lambda / (q.l0 * q.l0)},
+        {"A1", q.A1},
+        {"A2", q.A2},
         {"A3", q.A3}}},
-      {"time", {{"dt", q.dt}, {"steps", i.steps}, {"end", s.end_time}, {"output_every", i.output_every}}},
+      {"time",
+       {{"dt", q.dt}, {"steps", i.steps}, {"end", s.end_time}, {"output_every", i.output_every}}},
       {"stability",
-       {{"u_max", i.u_max}, {"acoustic_courant", i.acoustic_courant},
-        {"flow_courant", i.flow_courant}, {"viscous_number", i.viscous_number}, {"mach", i.mach}}},
+       {{"u_max", i.u_max},
+        {"acoustic_courant", i.acoustic_courant},
+        {"flow_courant", i.flow_courant},
+        {"viscous_number", i.viscous_number},
+        {"mach", i.mach}}},
       {"memory_bytes", i.memory_bytes},
       {"memory_bound_bytes", i.memory_bound_bytes},
       {"terms", {{"viscosity", q.viscosity_term}, {"collision", q.collision_term}}},
@@ -81,14 +90,15 @@ std::string to_text(const Scene& s, const SceneInfo& i) {
       q.domain_max[2], q.bucket_edge, q.nbx, q.nby, q.nbz, q.buckets, q.n0, q.lambda,
       q.lambda / (q.l0 * q.l0), q.A1, q.A2, q.A3, q.dt, i.steps, s.end_time, i.output_every,
       i.acoustic_courant, i.flow_courant, i.u_max, i.viscous_number, i.mach,
-      i.memory_bytes / (1024.0 * 1024.0), i.memory_bound_bytes / (1024.0 * 1024.0), q.viscosity_term ? "on" : "off (not run)",
-      q.collision_term ? "on" : "off (not run)",
+      i.memory_bytes / (1024.0 * 1024.0), i.memory_bound_bytes / (1024.0 * 1024.0),
+      q.viscosity_term ? "on" : "off (not run)", q.collision_term ? "on" : "off (not run)",
       q.skip_dry_walls ? "skipped in pressure (P = 0)" : "computed");
   return buf;
 }
 
 nlohmann::json build_json() {
-  return {{"compiler", build::compiler}, {"build_type", build::build_type},
+  return {{"compiler", build::compiler},
+          {"build_type", build::build_type},
           {"cxx_flags", build::cxx_flags}};
 }
 

@@ -16,7 +16,7 @@ struct SceneInfo {
   long steps, output_every;
   double u_max;  // sqrt(2 g H) of the tallest column, the surge's velocity scale
   double acoustic_courant, flow_courant, viscous_number, mach;
-  double memory_bytes;  // the reference layout: state arrays plus buckets
+  double memory_bytes;        // the reference layout: state arrays plus buckets
   double memory_bound_bytes;  // estimate_size: the bound mps holds every scene to before building
 };
 

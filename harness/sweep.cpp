@@ -2,10 +2,10 @@
 // errors against the experiment and against its group's reference run (the group's first).
 #include "harness/sweep.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <array>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -47,7 +47,7 @@ struct Reference {
   std::vector<double> front_series;  // per step
   double dt = 0;
   std::size_t particles = 0;
-  std::vector<std::vector<double>> pressure;             // at the snapshot steps
+  std::vector<std::vector<double>> pressure;            // at the snapshot steps
   std::vector<std::map<long, double>> pressure_binned;  // cell -> mean fluid pressure
   std::vector<long> snapshot_steps;
   std::array<double, 3> grid_origin{};  // the cells of every run of the group: the reference's
@@ -58,7 +58,8 @@ struct Reference {
 // reference (a cell key from its integer coordinates relative to the reference's domain
 // corner), so runs at other spacings are binned on the same cells. Cell faces sit half a
 // spacing off the reference's lattice: round-off cannot move its particles between cells.
-std::map<long, double> binned_pressure(const ParticleSet& s, const std::array<double, 3>& origin, double l0) {
+std::map<long, double> binned_pressure(const ParticleSet& s, const std::array<double, 3>& origin,
+                                       double l0) {
   std::map<long, std::pair<double, int>> sums;
   const double inv = 1.0 / (kPressureCell * l0);
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -97,7 +98,8 @@ double front_difference(const FrontComparison& run, const FrontComparison& refer
 
 double relative_l2(const std::vector<double>& a, const std::vector<double>& ref) {
   double diff = 0, norm = 0;
-  for (std::size_t i = 0; i < ref.size(); ++i) diff += (a[i] - ref[i]) * (a[i] - ref[i]), norm += ref[i] * ref[i];
+  for (std::size_t i = 0; i < ref.size(); ++i)
+    diff += (a[i] - ref[i]) * (a[i] - ref[i]), norm += ref[i] * ref[i];
   return norm > 0 ? std::sqrt(diff / norm) : std::sqrt(diff);
 }
 
@@ -127,10 +129,12 @@ std::string fmt(const char* f, double v) {
   return b;
 }
 
-std::vector<double> increasing(std::vector<double> v, const std::vector<double>& fallback, const char* what) {
+std::vector<double> increasing(std::vector<double> v, const std::vector<double>& fallback,
+                               const char* what) {
   if (v.empty()) v = fallback;
   for (std::size_t k = 1; k < v.size(); ++k)
-    if (!(v[k] > v[k - 1])) throw BadInput(std::string(what) + " must increase (the first is the reference)");
+    if (!(v[k] > v[k - 1]))
+      throw BadInput(std::string(what) + " must increase (the first is the reference)");
   return v;
 }
 
@@ -139,7 +143,8 @@ std::vector<std::string> default_precision_variants() {
   for (const char* precision : {"fp64", "mixed", "fp32"})
     for (const VariantEntry* v : available_by_speed(precision))
       if (v->info.isa != "scalar") names.emplace_back(v->info.name);
-  if (names.empty() || find_variant(names[0])->info.precision != "fp64") names.insert(names.begin(), "aos_omp");
+  if (names.empty() || find_variant(names[0])->info.precision != "fp64")
+    names.insert(names.begin(), "aos_omp");
   return names;
 }
 
@@ -147,29 +152,33 @@ std::vector<Point> plan(const SweepConfig& cfg, const Scene& base) {
   std::vector<Point> points;
   if (cfg.kind == "dt" || cfg.kind == "stability") {
     const auto factors = increasing(cfg.factors, {0.5, 1, 1.5, 2, 3, 4, 6, 8, 12, 16}, "--factors");
-    const auto spacings = cfg.kind == "dt" ? std::vector<double>{1.0}
-                                           : increasing(cfg.spacings, {1.0, 1.25, 2.5}, "--spacings");
+    const auto spacings = cfg.kind == "dt"
+                              ? std::vector<double>{1.0}
+                              : increasing(cfg.spacings, {1.0, 1.25, 2.5}, "--spacings");
     for (std::size_t g = 0; g < spacings.size(); ++g) {
       const Scene at = at_spacing(base, spacings[g]);
       for (double f : factors) {
         Point p{"", at, cfg.variant, f, static_cast<int>(g)};
         p.scene.dt = at.dt * f;
-        p.label = "dt x" + fmt("%g", f) + (cfg.kind == "stability" ? ", l0 " + fmt("%g", at.spacing) + " m" : "");
+        p.label = "dt x" + fmt("%g", f) +
+                  (cfg.kind == "stability" ? ", l0 " + fmt("%g", at.spacing) + " m" : "");
         points.push_back(p);
       }
     }
   } else if (cfg.kind == "spacing") {
     for (double f : increasing(cfg.factors, {0.5, 0.625, 1, 1.25, 2.5}, "--factors"))
-      points.push_back({"l0 " + fmt("%g", base.spacing * f) + " m", at_spacing(base, f), cfg.variant, f, 0});
+      points.push_back(
+          {"l0 " + fmt("%g", base.spacing * f) + " m", at_spacing(base, f), cfg.variant, f, 0});
   } else if (cfg.kind == "terms") {
     struct Option {
       const char* label;
       bool viscosity, collision, skip_dry_walls;
     };
-    for (const Option& o : {Option{"full model", true, true, false}, Option{"viscosity off", false, true, false},
-                            Option{"collision off", true, false, false},
-                            Option{"dry walls skipped", true, true, true},
-                            Option{"viscosity off, dry walls skipped", false, true, true}}) {
+    for (const Option& o :
+         {Option{"full model", true, true, false}, Option{"viscosity off", false, true, false},
+          Option{"collision off", true, false, false},
+          Option{"dry walls skipped", true, true, true},
+          Option{"viscosity off, dry walls skipped", false, true, true}}) {
       Point p{o.label, base, cfg.variant};
       p.scene.physics.viscosity_term = o.viscosity;
       p.scene.physics.collision_term = o.collision;
@@ -202,27 +211,33 @@ std::vector<Point> plan(const SweepConfig& cfg, const Scene& base) {
 
 }  // namespace
 
-std::vector<std::string> sweep_kinds() { return {"dt", "spacing", "terms", "precision", "stability"}; }
+std::vector<std::string> sweep_kinds() {
+  return {"dt", "spacing", "terms", "precision", "stability"};
+}
 
 int run_sweep(const SweepConfig& asked) {
   SweepConfig cfg = asked;
   if (cfg.variant.empty()) cfg.variant = std::string(available_by_speed("fp64").front()->info.name);
   const fs::path dir = cfg.out.empty() ? default_results_dir("-sweep-" + cfg.kind) : cfg.out;
-  if (fs::exists(dir)) throw BadInput("output directory " + dir.string() + " exists; results are never overwritten");
+  if (fs::exists(dir))
+    throw BadInput("output directory " + dir.string() + " exists; results are never overwritten");
   const Scene base = load_scene(cfg.scene, fs::path(MPS_SOURCE_DIR) / "scenes");
   const int threads = cfg.threads > 0 ? cfg.threads : physical_cores();
   const std::vector<Point> points = plan(cfg, base);
   std::vector<SolverChoice> choices;
-  for (const Point& p : points) choices.push_back(resolve_choice(p.variant, "", threads));  // refuse early
-  const fs::path experiment = fs::path(MPS_SOURCE_DIR) / "scenes" / "data" / "martin_moyce_1952_a2.25in.csv";
+  for (const Point& p : points)
+    choices.push_back(resolve_choice(p.variant, "", threads));  // refuse early
+  const fs::path experiment =
+      fs::path(MPS_SOURCE_DIR) / "scenes" / "data" / "martin_moyce_1952_a2.25in.csv";
   const bool stop_when_unstable = cfg.kind == "dt" || cfg.kind == "stability";
 
   if (const std::string why = writable_directory_problem(dir); !why.empty())
     throw BadInput("results directory " + dir.string() + ": " + why);
   replace_file(dir / "context.json", machine_context({threads}).dump(2) + "\n");
   RecordLog records(dir / "runs.jsonl");
-  std::printf("mps sweep --kind %s: %s, %zu runs, %d threads%s -> %s\n", cfg.kind.c_str(), base.name.c_str(),
-              points.size(), threads, stop_when_unstable ? " (each group stops after its first unstable run)" : "",
+  std::printf("mps sweep --kind %s: %s, %zu runs, %d threads%s -> %s\n", cfg.kind.c_str(),
+              base.name.c_str(), points.size(), threads,
+              stop_when_unstable ? " (each group stops after its first unstable run)" : "",
               dir.string().c_str());
 
   std::vector<Reference> references;
@@ -237,17 +252,20 @@ int run_sweep(const SweepConfig& asked) {
     // The whole scene by default: the surge's impact on the far wall is the hardest part for
     // stability, after the experiment's last point.
     const double until = cfg.until_front ? tracker.last_time() : base.end_time;
-    const long steps = static_cast<long>(std::ceil(until / pt.scene.dt - 1e-9)) + (cfg.until_front ? 2 : 0);
+    const long steps =
+        static_cast<long>(std::ceil(until / pt.scene.dt - 1e-9)) + (cfg.until_front ? 2 : 0);
     Reference here;
     here.dt = pt.scene.dt;
     here.particles = initial.size();
     here.grid_origin = params.domain_min;
     here.l0 = params.l0;
-    for (double f : kPressureFractions) here.snapshot_steps.push_back(std::lround(f * until / pt.scene.dt));
+    for (double f : kPressureFractions)
+      here.snapshot_steps.push_back(std::lround(f * until / pt.scene.dt));
     const Reference* ref = is_reference ? nullptr : &references[pt.group];
-    std::vector<std::optional<double>> l2(here.snapshot_steps.size()), l2_binned(here.snapshot_steps.size());
-    std::printf("[%zu/%zu] %s: %s, %zu particles, dt %g s, %ld steps ... ", k + 1, points.size(), pt.label.c_str(),
-                choices[k].label().c_str(), initial.size(), pt.scene.dt, steps);
+    std::vector<std::optional<double>> l2(here.snapshot_steps.size()),
+        l2_binned(here.snapshot_steps.size());
+    std::printf("[%zu/%zu] %s: %s, %zu particles, dt %g s, %ld steps ... ", k + 1, points.size(),
+                pt.label.c_str(), choices[k].label().c_str(), initial.size(), pt.scene.dt, steps);
     std::fflush(stdout);
     bool interrupted = false;
     auto observe = [&](long step, double t, Solver& s) {
@@ -261,17 +279,20 @@ int run_sweep(const SweepConfig& asked) {
         } else if (q < ref->pressure.size() &&
                    std::abs(step * here.dt - ref->snapshot_steps[q] * ref->dt) < 0.5 * here.dt) {
           // The same time: the averaged field always, particle by particle when the same particles.
-          l2_binned[q] = relative_l2(binned_pressure(state, ref->grid_origin, ref->l0), ref->pressure_binned[q]);
+          l2_binned[q] = relative_l2(binned_pressure(state, ref->grid_origin, ref->l0),
+                                     ref->pressure_binned[q]);
           if (ref->particles == state.size()) l2[q] = relative_l2(state.prs, ref->pressure[q]);
         }
       }
     };
-    MeasureRequest request{base.name, &params, &initial, choices[k], steps, 0, cfg.progress, cfg.stop, observe, {}, {}};
+    MeasureRequest request{base.name,    &params,  &initial, choices[k], steps, 0,
+                           cfg.progress, cfg.stop, observe,  {},         {}};
     request.unstable_dir = dir / "unstable";
     request.unstable_stem = "point" + std::to_string(k + 1);
     json rec = measure_run(request, interrupted);
     if (interrupted) {
-      std::printf("interrupted: record discarded; the %zu records before it are in %s\n", k, dir.string().c_str());
+      std::printf("interrupted: record discarded; the %zu records before it are in %s\n", k,
+                  dir.string().c_str());
       return 130;
     }
     const FrontComparison c = tracker.compare();
@@ -292,12 +313,14 @@ int run_sweep(const SweepConfig& asked) {
     json front = {{"points", c.rows.size()},
                   {"mean_error_experiment", c.rows.empty() ? json(nullptr) : json(c.mean_relative)},
                   {"max_error_experiment", c.rows.empty() ? json(nullptr) : json(c.max_relative)},
-                  {"mean_difference_reference", is_reference ? json(0.0) : json(front_difference(c, ref->front))}};
+                  {"mean_difference_reference",
+                   is_reference ? json(0.0) : json(front_difference(c, ref->front))}};
     // Front position over time against the reference, step by step, when both step alike.
     if (!is_reference && ref->dt == here.dt) {
       const std::size_t n = std::min(here.front_series.size(), ref->front_series.size());
       double worst = 0;
-      for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, std::abs(here.front_series[i] - ref->front_series[i]));
+      for (std::size_t i = 0; i < n; ++i)
+        worst = std::max(worst, std::abs(here.front_series[i] - ref->front_series[i]));
       front["max_difference_reference_l0"] = worst / pt.scene.spacing;
     }
     rec["front"] = front;
@@ -310,13 +333,18 @@ int run_sweep(const SweepConfig& asked) {
     rec["pressure_l2_reference"] = pressure;
     records.append(rec.dump());
     records.sync();
-    std::printf("    front error %s vs experiment", c.rows.empty() ? "-" : fmt("%.1f %%", 100 * c.mean_relative).c_str());
+    std::printf("    front error %s vs experiment",
+                c.rows.empty() ? "-" : fmt("%.1f %%", 100 * c.mean_relative).c_str());
     if (!is_reference) {
-      std::printf(", %s vs reference", fmt("%.2f %%", 100 * front_difference(c, ref->front)).c_str());
+      std::printf(", %s vs reference",
+                  fmt("%.2f %%", 100 * front_difference(c, ref->front)).c_str());
       if (!pressure.empty())
         std::printf(", pressure L2 %s (cells of %g l0: %s) at t = %g s",
-                    pressure.back()["relative_l2"].is_null() ? "-" : fmt("%.2e", pressure.back()["relative_l2"].get<double>()).c_str(),
-                    kPressureCell, fmt("%.2e", pressure.back()["relative_l2_cells"].get<double>()).c_str(),
+                    pressure.back()["relative_l2"].is_null()
+                        ? "-"
+                        : fmt("%.2e", pressure.back()["relative_l2"].get<double>()).c_str(),
+                    kPressureCell,
+                    fmt("%.2e", pressure.back()["relative_l2_cells"].get<double>()).c_str(),
                     pressure.back()["time"].get<double>());
     }
     std::printf(", %ld particles lost\n", rec.value("ghosts", 0L));

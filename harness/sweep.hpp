@@ -21,13 +21,15 @@ namespace mps {
 struct SweepConfig {
   std::string kind = "dt";
   std::string scene = "textbook_19136";
-  std::string variant;                // dt, spacing, terms, stability (default: the fastest fp64 one here)
-  std::vector<std::string> variants;  // precision (default: every available SIMD variant, fp64 first)
-  int threads = 0;                       // 0: all physical cores
-  std::vector<double> factors;           // dt, spacing, stability (dt factors)
-  std::vector<double> spacings;          // stability: factors of l0
-  double offset = 1000.0;                // precision: the far origin (x = y = z), m; 0: none
-  bool until_front = false;  // stop at the last experimental point (quick) instead of the scene's end
+  std::string variant;  // dt, spacing, terms, stability (default: the fastest fp64 one here)
+  std::vector<std::string>
+      variants;                  // precision (default: every available SIMD variant, fp64 first)
+  int threads = 0;               // 0: all physical cores
+  std::vector<double> factors;   // dt, spacing, stability (dt factors)
+  std::vector<double> spacings;  // stability: factors of l0
+  double offset = 1000.0;        // precision: the far origin (x = y = z), m; 0: none
+  bool until_front =
+      false;  // stop at the last experimental point (quick) instead of the scene's end
   std::filesystem::path out;  // a new directory (default results/<date>-<time>-<host>-sweep-<kind>)
   bool progress = false;
   const std::atomic<bool>* stop = nullptr;

@@ -38,10 +38,11 @@ std::unique_ptr<Solver> make_solver(const ValidateOptions& o, const Params& p) {
 }
 
 CheckResult check_constants() {
-  // Published values for re = 2.1 l0 (emps-algorithm.md), compared to 1e-6.
+  // Published values for re = 2.1 l0 (docs/physics.md), compared to 1e-6.
   const double l0 = 0.02;
   LatticeConstants c = lattice_constants(l0, 2.1 * l0);
-  const double n0_err = std::abs(c.n0 - 14.418575), lambda_err = std::abs(c.lambda / (l0 * l0) - 1.701738);
+  const double n0_err = std::abs(c.n0 - 14.418575),
+               lambda_err = std::abs(c.lambda / (l0 * l0) - 1.701738);
   CheckResult r;
   r.name = "lattice constants n0, lambda (re = 2.1 l0)";
   r.figure = format("n0 = %.7f, lambda/l0^2 = %.7f", c.n0, c.lambda / (l0 * l0)) +
@@ -55,7 +56,8 @@ CheckResult check_kernels(const std::string& variant) {
   const VariantEntry* v = find_variant(variant);
   CheckResult r;
   r.name = "kernels of " + variant + " against brute-force all-pairs";
-  r.bound = "every kernel, alone and within 3 steps: every field within 1e-12 of its scale, same ghosts";
+  r.bound =
+      "every kernel, alone and within 3 steps: every field within 1e-12 of its scale, same ghosts";
   double worst = 0.0;
   bool ok = true;
   std::ostringstream d;
@@ -67,13 +69,14 @@ CheckResult check_kernels(const std::string& variant) {
     const reference::Cloud cloud = reference::make_cloud(spec);
     std::vector<KernelDifference> diffs = compare_with_reference(*v, cloud);
     if (!spec.random)  // random clouds put pairs 0.3 l0 apart: they explode in one step
-      for (const KernelDifference& k : compare_steps_with_reference(*v, cloud, 3)) diffs.push_back(k);
+      for (const KernelDifference& k : compare_steps_with_reference(*v, cloud, 3))
+        diffs.push_back(k);
     for (const KernelDifference& k : diffs) {
       worst = std::max(worst, k.max_relative);
       ok = ok && k.max_relative < 1e-12 && k.types_equal;
       if (k.step > 0 && k.max_relative < 1e-12 && k.types_equal) continue;  // summarised below
-      d << "    " << label << " cloud (" << cloud.state.size() << " particles)  "
-        << name(k.kernel) << (k.step > 0 ? " in step " + std::to_string(k.step) : "") << ": "
+      d << "    " << label << " cloud (" << cloud.state.size() << " particles)  " << name(k.kernel)
+        << (k.step > 0 ? " in step " + std::to_string(k.step) : "") << ": "
         << format("%.2e", k.max_relative) << " (" << k.field << ")"
         << (k.types_equal ? "" : " GHOST SET DIFFERS") << "\n";
     }
@@ -166,13 +169,14 @@ std::vector<CheckResult> check_hydrostatic(const ValidateOptions& o) {
     const bool used = depth > 4.0 * p.l0;
     if (used) worst = std::max(worst, err), ++compared;
     d << format("    %8.2f  %12.1f  %17.1f", depth / p.l0, pm, expected)
-      << format("   %5.1f %%", 100 * err) << (used ? "" : "  (within 4 l0 of the surface: not compared)")
-      << "\n";
+      << format("   %5.1f %%", 100 * err)
+      << (used ? "" : "  (within 4 l0 of the surface: not compared)") << "\n";
   }
   CheckResult pres;
   pres.name = "hydrostatic pressure, time-averaged, binned by depth";
-  pres.figure = format("largest error %.1f %% over %g layers deeper than 4 l0", 100 * worst, compared) +
-                format(" (%g steps, averaged over the last %g)", steps, steps - settle);
+  pres.figure =
+      format("largest error %.1f %% over %g layers deeper than 4 l0", 100 * worst, compared) +
+      format(" (%g steps, averaged over the last %g)", steps, steps - settle);
   pres.bound = "< 15 % of rho g depth at every depth > 4 l0";
   pres.pass = !run.instability && compared > 0 && worst < 0.15;
   pres.detail = d.str();
@@ -182,14 +186,16 @@ std::vector<CheckResult> check_hydrostatic(const ValidateOptions& o) {
   const double scale = std::sqrt(2.0 * g * (h.scene.columns[0].max[2] - h.scene.columns[0].min[2]));
   const double rms = std::sqrt(sum_speed2 / std::max(speed_samples, 1L));
   rest.name = "hydrostatic water stays at rest (no net flow)";
-  rest.figure = format("bulk (mean) velocity at most %.4f m/s; particles: largest speed %.3f m/s, "
-                       "rms %.3f m/s",
-                       max_bulk_speed, max_speed, rms) +
+  rest.figure = format(
+                    "bulk (mean) velocity at most %.4f m/s; particles: largest speed %.3f m/s, "
+                    "rms %.3f m/s",
+                    max_bulk_speed, max_speed, rms) +
                 format(" (sqrt(2 g H) = %.2f m/s)", scale);
   rest.bound = "bulk speed < 1 % of sqrt(2 g H) at every step after settling";
   rest.pass = !run.instability && samples > 0 && max_bulk_speed < 0.01 * scale;
-  rest.detail = "    single particles keep the scheme's noise (rms speed above); the largest is "
-                "reported, not bounded\n";
+  rest.detail =
+      "    single particles keep the scheme's noise (rms speed above); the largest is "
+      "reported, not bounded\n";
   return {pres, rest};
 }
 
@@ -197,9 +203,11 @@ std::vector<CheckResult> check_dam_break(const ValidateOptions& o, const std::st
                                          bool full_run, std::size_t max_points) {
   LoadedScene l = load(o, scene);
   const Params& p = l.params;
-  FrontTracker tracker(l.scene, l.particles, o.data_dir / "martin_moyce_1952_a2.25in.csv", max_points);
+  FrontTracker tracker(l.scene, l.particles, o.data_dir / "martin_moyce_1952_a2.25in.csv",
+                       max_points);
   const double width = tracker.width;
-  const long steps = full_run ? l.scene.steps() : static_cast<long>(std::ceil(tracker.last_time() / p.dt)) + 2;
+  const long steps =
+      full_run ? l.scene.steps() : static_cast<long>(std::ceil(tracker.last_time() / p.dt)) + 2;
   auto solver = make_solver(o, p);
   solver->load(l.particles);
   RunSettings cfg;
@@ -215,22 +223,23 @@ std::vector<CheckResult> check_dam_break(const ValidateOptions& o, const std::st
   front.figure = format("mean relative error %.1f %%, largest %.1f %%", 100 * c.mean_relative,
                         100 * c.max_relative) +
                  " over " + std::to_string(c.rows.size()) + " points before the far wall";
-  front.bound = "mean < 15 % (front and width from the wall's face, width " +
-                format("%.2f m", width) + ")";
+  front.bound =
+      "mean < 15 % (front and width from the wall's face, width " + format("%.2f m", width) + ")";
   front.pass = !run.instability && !c.rows.empty() && c.mean_relative < 0.15;
   std::ostringstream d;
   d << "         T   Z (experiment)   Z (simulation)   error\n";
   for (const FrontRow& r : c.rows)
-    d << format("    %6.3f   %14.3f", r.T, r.Z_experiment)
-      << format("   %16.3f", r.Z_simulated)
+    d << format("    %6.3f   %14.3f", r.T, r.Z_experiment) << format("   %16.3f", r.Z_simulated)
       << format("   %5.1f %%\n", 100 * r.relative_error);
   if (run.instability) d << "    run became unstable at step " << run.unstable_step << "\n";
   front.detail = d.str();
   out.push_back(front);
   if (full_run) {
     CheckResult lost;
-    lost.name = "particles " + scene + " loses to the domain box in " + std::to_string(steps) + " steps";
-    lost.figure = std::to_string(run.ghosts) + " ghosts (the textbook's code had lost 14 by step 2,000, 15 by 2,100)";
+    lost.name =
+        "particles " + scene + " loses to the domain box in " + std::to_string(steps) + " steps";
+    lost.figure = std::to_string(run.ghosts) +
+                  " ghosts (the textbook's code had lost 14 by step 2,000, 15 by 2,100)";
     lost.bound = "fewer than 100 (tens is plausible, hundreds is a bug)";
     lost.pass = !run.instability && run.steps_done == steps && run.ghosts < 100;
     out.push_back(lost);

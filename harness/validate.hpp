@@ -27,7 +27,7 @@ struct ValidateOptions {
   int threads = 1;
   bool progress = false;
   std::function<void(const CheckResult&)> report;  // called as each check finishes
-  std::vector<std::string> only;                    // groups to run; empty: all
+  std::vector<std::string> only;                   // groups to run; empty: all
 };
 
 // The groups of checks, in the order they run: constants, kernels, hydrostatic, and one per
@@ -71,8 +71,8 @@ struct FrontTracker {
   std::vector<ExperimentPoint> experiment;
   std::vector<double> times, fronts;
 
-  FrontTracker(const Scene& scene, const ParticleSet& initial, const std::filesystem::path& experiment_csv,
-               std::size_t max_points);
+  FrontTracker(const Scene& scene, const ParticleSet& initial,
+               const std::filesystem::path& experiment_csv, std::size_t max_points);
   double last_time() const;  // of the experimental points in use, in seconds
   void observe(double time, const ParticleSet& state);
   FrontComparison compare() const;

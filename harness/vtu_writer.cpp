@@ -39,12 +39,23 @@ Block block(const char* vtk_type, const char* name, int components, const std::v
 std::string xml_escaped(const std::string& s) {
   std::string out;
   for (char c : s) switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   return out;
 }
@@ -94,7 +105,8 @@ void write_vtu(const std::filesystem::path& file, const ParticleSet& s, double t
     section("Cells", cells);
     out << "    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n   _";
     for (const auto* group : {&point_data, &points, &cells})
-      for (const auto& b : *group) out.write(b.bytes.data(), static_cast<std::streamsize>(b.bytes.size()));
+      for (const auto& b : *group)
+        out.write(b.bytes.data(), static_cast<std::streamsize>(b.bytes.size()));
     out << "\n  </AppendedData>\n</VTKFile>\n";
   }
   replace_file(file, out.str());
@@ -106,13 +118,15 @@ std::string frame_name(const std::string& stem, long step) {
   return stem + digits;
 }
 
-std::vector<std::filesystem::path> series_files(const std::filesystem::path& dir, const std::string& stem) {
+std::vector<std::filesystem::path> series_files(const std::filesystem::path& dir,
+                                                const std::string& stem) {
   std::vector<std::filesystem::path> found;
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) return found;
   for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
-    const bool frame = name.size() == stem.size() + 11 && name.compare(0, stem.size() + 1, stem + "_") == 0 &&
+    const bool frame = name.size() == stem.size() + 11 &&
+                       name.compare(0, stem.size() + 1, stem + "_") == 0 &&
                        name.compare(name.size() - 4, 4, ".vtu") == 0 &&
                        name.find_first_not_of("0123456789", stem.size() + 1) == name.size() - 4;
     if (frame || name == stem + ".pvd") found.push_back(e.path());
@@ -142,7 +156,8 @@ void PvdSeries::write_collection() const {
            "byte_order=\"LittleEndian\">\n  <Collection>\n";
     out << std::setprecision(10);
     for (const auto& [t, f] : entries_)
-      out << "    <DataSet timestep=\"" << t << "\" part=\"0\" file=\"" << xml_escaped(f) << "\"/>\n";
+      out << "    <DataSet timestep=\"" << t << "\" part=\"0\" file=\"" << xml_escaped(f)
+          << "\"/>\n";
     out << "  </Collection>\n</VTKFile>\n";
   }
   replace_file(pvd_, out.str());

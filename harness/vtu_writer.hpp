@@ -19,7 +19,8 @@ void write_vtu(const std::filesystem::path& file, const ParticleSet& state, doub
 std::string frame_name(const std::string& stem, long step);
 
 // The files of a series already in dir (its .pvd and frames), to refuse mixing two runs.
-std::vector<std::filesystem::path> series_files(const std::filesystem::path& dir, const std::string& stem);
+std::vector<std::filesystem::path> series_files(const std::filesystem::path& dir,
+                                                const std::string& stem);
 
 class PvdSeries {
  public:

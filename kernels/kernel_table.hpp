@@ -3,7 +3,6 @@
 
 #include <array>
 #include <cstddef>
-#include <optional>
 #include <string_view>
 
 namespace mps {
@@ -34,20 +33,30 @@ struct CostModel {
 // The time step runs them in table order; relocate copies each bucket's particles into the
 // AoSoA blocks (a no-op for layouts that have none); pressure_output is the textbook's second
 // MkPrs, run only on steps that write output.
-#define MPS_KERNELS(X)                                                                        \
-  X(bucket, "MkBkt", non_ghost, none, 0, 0, 0, 9, 0, 52)                                     \
-  X(relocate, "paper Fig. 3", non_ghost, none, 0, 0, 0, 0, 0, 104)                            \
-  X(viscosity, "VscTrm", fluid, effective, 1, 9, 12, 6, 52, 72)                              \
-  X(update1, "UpPcl1", fluid, none, 0, 0, 0, 12, 0, 124)                                     \
-  X(collision, "ChkCol", fluid, collision, 1, 9, 20, 0, 52, 72)                              \
-  X(pressure, "MkPrs", non_ghost_wet, effective, 1, 9, 3, 4, 28, 36)                         \
-  X(pressure_gradient, "PrsGrdTrm", fluid, effective, 2, 18, 12, 6, 72, 64)                  \
-  X(update2, "UpPcl2", fluid, none, 0, 0, 0, 15, 0, 124)                                     \
+#define MPS_KERNELS(X)                                                      \
+  X(bucket, "MkBkt", non_ghost, none, 0, 0, 0, 9, 0, 52)                    \
+  X(relocate, "paper Fig. 3", non_ghost, none, 0, 0, 0, 0, 0, 104)          \
+  X(viscosity, "VscTrm", fluid, effective, 1, 9, 12, 6, 52, 72)             \
+  X(update1, "UpPcl1", fluid, none, 0, 0, 0, 12, 0, 124)                    \
+  X(collision, "ChkCol", fluid, collision, 1, 9, 20, 0, 52, 72)             \
+  X(pressure, "MkPrs", non_ghost_wet, effective, 1, 9, 3, 4, 28, 36)        \
+  X(pressure_gradient, "PrsGrdTrm", fluid, effective, 2, 18, 12, 6, 72, 64) \
+  X(update2, "UpPcl2", fluid, none, 0, 0, 0, 15, 0, 124)                    \
   X(pressure_output, "MkPrs", non_ghost_wet, effective, 1, 9, 3, 4, 28, 36)
+
+// Phases: rows of the same table for work a layout does inside a kernel's call, timed in
+// rows of their own (kernels/phase.hpp) so that every kernel's row means the same work in
+// every variant. sort: a layout's reordering of its particles by bucket (read and written:
+// positions, velocities, accelerations, pressure, type, id, key); list_build: its neighbour
+// lists (a float distance test a candidate, 12 bytes of coordinates read, the index
+// written). A variant that does neither leaves them at zero; none is called by the step.
+#define MPS_PHASES(X)                               \
+  X(sort, "-", non_ghost, none, 0, 0, 0, 0, 0, 184) \
+  X(list_build, "-", fluid, effective, 1, 9, 0, 0, 12, 24)
 
 enum class Kernel : int {
 #define MPS_KERNEL_ENUM(id, ...) id,
-  MPS_KERNELS(MPS_KERNEL_ENUM)
+  MPS_KERNELS(MPS_KERNEL_ENUM) MPS_PHASES(MPS_KERNEL_ENUM)
 #undef MPS_KERNEL_ENUM
 };
 
@@ -56,31 +65,36 @@ struct KernelInfo {
   std::string_view name;
   std::string_view textbook_name;
   CostModel cost;
+  bool phase;  // timed inside another kernel's call, never called by the step
 };
 
 inline constexpr std::array kKernels = {
-#define MPS_KERNEL_INFO(id, tb, tg, rad, passes, fc, fp, fpp, bc, bp)                \
-  KernelInfo{Kernel::id, #id, tb,                                                   \
-             CostModel{Targets::tg, Radius::rad, passes, fc, fp, fpp, bc, bp}},
-    MPS_KERNELS(MPS_KERNEL_INFO)
+#define MPS_KERNEL_INFO(id, tb, tg, rad, passes, fc, fp, fpp, bc, bp) \
+  KernelInfo{Kernel::id, #id, tb,                                     \
+             CostModel{Targets::tg, Radius::rad, passes, fc, fp, fpp, bc, bp}, false},
+#define MPS_PHASE_INFO(id, tb, tg, rad, passes, fc, fp, fpp, bc, bp) \
+  KernelInfo{Kernel::id, #id, tb,                                    \
+             CostModel{Targets::tg, Radius::rad, passes, fc, fp, fpp, bc, bp}, true},
+    MPS_KERNELS(MPS_KERNEL_INFO) MPS_PHASES(MPS_PHASE_INFO)
+#undef MPS_PHASE_INFO
 #undef MPS_KERNEL_INFO
 };
 
 inline constexpr std::size_t kKernelCount = kKernels.size();
 
-constexpr const KernelInfo& info(Kernel k) { return kKernels[static_cast<std::size_t>(k)]; }
-constexpr std::string_view name(Kernel k) { return info(k).name; }
-constexpr std::size_t index(Kernel k) { return static_cast<std::size_t>(k); }
-
-inline std::optional<Kernel> kernel_from_name(std::string_view s) {
-  for (const auto& k : kKernels)
-    if (k.name == s) return k.id;
-  return std::nullopt;
+constexpr const KernelInfo& info(Kernel k) {
+  return kKernels[static_cast<std::size_t>(k)];
+}
+constexpr std::string_view name(Kernel k) {
+  return info(k).name;
+}
+constexpr std::size_t index(Kernel k) {
+  return static_cast<std::size_t>(k);
 }
 
-// The kernels of one time step, in the order of emps-algorithm.md.
+// The kernels of one time step, in the order of docs/physics.md.
 inline constexpr std::array kStepKernels = {
-    Kernel::bucket,   Kernel::relocate,          Kernel::viscosity, Kernel::update1,
+    Kernel::bucket,    Kernel::relocate, Kernel::viscosity,         Kernel::update1,
     Kernel::collision, Kernel::pressure, Kernel::pressure_gradient, Kernel::update2};
 
 }  // namespace mps

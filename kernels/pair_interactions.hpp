@@ -46,8 +46,8 @@ inline void viscosity_pair(T dist2, T re, T dux, T duy, T duz, T& sx, T& sy, T& 
 // (f = du . d > 0) removes f (1 + e) m_j / ((m_i + m_j) r^2) d from u_i'.
 // collision_mass = (1 + e) m_j / (m_i + m_j), evaluated as the textbook does.
 template <class T>
-inline void collision_pair(T dx, T dy, T dz, T dist2, T dux, T duy, T duz, T collision_mass,
-                           T& vx, T& vy, T& vz) {
+inline void collision_pair(T dx, T dy, T dz, T dist2, T dux, T duy, T duz, T collision_mass, T& vx,
+                           T& vy, T& vz) {
   T f = dux * dx + duy * dy + duz * dz;
   if (f > T(0)) {
     f *= collision_mass / dist2;
@@ -76,8 +76,7 @@ inline T pressure_of(T n, T n0, T A2, T rho) {
 
 // Pressure gradient (PrsGrdTrm): sum += (P_j - Pmin_i) d w(r) / r^2, d = x_j - x_i.
 template <class T>
-inline void pressure_gradient_pair(T dx, T dy, T dz, T dist2, T re, T dp, T& sx, T& sy,
-                                   T& sz) {
+inline void pressure_gradient_pair(T dx, T dy, T dz, T dist2, T re, T dp, T& sx, T& sy, T& sz) {
   T w = weight(std::sqrt(dist2), re);
   w *= dp / dist2;
   sx += dx * w;
@@ -86,35 +85,28 @@ inline void pressure_gradient_pair(T dx, T dy, T dz, T dist2, T re, T dp, T& sx,
 }
 
 // The same interactions written from 1/r, for variants that get 1/r from one refined
-// reciprocal square root instead of a square root and a division (or two).
+// reciprocal square root instead of a square root and a division (or two); they agree with the
+// forms above within rounding (tests/test_pair_interactions.cpp).
 template <class T>
 inline T weight_from_inverse(T inv_dist, T re) {
   return re * inv_dist - T(1);
 }
 
 template <class T>
-inline void viscosity_pair_from_inverse(T inv_dist, T re, T dux, T duy, T duz, T& sx, T& sy, T& sz) {
+inline void viscosity_pair_from_inverse(T inv_dist, T re, T dux, T duy, T duz, T& sx, T& sy,
+                                        T& sz) {
   const T w = weight_from_inverse(inv_dist, re);
   sx += dux * w;
   sy += duy * w;
   sz += duz * w;
 }
 
-template <class T>
-inline void pressure_gradient_pair_from_inverse(T dx, T dy, T dz, T inv_dist, T re, T dp, T& sx,
-                                                T& sy, T& sz) {
-  const T w = weight_from_inverse(inv_dist, re) * (dp * (inv_dist * inv_dist));
-  sx += dx * w;
-  sy += dy * w;
-  sz += dz * w;
-}
-
 // The pressure gradient in one walk: sum (P_j - Pmin) d q = sum P_j d q - Pmin sum d q with
 // q = w(r) / r^2, so Pmin (known only after the walk) enters once at the end:
 // grad = a - Pmin b with a += P_j d q, b += d q.
 template <class T>
-inline void pressure_gradient_terms_from_inverse(T dx, T dy, T dz, T inv_dist, T re, T pj, T (&a)[3],
-                                                 T (&b)[3]) {
+inline void pressure_gradient_terms_from_inverse(T dx, T dy, T dz, T inv_dist, T re, T pj,
+                                                 T (&a)[3], T (&b)[3]) {
   const T q = weight_from_inverse(inv_dist, re) * (inv_dist * inv_dist);
   const T d[3] = {dx, dy, dz};
   for (int c = 0; c < 3; ++c) {

@@ -1,11 +1,10 @@
 // Lattice sums (n0, lambda), the model coefficients A1..A3, the domain box and bucket grid.
 #include "kernels/params.hpp"
 
-#include "kernels/particles.hpp"
-
 #include <cmath>
 
 #include "kernels/pair_interactions.hpp"
+#include "kernels/particles.hpp"
 
 namespace mps {
 
@@ -68,7 +67,8 @@ Params make_params(const Physics& ph, double l0, double dt, std::array<double, 3
 std::vector<Kernel> step_kernels(const Params& p) {
   std::vector<Kernel> out;
   for (Kernel k : kStepKernels)
-    if ((k != Kernel::viscosity || p.viscosity_term) && (k != Kernel::collision || p.collision_term))
+    if ((k != Kernel::viscosity || p.viscosity_term) &&
+        (k != Kernel::collision || p.collision_term))
       out.push_back(k);
   return out;
 }

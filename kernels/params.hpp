@@ -1,4 +1,4 @@
-// Constants every kernel reads: derived once from a scene (emps-algorithm.md, "Constants").
+// Constants every kernel reads: derived once from a scene (docs/physics.md, "Constants").
 #pragma once
 
 #include <array>
@@ -10,9 +10,9 @@
 namespace mps {
 
 struct LatticeConstants {
-  double n0;      // reference number density, sum of w over the lattice neighbours
-  double lambda;  // Laplacian model coefficient, m^2
-  int neighbours; // lattice points with 0 < |r| <= re
+  double n0;       // reference number density, sum of w over the lattice neighbours
+  double lambda;   // Laplacian model coefficient, m^2
+  int neighbours;  // lattice points with 0 < |r| <= re
 };
 
 // Sums over a perfect cubic lattice of spacing l0 with the inclusive test |r|^2 <= re^2.

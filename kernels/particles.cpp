@@ -3,11 +3,11 @@
 
 #include <algorithm>
 #include <climits>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <cmath>
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 
@@ -58,12 +58,15 @@ double available_memory_bytes() {
 
 std::string with_units(double bytes) {
   char b[32];
-  std::snprintf(b, sizeof b, bytes >= 1e9 ? "%.1f GB" : "%.0f MB", bytes >= 1e9 ? bytes / 1e9 : bytes / 1e6);
+  std::snprintf(b, sizeof b, bytes >= 1e9 ? "%.1f GB" : "%.0f MB",
+                bytes >= 1e9 ? bytes / 1e9 : bytes / 1e6);
   return b;
 }
 }  // namespace
 
-void set_max_particles(long long n) { g_max_particles = n; }
+void set_max_particles(long long n) {
+  g_max_particles = n;
+}
 
 long long max_particles() {
   if (g_max_particles > 0) return g_max_particles;
@@ -99,7 +102,8 @@ SceneSize estimate_size(const Scene& s) {
     boxes.push_back(box);
     for (int a = 0; a < 3; ++a) cuts[a].push_back(box[a]), cuts[a].push_back(box[3 + a] + 1);
   }
-  for (auto& c : cuts) std::sort(c.begin(), c.end()), c.erase(std::unique(c.begin(), c.end()), c.end());
+  for (auto& c : cuts)
+    std::sort(c.begin(), c.end()), c.erase(std::unique(c.begin(), c.end()), c.end());
   for (std::size_t i = 0; i + 1 < cuts[0].size(); ++i)
     for (std::size_t j = 0; j + 1 < cuts[1].size(); ++j)
       for (std::size_t k = 0; k + 1 < cuts[2].size(); ++k) {
@@ -119,7 +123,8 @@ SceneSize estimate_size(const Scene& s) {
   double buckets = 1;
   for (double e : extents) buckets *= std::floor(e / edge) + 3;
   size.buckets = buckets < 9e18 ? static_cast<long long>(buckets) : LLONG_MAX;
-  size.bytes = kBaseBytes + kBytesPerParticle * static_cast<double>(size.particles()) + kBytesPerBucket * buckets;
+  size.bytes = kBaseBytes + kBytesPerParticle * static_cast<double>(size.particles()) +
+               kBytesPerBucket * buckets;
   return size;
 }
 
@@ -134,18 +139,20 @@ void check_scene_size(const Scene& s) {
   auto check = [&](const std::optional<long>& want, long long got, const char* key) {
     if (want && *want != got)
       throw SceneError(file, std::string("expect.") + key,
-                       "the geometry makes " + std::to_string(got) + " " + key + " particles, the scene expects " +
-                           std::to_string(*want));
+                       "the geometry makes " + std::to_string(got) + " " + key +
+                           " particles, the scene expects " + std::to_string(*want));
   };
   check(s.expect_fluid, size.fluid, "fluid");
   check(s.expect_wall, size.wall, "wall");
   if (size.particles() > 2147483647LL) refuse("more than 2^31 - 1 particles cannot be indexed");
-  if (size.buckets > 2147483647LL) refuse("more than 2^31 - 1 buckets cannot be indexed (a smaller headroom_layers helps)");
+  if (size.buckets > 2147483647LL)
+    refuse("more than 2^31 - 1 buckets cannot be indexed (a smaller headroom_layers helps)");
   if (size.particles() > max_particles())
     refuse("more than the limit of " + std::to_string(max_particles()) +
            " particles (raise it with mps --max-particles N or MPS_MAX_PARTICLES)");
   if (const double avail = available_memory_bytes(); avail > 0 && size.bytes > avail)
-    refuse("about " + with_units(size.bytes) + " of memory, and this machine has " + with_units(avail) + " available");
+    refuse("about " + with_units(size.bytes) + " of memory, and this machine has " +
+           with_units(avail) + " available");
 }
 
 ParticleSet generate_particles(const Scene& s) {
@@ -162,15 +169,14 @@ ParticleSet generate_particles(const Scene& s) {
     for (int iy = 0; iy < ny; ++iy)
       for (int ix = 0; ix < nx; ++ix) {
         int type = kGhost;
-        bool wall = ix < layers || ix >= n[0] + layers || iy < layers ||
-                    iy >= n[1] + layers || iz < layers ||
-                    (s.closed_top && iz >= n[2] + layers);
+        bool wall = ix < layers || ix >= n[0] + layers || iy < layers || iy >= n[1] + layers ||
+                    iz < layers || (s.closed_top && iz >= n[2] + layers);
         if (wall) {
           type = kWall;
         } else {
           for (const IndexRange& c : columns)
-            if (ix >= c.lo[0] && ix <= c.hi[0] && iy >= c.lo[1] && iy <= c.hi[1] &&
-                iz >= c.lo[2] && iz <= c.hi[2])
+            if (ix >= c.lo[0] && ix <= c.hi[0] && iy >= c.lo[1] && iy <= c.hi[1] && iz >= c.lo[2] &&
+                iz <= c.hi[2])
               type = kFluid;
         }
         if (type == kGhost) continue;
@@ -186,10 +192,12 @@ ParticleSet generate_particles(const Scene& s) {
 
   // The estimate that let this run is exact: a difference is a bug in one of the two.
   const SceneSize size = estimate_size(s);
-  if (size.fluid != static_cast<long long>(p.count(kFluid)) || size.wall != static_cast<long long>(p.count(kWall)))
+  if (size.fluid != static_cast<long long>(p.count(kFluid)) ||
+      size.wall != static_cast<long long>(p.count(kWall)))
     throw std::logic_error("estimate_size counted " + std::to_string(size.fluid) + " fluid and " +
                            std::to_string(size.wall) + " wall particles, generation made " +
-                           std::to_string(p.count(kFluid)) + " and " + std::to_string(p.count(kWall)));
+                           std::to_string(p.count(kFluid)) + " and " +
+                           std::to_string(p.count(kWall)));
   return p;
 }
 

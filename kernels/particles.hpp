@@ -38,7 +38,7 @@ long long max_particles();
 // block disagrees with the counts. Called before every generation and parameter set-up.
 void check_scene_size(const Scene& scene);
 
-// Lattice generation on integer indices (emps-algorithm.md, "Particle generation").
+// Lattice generation on integer indices (docs/physics.md, "Particle generation and scenes").
 // Throws SceneError when the scene is too large or its expect block disagrees.
 ParticleSet generate_particles(const Scene& scene);
 

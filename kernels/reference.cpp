@@ -9,14 +9,22 @@ namespace mps::reference {
 
 namespace {
 using Vec = Eigen::Vector3d;
-Eigen::Map<Vec> at(std::vector<double>& v, int i) { return Eigen::Map<Vec>(&v[3 * i]); }
+Eigen::Map<Vec> at(std::vector<double>& v, int i) {
+  return Eigen::Map<Vec>(&v[3 * i]);
+}
 Eigen::Map<const Vec> at(const std::vector<double>& v, int i) {
   return Eigen::Map<const Vec>(&v[3 * i]);
 }
-int size(const ParticleSet& s) { return static_cast<int>(s.size()); }
-double w(double r, double re) { return re / r - 1.0; }
+int size(const ParticleSet& s) {
+  return static_cast<int>(s.size());
+}
+double w(double r, double re) {
+  return re / r - 1.0;
+}
 // The separation floor of kernels/pair_interactions.hpp: |d|^2, never below min_dist2.
-double r2_of(const Vec& d, const Params& p) { return std::max(d.squaredNorm(), p.min_dist2); }
+double r2_of(const Vec& d, const Params& p) {
+  return std::max(d.squaredNorm(), p.min_dist2);
+}
 
 void ghost_if_outside(ParticleSet& s, const Params& p, int i) {
   Vec x = at(s.pos, i);
@@ -43,7 +51,8 @@ void viscosity(ParticleSet& s, const Params& p) {
     if (s.type[i] != kFluid) continue;
     Vec sum = Vec::Zero();
     for (int j : neighbours(s, i, p.re2))
-      sum += (at(s.vel, j) - at(s.vel, i)) * w(std::sqrt(r2_of(at(s.pos, j) - at(s.pos, i), p)), p.re);
+      sum +=
+          (at(s.vel, j) - at(s.vel, i)) * w(std::sqrt(r2_of(at(s.pos, j) - at(s.pos, i), p)), p.re);
     at(s.acc, i) = p.A1 * sum;
   }
 }
@@ -80,7 +89,8 @@ void pressure(ParticleSet& s, const Params& p) {
   for (int i = 0; i < size(s); ++i) {
     if (s.type[i] == kGhost) continue;
     double n = 0.0;
-    for (int j : neighbours(s, i, p.re2)) n += w(std::sqrt(r2_of(at(s.pos, j) - at(s.pos, i), p)), p.re);
+    for (int j : neighbours(s, i, p.re2))
+      n += w(std::sqrt(r2_of(at(s.pos, j) - at(s.pos, i), p)), p.re);
     s.prs[i] = n > p.n0 ? p.density * p.A2 * (n - p.n0) : 0.0;
   }
 }
@@ -143,8 +153,7 @@ Cloud make_cloud(const CloudSpec& c) {
     for (int iz = 0; iz < c.nz; ++iz)
       for (int iy = 0; iy < c.ny; ++iy)
         for (int ix = 0; ix < c.nx; ++ix)
-          points.push_back(l0 * Vec(ix, iy, iz) +
-                           c.jitter * l0 * random_vec());
+          points.push_back(l0 * Vec(ix, iy, iz) + c.jitter * l0 * random_vec());
   }
   const int n = static_cast<int>(points.size());
   s.resize(n);

@@ -13,7 +13,7 @@ namespace mps::reference {
 // Indices j != i, not ghosts, with |x_j - x_i|^2 < radius2, ascending.
 std::vector<int> neighbours(const ParticleSet& s, int i, double radius2);
 
-// Each applies one kernel of emps-algorithm.md to the state, in place.
+// Each applies one kernel of docs/physics.md to the state, in place.
 void viscosity(ParticleSet& s, const Params& p);
 void update1(ParticleSet& s, const Params& p);
 void collision(ParticleSet& s, const Params& p);
@@ -27,9 +27,9 @@ void update2(ParticleSet& s, const Params& p);
 struct CloudSpec {
   int nx = 10, ny = 8, nz = 9;  // lattice extent
   int wall_layers = 2;
-  double jitter = 0.0;          // fraction of l0
+  double jitter = 0.0;  // fraction of l0
   bool random = false;
-  double speed = 0.5;           // m/s scale of random velocities
+  double speed = 0.5;  // m/s scale of random velocities
   std::uint64_t seed = 1;
 };
 struct Cloud {

@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -28,8 +28,8 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i)
     for (std::size_t j = 1; j <= b.size(); ++j) {
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1,
-                          d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      d[i][j] = std::min(
+          {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
       if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
         d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
@@ -73,7 +73,8 @@ class ObjectReader {
     if (!std::isfinite(d) || !ok(d)) fail(key(k), rule + " (got " + fmt(d) + ")");
     // Squares and products of scene numbers must stay finite (c^2, re^2 / l0^2, ...).
     if (std::abs(d) > kLargestNumber || (d != 0 && std::abs(d) < 1 / kLargestNumber))
-      fail(key(k), "is out of range: magnitudes from 1e-100 to 1e100 are accepted (got " + fmt(d) + ")");
+      fail(key(k),
+           "is out of range: magnitudes from 1e-100 to 1e100 are accepted (got " + fmt(d) + ")");
     return d;
   }
   double number_or(const std::string& k, double fallback, const std::function<bool(double)>& ok,
@@ -88,7 +89,8 @@ class ObjectReader {
       fail(key(k), "is out of range: at most 2^31 - 1 (got " + v.dump() + ")");
     long n = v.get<long>();
     if (n < lo) fail(key(k), rule + " (got " + std::to_string(n) + ")");
-    if (n > kMaxCount) fail(key(k), "is out of range: at most 2^31 - 1 (got " + std::to_string(n) + ")");
+    if (n > kMaxCount)
+      fail(key(k), "is out of range: at most 2^31 - 1 (got " + std::to_string(n) + ")");
     return n;
   }
   std::string string(const std::string& k) {
@@ -99,13 +101,13 @@ class ObjectReader {
   bool boolean_or(const std::string& k, bool fallback) {
     if (!has(k)) return fallback;
     const json& v = j_.at(k);
-    if (!v.is_boolean()) fail(key(k), "must be true or false (got " + std::string(v.type_name()) + ")");
+    if (!v.is_boolean())
+      fail(key(k), "must be true or false (got " + std::string(v.type_name()) + ")");
     return v.get<bool>();
   }
   std::array<double, 3> vec3(const std::string& k) {
     const json& v = get(k);
-    if (!v.is_array() || v.size() != 3)
-      fail(key(k), "must be an array of 3 numbers [x, y, z]");
+    if (!v.is_array() || v.size() != 3) fail(key(k), "must be an array of 3 numbers [x, y, z]");
     std::array<double, 3> out{};
     for (int a = 0; a < 3; ++a) {
       if (!v[a].is_number() || !std::isfinite(v[a].get<double>()) ||
@@ -146,10 +148,13 @@ class ObjectReader {
 
 std::string scene_name_problem(const std::string& name) {
   if (name.size() > kMaxSceneName)
-    return "must be at most " + std::to_string(kMaxSceneName) + " characters (got " + std::to_string(name.size()) + ")";
+    return "must be at most " + std::to_string(kMaxSceneName) + " characters (got " +
+           std::to_string(name.size()) + ")";
   for (char c : name)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
-      return std::string("names output files, so it may hold only letters, digits, '_', '-' and '.' (got '") +
+      return std::string(
+                 "names output files, so it may hold only letters, digits, '_', '-' and '.' (got "
+                 "'") +
              c + "' in \"" + name + "\")";
   if (!std::isalnum(static_cast<unsigned char>(name[0])))
     return "must start with a letter or digit (got \"" + name + "\")";
@@ -171,8 +176,12 @@ long exact_multiple(double value, double unit) {
 
 }  // namespace
 
-long Scene::steps() const { return exact_multiple(end_time, dt); }
-long Scene::output_every() const { return exact_multiple(output_interval, dt); }
+long Scene::steps() const {
+  return exact_multiple(end_time, dt);
+}
+long Scene::output_every() const {
+  return exact_multiple(output_interval, dt);
+}
 std::array<int, 3> Scene::cells() const {
   return {static_cast<int>(exact_multiple(tank[0], spacing)),
           static_cast<int>(exact_multiple(tank[1], spacing)),
@@ -214,7 +223,8 @@ Scene parse_scene(const std::string& text, const std::string& file) {
   } catch (const json::exception& e) {  // e.g. 1e400: a number a double cannot hold
     std::string key;
     for (const auto& k : path) key += (key.empty() ? "" : ".") + k;
-    throw SceneError(file, key.empty() ? "(syntax)" : key, std::string("number out of range: ") + e.what());
+    throw SceneError(file, key.empty() ? "(syntax)" : key,
+                     std::string("number out of range: ") + e.what());
   }
   if (!duplicate.empty()) throw SceneError(file, duplicate, "appears twice in the same object");
   ObjectReader r(root, "", file);
@@ -232,8 +242,9 @@ Scene parse_scene(const std::string& text, const std::string& file) {
     for (int a = 0; a < 3; ++a) {
       s.tank[a] = t.number(names[a], positive, "must be > 0");
       if (s.tank[a] / s.spacing > kMaxLatticeCells)
-        t.fail(t.key(names[a]), "holds " + fmt(s.tank[a] / s.spacing) + " spacings (" + fmt(s.spacing) +
-                                    " m): more than " + std::to_string(kMaxLatticeCells) + " along one axis");
+        t.fail(t.key(names[a]), "holds " + fmt(s.tank[a] / s.spacing) + " spacings (" +
+                                    fmt(s.spacing) + " m): more than " +
+                                    std::to_string(kMaxLatticeCells) + " along one axis");
       if (exact_multiple(s.tank[a], s.spacing) < 1)
         t.fail(t.key(names[a]), "must be a whole number of spacings (" + fmt(s.spacing) +
                                     " m), got " + fmt(s.tank[a] / s.spacing));
@@ -249,7 +260,8 @@ Scene parse_scene(const std::string& text, const std::string& file) {
   }
 
   s.wall_layers = static_cast<int>(r.integer("wall_layers", 1, "must be at least 1"));
-  if (s.wall_layers > 10) r.fail("wall_layers", "must be at most 10 (got " + std::to_string(s.wall_layers) + ")");
+  if (s.wall_layers > 10)
+    r.fail("wall_layers", "must be at most 10 (got " + std::to_string(s.wall_layers) + ")");
   if (r.has("headroom_layers")) {
     s.headroom_layers = static_cast<int>(r.integer("headroom_layers", 0, "must be >= 0"));
     if (s.headroom_layers > 1000) r.fail("headroom_layers", "must be at most 1000");
@@ -275,7 +287,8 @@ Scene parse_scene(const std::string& text, const std::string& file) {
       for (int a = 0; a < 3; ++a) {
         // The same index rule as the generator: the box must hold at least one lattice point.
         const double lo = std::ceil(box.min[a] / s.spacing - 1e-9);
-        const double hi = std::min(std::floor(box.max[a] / s.spacing + 1e-9), s.tank[a] / s.spacing - 1.0 + 1e-9);
+        const double hi =
+            std::min(std::floor(box.max[a] / s.spacing + 1e-9), s.tank[a] / s.spacing - 1.0 + 1e-9);
         if (lo > hi)
           b.fail(b.key("max"), std::string("column holds no lattice point on ") + axis[a] +
                                    " (spacing " + fmt(s.spacing) + " m)");
@@ -288,8 +301,10 @@ Scene parse_scene(const std::string& text, const std::string& file) {
     ObjectReader t = r.object("time");
     s.dt = t.number("dt", positive, "must be > 0");
     s.end_time = t.number("end", positive, "must be > 0");
-    if (s.end_time / s.dt > 1e12) t.fail(t.key("end"), "is more than 1e12 time steps (dt = " + fmt(s.dt) + " s)");
-    if (s.steps() < 1) t.fail(t.key("end"), "must be a whole number of time steps (dt = " + fmt(s.dt) + " s)");
+    if (s.end_time / s.dt > 1e12)
+      t.fail(t.key("end"), "is more than 1e12 time steps (dt = " + fmt(s.dt) + " s)");
+    if (s.steps() < 1)
+      t.fail(t.key("end"), "must be a whole number of time steps (dt = " + fmt(s.dt) + " s)");
     s.output_interval = t.number("output_interval", positive, "must be > 0");
     if (s.output_every() < 1)
       t.fail(t.key("output_interval"),
@@ -305,20 +320,20 @@ Scene parse_scene(const std::string& text, const std::string& file) {
         p.number_or("kinematic_viscosity", ph.kinematic_viscosity, non_negative, "must be >= 0");
     ph.density = p.number_or("density", ph.density, positive, "must be > 0");
     if (p.has("gravity")) ph.gravity = p.vec3("gravity");
-    ph.radius_ratio = p.number_or("radius_ratio", ph.radius_ratio,
-                                  [](double v) { return v > 1.0 && v <= 8.0; },
-                                  "must be > 1 (and at most 8)");
+    ph.radius_ratio = p.number_or(
+        "radius_ratio", ph.radius_ratio, [](double v) { return v > 1.0 && v <= 8.0; },
+        "must be > 1 (and at most 8)");
     double re = ph.radius_ratio;
-    ph.collision_ratio = p.number_or("collision_ratio", ph.collision_ratio,
-                                     [re](double v) { return v > 0.0 && v < re; },
-                                     "must be > 0 and below radius_ratio");
-    ph.restitution = p.number_or("restitution", ph.restitution,
-                                 [](double v) { return v >= 0.0 && v <= 1.0; },
-                                 "must be within [0, 1]");
+    ph.collision_ratio = p.number_or(
+        "collision_ratio", ph.collision_ratio, [re](double v) { return v > 0.0 && v < re; },
+        "must be > 0 and below radius_ratio");
+    ph.restitution = p.number_or(
+        "restitution", ph.restitution, [](double v) { return v >= 0.0 && v <= 1.0; },
+        "must be within [0, 1]");
     // Particles move between the bucket build and the last neighbour kernel of a step.
-    ph.bucket_margin = p.number_or("bucket_margin", ph.bucket_margin,
-                                   [](double v) { return v > 0.0 && v <= 10.0; },
-                                   "must be > 0 (particles move after the bucket build) and <= 10");
+    ph.bucket_margin = p.number_or(
+        "bucket_margin", ph.bucket_margin, [](double v) { return v > 0.0 && v <= 10.0; },
+        "must be > 0 (particles move after the bucket build) and <= 10");
     ph.skip_dry_walls = p.boolean_or("skip_dry_walls", ph.skip_dry_walls);
     if (p.has("terms")) {
       ObjectReader t = p.object("terms");

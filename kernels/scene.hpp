@@ -19,8 +19,8 @@ class SceneError : public std::runtime_error {
 
 // Input bounds: numbers whose squares stay finite, counts an int holds, file-safe names.
 inline constexpr double kLargestNumber = 1e100;
-inline constexpr long kMaxCount = 2147483647;          // 2^31 - 1
-inline constexpr double kMaxLatticeCells = 1e6;        // spacings along one tank axis
+inline constexpr long kMaxCount = 2147483647;    // 2^31 - 1
+inline constexpr double kMaxLatticeCells = 1e6;  // spacings along one tank axis
 inline constexpr std::size_t kMaxSceneName = 64;
 
 // Empty when name is safe as a file name (it names output frames): 1 to 64 of letters, digits,
@@ -31,15 +31,15 @@ struct Box {
   std::array<double, 3> min{}, max{};
 };
 
-struct Physics {  // textbook values unless the scene overrides them
-  double sound_speed = 22.0;             // c, m/s
-  double kinematic_viscosity = 1.0e-6;   // nu, m^2/s
-  double density = 1000.0;               // rho, fluid and wall, kg/m^3
+struct Physics {                        // textbook values unless the scene overrides them
+  double sound_speed = 22.0;            // c, m/s
+  double kinematic_viscosity = 1.0e-6;  // nu, m^2/s
+  double density = 1000.0;              // rho, fluid and wall, kg/m^3
   std::array<double, 3> gravity{0.0, 0.0, -9.8};
-  double radius_ratio = 2.1;             // re / l0
-  double collision_ratio = 0.9;          // rlim / l0
-  double restitution = 0.2;              // e; the textbook's COL is 1 + e
-  double bucket_margin = 0.1;            // bucket edge = re (1 + margin)
+  double radius_ratio = 2.1;     // re / l0
+  double collision_ratio = 0.9;  // rlim / l0
+  double restitution = 0.2;      // e; the textbook's COL is 1 + e
+  double bucket_margin = 0.1;    // bucket edge = re (1 + margin)
   // Terms a scene may switch off ("terms": {"viscosity": false}); an off term's kernel is not
   // run at all. Gravity, pressure and the updates are the scheme itself and always on.
   bool viscosity_term = true;
@@ -56,8 +56,8 @@ struct Scene {
   std::array<double, 3> tank{};  // interior length (x), width (y), height (z), m
   bool closed_top = false;       // a lid of wall layers on top of the tank
   int wall_layers = 0;
-  int headroom_layers = 30;      // domain box extends this many l0 above the tank
-  std::vector<Box> columns;      // water, as boxes inside the tank (tank coordinates)
+  int headroom_layers = 30;  // domain box extends this many l0 above the tank
+  std::vector<Box> columns;  // water, as boxes inside the tank (tank coordinates)
   // Where the tank's inner lower corner sits in space (default the origin): moves the whole
   // scene, particles and domain box, to test that precision does not depend on position.
   std::array<double, 3> origin{};
@@ -65,8 +65,8 @@ struct Scene {
   Physics physics;
   std::optional<long> expect_fluid, expect_wall;  // counts the generator must reproduce
 
-  long steps() const;         // end_time / dt, exact
-  long output_every() const;  // output_interval / dt, exact
+  long steps() const;                // end_time / dt, exact
+  long output_every() const;         // output_interval / dt, exact
   std::array<int, 3> cells() const;  // tank / spacing, exact: Nx, Ny, Nz
 };
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # make test-arm64's runs: the aarch64 build's checks and tests under qemu-user, once per emulated CPU.
 # Usage: tests/arm64_qemu.sh BUILD_DIR [JOBS]. Each CPU setting names the Highway target that
-# nlist_hwy must choose there (Highway 1.0.3 on qemu 7.2's `max`, which has SVE2), so a run on
+# every Highway variant must choose there (Highway 1.0.3 on qemu 7.2's `max`, which has SVE2), so a run on
 # another target than the one meant fails instead of passing on NEON.
 set -euo pipefail
 build=$(cd "${1:?usage: tests/arm64_qemu.sh BUILD_DIR [JOBS]}" && pwd)
@@ -31,13 +31,18 @@ run() {
   export QEMU_CPU=$cpu
   echo "=== qemu-aarch64 -cpu $cpu"
   mps list | awk '/^[a-z]/ { name = $1 } /Highway target:/ { print name ":" $0 }'
-  local chosen
+  # Every dispatched variant (those `mps list --json` gives targets) must have chosen it.
+  local chosen name target
   chosen=$(mps list --json | python3 -c 'import json, sys
-print(next(v["target"] for v in json.load(sys.stdin)["variants"] if v["name"] == "nlist_hwy"))')
-  if [ "$chosen" != "$want" ]; then
-    echo "FAIL: under -cpu $cpu nlist_hwy chose the Highway target $chosen, not $want"
-    exit 1
-  fi
+for v in json.load(sys.stdin)["variants"]:
+    if "targets" in v: print(v["name"], v["target"])')
+  [ -n "$chosen" ] || { echo "FAIL: mps list names no Highway variant"; exit 1; }
+  while read -r name target; do
+    if [ "$target" != "$want" ]; then
+      echo "FAIL: under -cpu $cpu $name chose the Highway target $target, not $want"
+      exit 1
+    fi
+  done <<< "$chosen"
   # shellcheck disable=SC2086  # word lists on purpose
   mps check --scene hydrostatic --steps 10 --threads 1,2 $check_args
   # shellcheck disable=SC2086

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Kernel objects must define no weak (COMDAT) code built for a wider instruction set: the
 # linker could pick such a copy for baseline callers and crash a CPU without it.
-# AVX-512 kernel objects: no weak symbols at all (each variant's variant.cpp and state.cpp are
-# baseline by convention). With --dispatched (Highway objects, which hold baseline code too):
+# AVX-512 kernel objects: no weak symbols at all (mps_add_variant passes only the kernel
+# objects, not the folder's baseline ones). With --dispatched (Highway objects, which hold baseline code too):
 # no weak function may contain a VEX or EVEX instruction (v-prefixed: AVX and later), or in
 # aarch64 objects an SVE one (z or p registers, or the vector-length instructions).
 # NM and OBJDUMP name the binutils for the objects' architecture (default nm, objdump).
@@ -14,7 +14,6 @@ if [ "${1:-}" = --dispatched ]; then dispatched=1; shift; fi
 bad=0
 checked=0
 for obj in "$@"; do
-  case "$(basename "$obj")" in variant.cpp.o | state.cpp.o) [ $dispatched = 1 ] || continue ;; esac
   checked=$((checked + 1))
   weak=$("$NM" --defined-only "$obj" | awk '$2 ~ /^[WVu]$/ && $3 !~ /^DW\.ref\.__gxx_personality_v0$/ {print $3}')
   [ -n "$weak" ] || continue

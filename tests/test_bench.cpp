@@ -1,8 +1,12 @@
-// The bench plan's default thread list and the cost-model counts behind its rates.
+// The run plan (bench and check alike), the default thread list, and the cost-model counts
+// behind the bench's rates.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include "harness/bench.hpp"
 #include "harness/cost_model.hpp"
+#include "harness/plan.hpp"
 #include "kernels/reference.hpp"
 #include "tests/test_helpers.hpp"
 #include "variants/registry.hpp"
@@ -15,6 +19,55 @@ TEST(Bench, DefaultThreadList) {
   EXPECT_EQ(default_thread_list(2), (std::vector<int>{1, 2}));
   EXPECT_EQ(default_thread_list(6), (std::vector<int>{1, 2, 4, 6}));
   EXPECT_EQ(default_thread_list(32), (std::vector<int>{1, 2, 4, 8, 16, 32}));
+}
+
+// Repeats round-robin over the configurations; a serial variant once, at 1 thread, whatever
+// the thread list.
+TEST(Plan, ExpandsVariantsTuningsThreadsAndRepeats) {
+  PlanRequest q;
+  q.variants = {"aos_serial", "aos_omp"};
+  q.tunings = {"static", "dynamic,64"};
+  q.threads = {1, 2};
+  q.repeats = 2;
+  const Plan plan = make_plan(q);
+  std::vector<std::string> labels;
+  for (const SolverChoice& c : plan.configurations) labels.push_back(c.label());
+  std::vector<std::string> sorted = labels;  // the variants come in the registry's order
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(sorted,
+            (std::vector<std::string>{"aos_omp/dynamic,64/threads:1",
+                                      "aos_omp/dynamic,64/threads:2", "aos_omp/static/threads:1",
+                                      "aos_omp/static/threads:2", "aos_serial/none/threads:1"}));
+  ASSERT_EQ(plan.runs.size(), 2 * labels.size());
+  for (std::size_t i = 0; i < plan.runs.size(); ++i) {
+    EXPECT_EQ(plan.runs[i].repeat, static_cast<int>(i / labels.size()));
+    EXPECT_EQ(plan.runs[i].choice.label(), labels[i % labels.size()]);
+  }
+}
+
+TEST(Plan, DefaultsDifferForBenchAndCheck) {
+  PlanRequest bench;
+  bench.variants = {"aos_omp"};
+  bench.threads = {2};
+  const Plan one = make_plan(bench);
+  ASSERT_EQ(one.configurations.size(), 1u);
+  EXPECT_EQ(one.configurations[0].tuning.name(),
+            default_tuning_of(find_variant("aos_omp")->info).name());
+  PlanRequest check = bench;
+  check.every_tuning_by_default = true;
+  EXPECT_EQ(make_plan(check).configurations.size(), tunings_of(*find_variant("aos_omp")).size());
+}
+
+TEST(Plan, RefusesUnknownNames) {
+  PlanRequest q;
+  q.threads = {1};
+  q.variants = {"no_such_variant"};
+  EXPECT_THROW(make_plan(q), BadInput);
+  q.variants = {};
+  q.tunings = {"dynamic,65"};
+  EXPECT_THROW(make_plan(q), BadInput);
+  q.tunings = {"none"};  // the serial variants' own, not a schedule to ask for
+  EXPECT_THROW(make_plan(q), BadInput);
 }
 
 TEST(CostModel, PairCountsMatchBruteForce) {
@@ -36,7 +89,8 @@ TEST(CostModel, PairCountsMatchBruteForce) {
   EXPECT_EQ(counts[index(Kernel::collision)].pairs, fluid_collisions);
   EXPECT_GT(counts[index(Kernel::pressure)].candidates, all_pairs);
   EXPECT_EQ(counts[index(Kernel::update1)].particles, c.state.count(kFluid));
-  EXPECT_GT(counts[index(Kernel::pressure_gradient)].flops(), counts[index(Kernel::viscosity)].flops());
+  EXPECT_GT(counts[index(Kernel::pressure_gradient)].flops(),
+            counts[index(Kernel::viscosity)].flops());
 }
 
 }  // namespace
@@ -53,7 +107,8 @@ TEST(KernelBenchmarks, RepeatedKernelsDoNotDrift) {
   const ParticleSet initial = generate_particles(scene);
   for (const test::Runnable& r : test::runnable_variants()) {
     const VariantEntry& v = *r.v;
-    auto solver = v.make(params, SolverOptions{2, v.info.tunable ? kDefaultTuning : kSerialTuning, 0, r.isa});
+    auto solver =
+        v.make(params, SolverOptions{2, v.info.tunable ? kDefaultTuning : kSerialTuning, 0, r.isa});
     solver->load(initial);
     for (int step = 0; step < 5; ++step)
       for (Kernel k : kStepKernels) solver->run(k);

@@ -35,10 +35,13 @@ TEST(Check, EveryAvailableVariantAgreesAtOneAndTwoThreads) {
     for (int threads : {1, 2}) {
       if (!v.info.tunable && threads > 1) continue;
       for (const char* tuning : {"static", "dynamic,1", "guided"}) {
-        const SolverChoice choice = resolve_choice(std::string(v.info.name), v.info.tunable ? tuning : "", threads, r.isa);
-        const StateDifference d = compare_states(ref, run_steps(choice, c.params, c.initial, 20), c.params.l0);
-        EXPECT_TRUE(within(d, CheckTolerances::for_steps(20, v.info.precision))) << choice.label() << ": pos " << d.position_l0
-                                                  << " vel " << d.velocity << " prs " << d.pressure;
+        const SolverChoice choice =
+            resolve_choice(std::string(v.info.name), v.info.tunable ? tuning : "", threads, r.isa);
+        const StateDifference d =
+            compare_states(ref, run_steps(choice, c.params, c.initial, 20), c.params.l0);
+        EXPECT_TRUE(within(d, CheckTolerances::for_steps(20, v.info.precision)))
+            << choice.label() << ": pos " << d.position_l0 << " vel " << d.velocity << " prs "
+            << d.pressure;
         ++compared;
         if (!v.info.tunable) break;
       }
@@ -65,7 +68,8 @@ int central_fluid(const ParticleSet& s) {
   double best_d = 1e300;
   for (std::size_t i = 0; i < s.size(); ++i)
     if (s.type[i] == kFluid) {
-      const double d = std::hypot(s.pos[3 * i] - 0.15, s.pos[3 * i + 1] - 0.1, s.pos[3 * i + 2] - 0.15);
+      const double d =
+          std::hypot(s.pos[3 * i] - 0.15, s.pos[3 * i + 1] - 0.1, s.pos[3 * i + 2] - 0.15);
       if (d < best_d) best_d = d, best = static_cast<int>(i);
     }
   return best;
@@ -89,7 +93,8 @@ TEST(Check, FlagsADroppedViscosityLaneInOneStep) {
     const int j = shares[shares.size() / 2].second;
     const double w = p.re / std::sqrt(std::pow(s.pos[3 * j] - s.pos[3 * i], 2) +
                                       std::pow(s.pos[3 * j + 1] - s.pos[3 * i + 1], 2) +
-                                      std::pow(s.pos[3 * j + 2] - s.pos[3 * i + 2], 2)) - 1.0;
+                                      std::pow(s.pos[3 * j + 2] - s.pos[3 * i + 2], 2)) -
+                     1.0;
     for (int a = 0; a < 3; ++a) {
       const double da = -p.A1 * (s.vel[3 * j + a] - s.vel[3 * i + a]) * w;
       s.vel[3 * i + a] += da * p.dt;
@@ -110,7 +115,8 @@ TEST(Check, FlagsAWrongNeighbourInPressure) {
     for (int j : reference::neighbours(s, i, p.re2)) {
       if (s.type[j] != kFluid) continue;
       const double dz = s.pos[3 * i + 2] - s.pos[3 * j + 2];
-      const double r2 = std::pow(s.pos[3 * i] - s.pos[3 * j], 2) + std::pow(s.pos[3 * i + 1] - s.pos[3 * j + 1], 2) + dz * dz;
+      const double r2 = std::pow(s.pos[3 * i] - s.pos[3 * j], 2) +
+                        std::pow(s.pos[3 * i + 1] - s.pos[3 * j + 1], 2) + dz * dz;
       s.vel[3 * j + 2] += p.A3 / p.density * dp * dz * (p.re / std::sqrt(r2) - 1.0) / r2 * p.dt;
       break;
     }

@@ -28,7 +28,8 @@ Params box_params(double dt = 5e-4) {
   return make_params(Physics{}, l0, dt, {0.0, 0.0, 0.0}, {10 * l0, 10 * l0, 10 * l0});
 }
 
-void add(ParticleSet& s, int type, double x, double y, double z, double u = 0, double v = 0, double w = 0) {
+void add(ParticleSet& s, int type, double x, double y, double z, double u = 0, double v = 0,
+         double w = 0) {
   s.type.push_back(type);
   s.pos.insert(s.pos.end(), {x, y, z});
   s.vel.insert(s.vel.end(), {u, v, w});
@@ -56,13 +57,15 @@ void expect_all_variants_agree(const Case& c, long steps, const char* what) {
     for (int threads : {1, 2}) {
       if (!v.info.tunable && threads > 1) continue;
       for (int capacity : {0, 8}) {
-        const SolverChoice choice = resolve_choice(std::string(v.info.name), v.info.tunable ? "dynamic,1" : "", threads, r.isa);
+        const SolverChoice choice = resolve_choice(
+            std::string(v.info.name), v.info.tunable ? "dynamic,1" : "", threads, r.isa);
         const ParticleSet got = run_steps(choice, c.params, c.state, steps, capacity);
         EXPECT_TRUE(all_finite(got)) << what << ": " << choice.label();
         const StateDifference d = compare_states(ref, got, c.params.l0);
         EXPECT_TRUE(within(d, CheckTolerances::for_steps(steps, v.info.precision)))
-            << what << ": " << choice.label() << " capacity " << capacity << ": pos " << d.position_l0
-            << " vel " << d.velocity << " prs " << d.pressure << " ghosts equal " << d.ghosts_equal;
+            << what << ": " << choice.label() << " capacity " << capacity << ": pos "
+            << d.position_l0 << " vel " << d.velocity << " prs " << d.pressure << " ghosts equal "
+            << d.ghosts_equal;
         ++compared;
       }
     }
@@ -79,7 +82,8 @@ TEST(Extremes, SingleParticleFallsAsSemiImplicitEuler) {
   const long steps = 200;  // 0.1 s: it falls 4.9 cm of the 18 cm available
   for (const test::Runnable& r : test::runnable_variants()) {
     const VariantEntry& v = *r.v;
-    const ParticleSet s = run_steps(resolve_choice(std::string(v.info.name), "", 1, r.isa), c.params, c.state, steps);
+    const ParticleSet s =
+        run_steps(resolve_choice(std::string(v.info.name), "", 1, r.isa), c.params, c.state, steps);
     const double g = c.params.gravity[2], dt = c.params.dt;
     const double w = steps * g * dt, z = z0 + g * dt * dt * steps * (steps + 1) / 2.0;
     const double tol = 1e-13 * precision_scale(v.info.precision);
@@ -88,7 +92,8 @@ TEST(Extremes, SingleParticleFallsAsSemiImplicitEuler) {
     EXPECT_EQ(s.vel[0], 0.0);
     // Untouched: x stays as stored (fp32 stores it in float).
     const double x0 = 5 * c.params.l0;
-    EXPECT_EQ(s.pos[0], v.info.precision == "fp32" ? static_cast<double>(static_cast<float>(x0)) : x0);
+    EXPECT_EQ(s.pos[0],
+              v.info.precision == "fp32" ? static_cast<double>(static_cast<float>(x0)) : x0);
     EXPECT_EQ(s.prs[0], 0.0);
   }
 }
@@ -100,7 +105,8 @@ TEST(Extremes, OneParticleAndNoFluidScenes) {
   Case walls{box_params(), {}};  // a 3-layer floor, no fluid: nothing moves, pressure computed
   for (int i = 0; i < 10; ++i)
     for (int j = 0; j < 10; ++j)
-      for (int k = 0; k < 3; ++k) add(walls.state, kWall, (i + 0.5) * 0.02, (j + 0.5) * 0.02, (k + 0.5) * 0.02);
+      for (int k = 0; k < 3; ++k)
+        add(walls.state, kWall, (i + 0.5) * 0.02, (j + 0.5) * 0.02, (k + 0.5) * 0.02);
   expect_all_variants_agree(walls, 5, "walls without fluid");
 }
 
@@ -119,11 +125,13 @@ TEST(Extremes, CrowdedBucketInACorner) {
     const double x = 0.05 * l0 + u(rng), y = 0.05 * l0 + u(rng), z = z0 + u(rng);
     bool apart = true;
     for (std::size_t j = 0; j < c.state.size() && apart; ++j)
-      apart = std::hypot(c.state.pos[3 * j] - x, c.state.pos[3 * j + 1] - y, c.state.pos[3 * j + 2] - z) > 0.3 * l0;
+      apart = std::hypot(c.state.pos[3 * j] - x, c.state.pos[3 * j + 1] - y,
+                         c.state.pos[3 * j + 2] - z) > 0.3 * l0;
     if (apart) add(c.state, kFluid, x, y, z);
   }
   const Params& p = c.params;
-  EXPECT_EQ(bucket_of(p, 0.06 * l0, 0.06 * l0, z0), bucket_of(p, 2.04 * l0, 2.04 * l0, z0 + 1.99 * l0));
+  EXPECT_EQ(bucket_of(p, 0.06 * l0, 0.06 * l0, z0),
+            bucket_of(p, 2.04 * l0, 2.04 * l0, z0 + 1.99 * l0));
   expect_all_variants_agree(c, 2, "100 particles crowded in one bucket");
 }
 
@@ -169,9 +177,9 @@ TEST(Extremes, GuardCatchesBlowUpsEarly) {
     double dt_factor, sound_speed, kick;
     const char* reason;
   };
-  for (const Blow& b : {Blow{"100x dt", 100, 22, 0, "left the domain"},
-                        Blow{"100x sound speed", 1, 2200, 0, ""},
-                        Blow{"a particle at 1000 m/s", 1, 22, 1000, "exceeds the sound speed"}}) {
+  for (const Blow& b :
+       {Blow{"100x dt", 100, 22, 0, "left the domain"}, Blow{"100x sound speed", 1, 2200, 0, ""},
+        Blow{"a particle at 1000 m/s", 1, 22, 1000, "exceeds the sound speed"}}) {
     SCOPED_TRACE(b.what);
     Scene scene = test::reference_scene("hydrostatic");
     scene.dt *= b.dt_factor;
@@ -218,7 +226,8 @@ TEST(ModelOnlyWhatIsNeeded, SwitchedOffTermsAreNotRun) {
   // Without them the run differs from the full model, but only a little over 10 steps.
   Scene full = test::reference_scene("hydrostatic");
   const Params pf = make_params(full);
-  const ParticleSet with = run_steps(resolve_choice("aos_serial", "", 1), pf, generate_particles(full), 10);
+  const ParticleSet with =
+      run_steps(resolve_choice("aos_serial", "", 1), pf, generate_particles(full), 10);
   const StateDifference d = compare_states(with, solver->canonical(), pf.l0);
   EXPECT_GT(d.velocity, 0.0);
   EXPECT_LT(d.position_l0, 1e-2);
@@ -246,14 +255,17 @@ TEST(ModelOnlyWhatIsNeeded, SkippingDryWallsChangesNothing) {
   const ParticleSet initial = generate_particles(scene);
   const long steps = 30;
   const auto work_full = count_work(initial, full), work_skip = count_work(initial, skip);
-  const double computed = work_skip[index(Kernel::pressure)].particles, all = work_full[index(Kernel::pressure)].particles;
+  const double computed = work_skip[index(Kernel::pressure)].particles,
+               all = work_full[index(Kernel::pressure)].particles;
   EXPECT_LT(computed, 0.5 * all);                       // most walls are dry at the start
   EXPECT_GT(computed, initial.count(kFluid) + 1000.0);  // walls touching the water are not
   int compared = 0;
   for (const test::Runnable& r : test::runnable_variants()) {
     const VariantEntry& v = *r.v;
-    const SolverChoice choice = resolve_choice(std::string(v.info.name), "", v.info.tunable ? 2 : 1, r.isa);
-    const ParticleSet a = run_steps(choice, full, initial, steps), b = run_steps(choice, skip, initial, steps);
+    const SolverChoice choice =
+        resolve_choice(std::string(v.info.name), "", v.info.tunable ? 2 : 1, r.isa);
+    const ParticleSet a = run_steps(choice, full, initial, steps),
+                      b = run_steps(choice, skip, initial, steps);
     EXPECT_EQ(checksum(a), checksum(b)) << choice.label();
     const StateDifference d = compare_states(a, b, full.l0);
     EXPECT_EQ(d.position_l0, 0.0) << choice.label();

@@ -14,8 +14,12 @@
 
 namespace mps::test {
 
-inline std::filesystem::path scenes_dir() { return std::filesystem::path(MPS_SOURCE_DIR) / "scenes"; }
-inline Scene reference_scene(const char* name) { return load_scene(name, scenes_dir()); }
+inline std::filesystem::path scenes_dir() {
+  return std::filesystem::path(MPS_SOURCE_DIR) / "scenes";
+}
+inline Scene reference_scene(const char* name) {
+  return load_scene(name, scenes_dir());
+}
 
 // A variant's availability; a variant this build does not hold (x86-64 code, on another
 // processor) is unavailable, with that reason.
@@ -43,7 +47,8 @@ inline std::vector<Runnable> runnable_variants() {
   std::vector<Runnable> out;
   for (const auto& v : variants()) {
     if (const Availability a = v.availability(); a.available) {
-      if (!v.targets) out.push_back({&v, ""});
+      if (!v.targets)
+        out.push_back({&v, ""});
       else
         for (const std::string& t : v.targets()) out.push_back({&v, t});
     } else {

@@ -8,6 +8,7 @@
 #include "harness/kernel_check.hpp"
 #include "kernels/reference.hpp"
 #include "variants/aos_serial/kernels.hpp"
+#include "variants/common/aos_kernels.hpp"
 #include "variants/common/hwy_targets.hpp"
 #include "variants/registry.hpp"
 
@@ -29,14 +30,14 @@ Param param_of(const std::string& name) {
   if (at != std::string::npos) o.isa = name.substr(at + 1);
   return {v, o};
 }
-#define MPS_SKIP_UNLESS_RUNNABLE(p)                                                                    \
-  do {                                                                                              \
-    if (!(p).v->availability().available) GTEST_SKIP() << (p).v->availability().reason;              \
-    if (!(p).options.isa.empty()) {                                                                 \
-      const auto runs = (p).v->targets();                                                           \
-      if (std::find(runs.begin(), runs.end(), (p).options.isa) == runs.end())                       \
-        GTEST_SKIP() << "this CPU does not run the Highway target " << (p).options.isa;             \
-    }                                                                                               \
+#define MPS_SKIP_UNLESS_RUNNABLE(p)                                                     \
+  do {                                                                                  \
+    if (!(p).v->availability().available) GTEST_SKIP() << (p).v->availability().reason; \
+    if (!(p).options.isa.empty()) {                                                     \
+      const auto runs = (p).v->targets();                                               \
+      if (std::find(runs.begin(), runs.end(), (p).options.isa) == runs.end())           \
+        GTEST_SKIP() << "this CPU does not run the Highway target " << (p).options.isa; \
+    }                                                                                   \
   } while (0)
 
 TEST_P(KernelsAgainstBruteForce, EveryKernelOnEveryCloud) {
@@ -44,15 +45,19 @@ TEST_P(KernelsAgainstBruteForce, EveryKernelOnEveryCloud) {
   const VariantEntry* v = prm.v;
   ASSERT_NE(v, nullptr);
   MPS_SKIP_UNLESS_RUNNABLE(prm);
-  for (auto spec : {reference::CloudSpec{.jitter = 0.0}, reference::CloudSpec{.jitter = 0.35, .seed = 7},
-                    reference::CloudSpec{.random = true, .seed = 11},
-                    reference::CloudSpec{.nx = 5, .ny = 17, .nz = 6, .jitter = 0.2, .speed = 2.0, .seed = 21}}) {
+  for (auto spec :
+       {reference::CloudSpec{.jitter = 0.0}, reference::CloudSpec{.jitter = 0.35, .seed = 7},
+        reference::CloudSpec{.random = true, .seed = 11},
+        reference::CloudSpec{
+            .nx = 5, .ny = 17, .nz = 6, .jitter = 0.2, .speed = 2.0, .seed = 21}}) {
     reference::Cloud cloud = reference::make_cloud(spec);
     std::vector<KernelDifference> diffs = compare_with_reference(*v, cloud, prm.options);
     if (!spec.random)  // random clouds put pairs 0.3 l0 apart: they explode in one step
-      for (const KernelDifference& k : compare_steps_with_reference(*v, cloud, 3, prm.options)) diffs.push_back(k);
+      for (const KernelDifference& k : compare_steps_with_reference(*v, cloud, 3, prm.options))
+        diffs.push_back(k);
     for (const KernelDifference& k : diffs) {
-      EXPECT_LT(k.max_relative, kernel_tolerance(v->info.precision)) << name(k.kernel) << " step " << k.step << " (" << k.field << ")";
+      EXPECT_LT(k.max_relative, kernel_tolerance(v->info.precision))
+          << name(k.kernel) << " step " << k.step << " (" << k.field << ")";
       EXPECT_TRUE(k.types_equal) << name(k.kernel) << " step " << k.step;
     }
     // The clouds exercise ghosting in both updates.
@@ -94,7 +99,8 @@ TEST_P(KernelsAgainstBruteForce, CoincidentParticlesStayFinite) {
   MPS_SKIP_UNLESS_RUNNABLE(prm);
   const reference::Cloud cloud = coincident_cloud();
   for (const KernelDifference& k : compare_with_reference(*v, cloud, prm.options))
-    EXPECT_LT(k.max_relative, kernel_tolerance(v->info.precision)) << name(k.kernel) << " (" << k.field << ")";
+    EXPECT_LT(k.max_relative, kernel_tolerance(v->info.precision))
+        << name(k.kernel) << " (" << k.field << ")";
   auto solver = v->make(cloud.params, prm.options);
   solver->load(cloud.state);
   for (Kernel k : kStepKernels) solver->run(k);
@@ -113,12 +119,13 @@ std::vector<std::string> variant_names() {
       names.emplace_back(v.info.name);
       continue;
     }
-    for (const HwyTarget& t : compiled_hwy_targets()) names.push_back(std::string(v.info.name) + "@" + t.name);
+    for (const HwyTarget& t : compiled_hwy_targets())
+      names.push_back(std::string(v.info.name) + "@" + t.name);
   }
   return names;
 }
-INSTANTIATE_TEST_SUITE_P(AllVariants, KernelsAgainstBruteForce, ::testing::ValuesIn(variant_names()),
-                         [](const auto& info) {
+INSTANTIATE_TEST_SUITE_P(AllVariants, KernelsAgainstBruteForce,
+                         ::testing::ValuesIn(variant_names()), [](const auto& info) {
                            std::string n = info.param;
                            std::replace(n.begin(), n.end(), '@', '_');
                            return n;
@@ -132,12 +139,13 @@ TEST(KernelCheck, DetectsAWrongRadius) {
   s.params.re *= 0.95;
   s.params.re2 = s.params.re * s.params.re;
   s.load(cloud.state);
-  aos_serial::bucket(s);
+  aos::build_buckets(s);
   aos_serial::pressure(s);
   ParticleSet want = cloud.state;
   reference::pressure(want, cloud.params);
   double diff = 0;
-  for (std::size_t i = 0; i < want.size(); ++i) diff = std::max(diff, std::abs(want.prs[i] - s.p.prs[i]));
+  for (std::size_t i = 0; i < want.size(); ++i)
+    diff = std::max(diff, std::abs(want.prs[i] - s.p.prs[i]));
   EXPECT_GT(diff, 1e3);
 }
 
@@ -153,7 +161,7 @@ TEST(Analytic, HeadOnCollisionRestitution) {
   AosState s;
   s.params = cloud.params;
   s.load(p);
-  aos_serial::bucket(s);
+  aos::build_buckets(s);
   aos_serial::collision(s);
   const double e = cloud.params.restitution;
   EXPECT_NEAR(s.p.vel[0], -e * v, 1e-14);
@@ -161,7 +169,7 @@ TEST(Analytic, HeadOnCollisionRestitution) {
   // Separating pairs are left alone.
   p.vel = {-v, 0, 0, v, 0, 0};
   s.load(p);
-  aos_serial::bucket(s);
+  aos::build_buckets(s);
   aos_serial::collision(s);
   EXPECT_EQ(s.p.vel[0], -v);
   EXPECT_EQ(s.p.vel[3], v);
@@ -180,7 +188,7 @@ TEST(Analytic, UniformFlowFeelsOnlyGravity) {
   AosState s;
   s.params = cloud.params;
   s.load(p);
-  aos_serial::bucket(s);
+  aos::build_buckets(s);
   aos_serial::viscosity(s);
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.type[i] != kFluid) continue;
@@ -203,7 +211,7 @@ TEST(Analytic, LatticeIsPressureFreeAndUniformPressureExertsNoForce) {
   ParticleSet p = cloud.state;
   for (auto& t : p.type) t = kFluid;
   s.load(p);
-  aos_serial::bucket(s);
+  aos::build_buckets(s);
   aos_serial::pressure(s);
   const int centre = 4 * 81 + 4 * 9 + 4;
   EXPECT_LT(std::abs(s.p.prs[centre]), 1e-6);  // round-off of rho c^2 (n - n0)
@@ -230,8 +238,8 @@ TEST(Analytic, UpdatesAndGhosting) {
   EXPECT_DOUBLE_EQ(s.p.pos[0], 0.01 + (1.0 + 10.0 * dt) * dt);
   EXPECT_DOUBLE_EQ(s.p.pos[2], 0.01 + (3.0 + (-10.0 + cloud.params.gravity[2]) * dt) * dt);  // + g
   EXPECT_EQ(s.p.acc[0], 0.0);
-  EXPECT_EQ(s.p.pos[3], 0.02);  // the wall did not move
-  EXPECT_EQ(s.p.acc[3], 5.0);   // nor was it touched
+  EXPECT_EQ(s.p.pos[3], 0.02);     // the wall did not move
+  EXPECT_EQ(s.p.acc[3], 5.0);      // nor was it touched
   EXPECT_EQ(s.p.type[2], kGhost);  // left through the top: a ghost at rest
   EXPECT_EQ(s.p.vel[8], 0.0);
   s.p.acc[0] = 4.0;
@@ -267,7 +275,7 @@ TEST(Cutoff, CollisionIsStrictAtRlim) {
     PairAtRadius c = two_fluid_particles(0.018);
     c.s.params.rlim2 = just_inside ? std::nextafter(c.dist2, 1.0) : c.dist2;
     c.s.p.vel = {0.5, 0, 0, -0.5, 0, 0, 0, 0, 0};
-    aos_serial::bucket(c.s);
+    aos::build_buckets(c.s);
     aos_serial::collision(c.s);
     if (just_inside)
       EXPECT_LT(c.s.p.vel[0], 0.0);  // bounced
@@ -286,7 +294,7 @@ TEST(Cutoff, MinimumPressureIsStrictAtRe) {
     c.s.params.re2 = just_inside ? std::nextafter(c.dist2, 1.0) : c.dist2;
     c.s.params.re = std::sqrt(c.s.params.re2);
     p.prs = {500.0, 100.0, 1000.0};
-    aos_serial::bucket(c.s);
+    aos::build_buckets(c.s);
     aos_serial::pressure_gradient(c.s);
     const Params& q = c.s.params;
     const double pmin = just_inside ? 100.0 : 500.0;

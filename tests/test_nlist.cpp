@@ -7,8 +7,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "harness/check.hpp"
 #include "harness/kernel_check.hpp"
@@ -17,10 +17,11 @@
 #include "kernels/reference.hpp"
 #include "kernels/scene.hpp"
 #include "tests/test_helpers.hpp"
+#include "variants/common/hwy_targets.hpp"
 #include "variants/nlist_avx512/kernels.hpp"
+#include "variants/nlist_avx512/state.hpp"
 #include "variants/nlist_avx512_mixed/kernels.hpp"
 #include "variants/nlist_hwy_mixed/kernels.hpp"
-#include "variants/common/hwy_targets.hpp"
 #include "variants/registry.hpp"
 
 namespace mps {
@@ -52,7 +53,8 @@ TEST(NeighbourList, FastParticlesStayExactAndAreListedWhereTheyMoved) {
   // re-sorts and re-lists them where they are.
   const reference::Cloud cloud = reference::make_cloud({.jitter = 0.2, .speed = 4.0, .seed = 3});
   for (const KernelDifference& k : compare_steps_with_reference(*v, cloud, 2)) {
-    EXPECT_LT(k.max_relative, kernel_tolerance("fp64")) << name(k.kernel) << " step " << k.step << " (" << k.field << ")";
+    EXPECT_LT(k.max_relative, kernel_tolerance("fp64"))
+        << name(k.kernel) << " step " << k.step << " (" << k.field << ")";
     EXPECT_TRUE(k.types_equal) << name(k.kernel) << " step " << k.step;
   }
   auto solver = v->make(cloud.params, {});
@@ -61,8 +63,8 @@ TEST(NeighbourList, FastParticlesStayExactAndAreListedWhereTheyMoved) {
     for (Kernel k : step_kernels(cloud.params)) solver->run(k);
   // One full build at the first step's start and one in each update1; any others are full
   // rebuilds after update2 (its a dt^2 reached the skin here: the cloud's pressures are random).
-  const double full_rebuilds =
-      counter(*solver, "neighbour_list_rebuilds_mid_step") - counter(*solver, "neighbour_list_partial_rebuilds");
+  const double full_rebuilds = counter(*solver, "neighbour_list_rebuilds_mid_step") -
+                               counter(*solver, "neighbour_list_partial_rebuilds");
   EXPECT_EQ(counter(*solver, "neighbour_list_builds") - full_rebuilds, 3);
   EXPECT_GT(counter(*solver, "neighbour_list_entries_per_particle"), 10);
 }
@@ -94,9 +96,7 @@ TEST(NeighbourList, EveryPairInsideReIsListedAfterTheParticlesMove) {
   s.load(two);
   nlist_avx512::bucket(s);
   nlist_avx512::relocate(s);
-  auto listed = [&](int k, int j) {
-    return padded_list_holds(s, k, j);
-  };
+  auto listed = [&](int k, int j) { return padded_list_holds(s, k, j); };
   // A step's update1 sorts and lists them (nothing moves: no velocity, no gravity).
   s.params.gravity = {0.0, 0.0, 0.0};
   nlist_avx512::update1(s);
@@ -161,10 +161,12 @@ TEST(NeighbourList, AffinityScheduleGivesTheSameBitsForAnyThreadCount) {
   const Params params = make_params(scene);
   const ParticleSet initial = generate_particles(scene);
   const long steps = 12;
-  for (const char* variant : {"nlist_hwy", "nlist_hwy_mixed", "nlist_avx512", "nlist_avx512_mixed"}) {
+  for (const char* variant :
+       {"nlist_hwy", "nlist_hwy_mixed", "nlist_avx512", "nlist_avx512_mixed"}) {
     if (const Availability a = test::availability_of(variant); !a.available)
       GTEST_SKIP() << variant << " and what follows: " << a.reason;
-    const ParticleSet reference = run_steps(resolve_choice(variant, "dynamic,64", 1), params, initial, steps);
+    const ParticleSet reference =
+        run_steps(resolve_choice(variant, "dynamic,64", 1), params, initial, steps);
     for (int threads : {1, 2, 3, 4}) {
       const SolverChoice c = resolve_choice(variant, "affinity", threads);
       EXPECT_EQ(checksum(run_steps(c, params, initial, steps)), checksum(reference)) << c.label();
@@ -181,7 +183,8 @@ TEST(NeighbourList, AffinityScheduleGivesTheSameBitsForAnyThreadCount) {
 // thread count and schedule. nlist_avx512_mixed keeps the walls' lists of their fluid.
 TEST(NeighbourList, WallDensitiesMatchBruteForceWithOrWithoutWallLists) {
   if (!find_variant("nlist_avx512")->availability().available) GTEST_SKIP() << "no AVX-512";
-  const reference::Cloud cloud = reference::make_cloud({.wall_layers = 3, .jitter = 0.2, .seed = 5});
+  const reference::Cloud cloud =
+      reference::make_cloud({.wall_layers = 3, .jitter = 0.2, .seed = 5});
   const Params& p = cloud.params;
   const ParticleSet& c = cloud.state;
   const int n = static_cast<int>(c.size());
@@ -195,7 +198,8 @@ TEST(NeighbourList, WallDensitiesMatchBruteForceWithOrWithoutWallLists) {
                    dz = c.pos[3 * j + 2] - c.pos[3 * i + 2];
       const double d2 = separation2(dx, dy, dz, p.min_dist2);
       if (d2 >= p.re2) continue;
-      const long double w = number_density_pair(static_cast<long double>(d2), static_cast<long double>(p.re));
+      const long double w =
+          number_density_pair(static_cast<long double>(d2), static_cast<long double>(p.re));
       density[i] += w;
       if (c.type[i] == kWall && c.type[j] == kWall) wall_part[i] += w;
       if (c.type[i] == kWall && c.type[j] == kFluid) wet[i] = 1;
@@ -221,7 +225,8 @@ TEST(NeighbourList, WallDensitiesMatchBruteForceWithOrWithoutWallLists) {
     if (c.type[i] != kWall) continue;
     wet_walls += wet[i];
     const double expected = static_cast<double>(density[i]);
-    EXPECT_NEAR(one_thread[i], expected, 1e-13 * expected) << "wall " << i << (wet[i] ? " (wet)" : " (dry)");
+    EXPECT_NEAR(one_thread[i], expected, 1e-13 * expected)
+        << "wall " << i << (wet[i] ? " (wet)" : " (dry)");
   }
   EXPECT_GT(wet_walls, 50);  // the cloud has walls in contact with the fluid
   EXPECT_EQ(densities_from_fluid_walk(2, omp_sched_dynamic, true).first, one_thread);
@@ -229,7 +234,8 @@ TEST(NeighbourList, WallDensitiesMatchBruteForceWithOrWithoutWallLists) {
   omp_set_num_threads(1);
 
   for (const bool wall_lists : {false, true}) {
-    SCOPED_TRACE(wall_lists ? "walls list their fluid (nlist_avx512_mixed)" : "walls have no lists (nlist_avx512)");
+    SCOPED_TRACE(wall_lists ? "walls list their fluid (nlist_avx512_mixed)"
+                            : "walls have no lists (nlist_avx512)");
     NlistState s(p, {});
     s.walls_from_fluid_walk = !wall_lists;
     s.load(c);
@@ -252,7 +258,8 @@ TEST(NeighbourList, WallDensitiesMatchBruteForceWithOrWithoutWallLists) {
       }
       if (c.type[i] != kWall) continue;
       EXPECT_GT(s.wall_density[i], 0.0) << "wall " << i;
-      EXPECT_NEAR(s.wall_density[i], static_cast<double>(wall_part[i]), 1e-13 * static_cast<double>(wall_part[i]))
+      EXPECT_NEAR(s.wall_density[i], static_cast<double>(wall_part[i]),
+                  1e-13 * static_cast<double>(wall_part[i]))
           << "wall " << i;
     }
   }
@@ -339,7 +346,8 @@ std::vector<float> float_distances2() {
   for (double l0 : {1e-3, 0.01, 0.02, 0.1}) {
     const Params p = make_params(Physics{}, l0, 1e-4, {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0});
     const double lo = p.min_dist2, hi = 1.5 * p.bucket_edge * p.bucket_edge;
-    for (int i = 0; i < 40000; ++i) dist2.push_back(static_cast<float>(lo * std::pow(hi / lo, (i + 0.5) / 40000)));
+    for (int i = 0; i < 40000; ++i)
+      dist2.push_back(static_cast<float>(lo * std::pow(hi / lo, (i + 0.5) / 40000)));
   }
   return dist2;
 }
@@ -374,7 +382,8 @@ TEST(NeighbourList, HighwayFloatInverseDistanceIsWithinFourUlpOnEveryTarget) {
   const std::vector<float> dist2 = float_distances2();
   for (const HwyTarget& t : runnable_hwy_targets()) {
     std::vector<float> inv(dist2.size(), 0.0f);
-    nlist_hwy_mixed::inverse_distances(hwy_dispatch_index(t.bit), dist2.data(), inv.data(), static_cast<int>(dist2.size()));
+    nlist_hwy_mixed::inverse_distances(hwy_dispatch_index(t.bit), dist2.data(), inv.data(),
+                                       static_cast<int>(dist2.size()));
     const double worst = worst_float_inverse_error(dist2, inv);
     EXPECT_LT(worst, 4 * 0x1p-23) << t.name << ": largest relative error " << worst;
   }
@@ -397,8 +406,10 @@ TEST(NeighbourList, PressureTakesCollisionsDensityOnlyWhileNothingMoved) {
     };
     auto with = v->make(cloud.params, {}), without = v->make(cloud.params, {});
     with->load(cloud.state), without->load(cloud.state);
-    run(*with, {Kernel::bucket, Kernel::relocate, Kernel::viscosity, Kernel::update1, Kernel::collision, Kernel::pressure});
-    run(*without, {Kernel::bucket, Kernel::relocate, Kernel::viscosity, Kernel::update1, Kernel::pressure});
+    run(*with, {Kernel::bucket, Kernel::relocate, Kernel::viscosity, Kernel::update1,
+                Kernel::collision, Kernel::pressure});
+    run(*without,
+        {Kernel::bucket, Kernel::relocate, Kernel::viscosity, Kernel::update1, Kernel::pressure});
     const std::vector<double> p_with = pressures(*with);
     EXPECT_EQ(p_with, pressures(*without));
     long compressed = 0;
@@ -416,6 +427,87 @@ TEST(NeighbourList, PressureTakesCollisionsDensityOnlyWhileNothingMoved) {
     first = pressures(*with);
     with->run(Kernel::pressure);
     EXPECT_EQ(first, pressures(*with)) << "pressure after a sort used collision's density";
+  }
+}
+
+// The list phase through a run's first step, a later step, an output step's partial relist and
+// a move after it: each predicate the kernels read follows from the transitions they make.
+TEST(NeighbourListPhase, PredicatesFollowTheStepsTransitions) {
+  NlistPhase s;
+  s.reset();  // load
+  EXPECT_FALSE(s.walls_sorted());
+  EXPECT_FALSE(s.lists_moved());
+  EXPECT_FALSE(s.set_up_by_update1());
+  s.sorted();  // the first step's bucket build
+  EXPECT_TRUE(s.walls_sorted());
+  EXPECT_FALSE(s.walls_prepared());
+  EXPECT_TRUE(s.coordinates_fresh());
+  s.walls_prepared_now(), s.lists_built();  // its relocate
+  EXPECT_TRUE(s.walls_prepared());
+  EXPECT_FALSE(s.coordinates_fresh());
+  s.moved_by_update1();
+  EXPECT_TRUE(s.lists_moved());
+  EXPECT_FALSE(s.moves_measured());
+  s.sorted(), s.lists_built(), s.listed_by_update1();
+  EXPECT_TRUE(s.walls_prepared()) << "a later sort unprepared the walls";
+  EXPECT_TRUE(s.set_up_by_update1());
+  EXPECT_FALSE(s.lists_moved());
+  s.moved_by_update2();
+  EXPECT_TRUE(s.lists_moved());
+  EXPECT_TRUE(s.moves_measured());
+  EXPECT_FALSE(s.coordinates_fresh());
+  EXPECT_TRUE(s.set_up_by_update1()) << "update2 took update1's set-up from the next step";
+  s.partly_relisted();  // the output step's pressure
+  EXPECT_TRUE(s.relisted_since_build());
+  EXPECT_FALSE(s.lists_moved());
+  s.moved_by_update2();  // moved again before any build: the next check must build every list
+  EXPECT_EQ(s.lists(), NlistPhase::Lists::moved_after_relist);
+  EXPECT_TRUE(s.relisted_since_build());
+  EXPECT_TRUE(s.lists_moved());
+  s.lists_built();
+  EXPECT_FALSE(s.relisted_since_build());
+  s.set_up_taken();  // the next step's relocate
+  EXPECT_FALSE(s.set_up_by_update1());
+  s.moved_by_update2(), s.lists_checked();
+  EXPECT_EQ(s.lists(), NlistPhase::Lists::listed);
+  s.reset();
+  EXPECT_FALSE(s.walls_sorted());
+  EXPECT_EQ(s.lists(), NlistPhase::Lists::unlisted);
+}
+
+// Debug builds refuse the transitions no kernel makes.
+TEST(NeighbourListPhase, DebugBuildsRefuseTransitionsNoKernelMakes) {
+#ifdef NDEBUG
+  GTEST_SKIP() << "the transition checks are compiled in debug builds only";
+#else
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  NlistPhase s;
+  s.reset();
+  EXPECT_DEATH(s.walls_prepared_now(), "after their sort");
+  EXPECT_DEATH(s.lists_checked(), "follows a move");
+  EXPECT_DEATH(s.set_up_taken(), "update1 set up");
+  s.sorted(), s.lists_built();
+  EXPECT_DEATH(s.partly_relisted(), "follows a move");
+  s.moved_by_update1();
+  EXPECT_DEATH(s.listed_by_update1(), "after its move and sort");
+  EXPECT_DEATH(s.moved_by_update2(), "never a move");
+#endif
+}
+
+// The mixed variants' float pairs: rewritten whenever what a walk reads of them changed.
+TEST(NeighbourListPhase, FloatPairsAreRewrittenAfterWhatTheyMirrorChanged) {
+  for (bool velocities : {false, true}) {
+    SCOPED_TRACE(velocities ? "a walk reading velocities" : "a walk reading positions only");
+    EXPECT_TRUE(pairs_to_write(FloatPairs::walls_unwritten, velocities));
+    EXPECT_TRUE(pairs_to_write(positions_changed(FloatPairs::walls_unwritten), velocities));
+    EXPECT_TRUE(pairs_to_write(velocities_changed(FloatPairs::walls_unwritten), velocities));
+    EXPECT_FALSE(pairs_to_write(FloatPairs::current, velocities));
+    EXPECT_TRUE(pairs_to_write(positions_changed(FloatPairs::current), velocities));
+    EXPECT_EQ(pairs_to_write(velocities_changed(FloatPairs::current), velocities), velocities);
+    const FloatPairs moved = positions_changed(FloatPairs::current);
+    const FloatPairs collided = velocities_changed(FloatPairs::current);
+    EXPECT_TRUE(pairs_to_write(velocities_changed(moved), velocities));
+    EXPECT_TRUE(pairs_to_write(positions_changed(collided), velocities));
   }
 }
 

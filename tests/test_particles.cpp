@@ -3,14 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <random>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <set>
 
 #include "kernels/particles.hpp"
 #include "kernels/reference.hpp"
 #include "tests/test_helpers.hpp"
 #include "variants/aos_serial/kernels.hpp"
+#include "variants/common/aos_kernels.hpp"
 
 namespace mps {
 namespace {
@@ -20,7 +21,8 @@ TEST(Generation, ReferenceSceneCountsAreExact) {
     const char* scene;
     std::size_t fluid, wall;
   };
-  for (const Want& w : {Want{"textbook_19136", 3380, 15756}, Want{"dambreak_41352", 14256, 27096}}) {
+  for (const Want& w :
+       {Want{"textbook_19136", 3380, 15756}, Want{"dambreak_41352", 14256, 27096}}) {
     ParticleSet p = generate_particles(test::reference_scene(w.scene));
     EXPECT_EQ(p.count(kFluid), w.fluid) << w.scene;
     EXPECT_EQ(p.count(kWall), w.wall) << w.scene;
@@ -54,13 +56,15 @@ TEST(Generation, WallCountFormulaForOtherTanks) {
   // wall = (Nx+6)(Ny+6)(Nz+6) - Nx Ny (Nz+3) for three wall layers and an open top.
   for (auto [nx, ny, nz] : {std::array{7, 3, 5}, std::array{15, 10, 20}, std::array{30, 1, 2}}) {
     nlohmann::json j = {
-        {"name", "w"}, {"spacing", 0.01},
+        {"name", "w"},
+        {"spacing", 0.01},
         {"tank", {{"length", nx * 0.01}, {"width", ny * 0.01}, {"height", nz * 0.01}}},
         {"wall_layers", 3},
         {"columns", {{{"min", {0, 0, 0}}, {"max", {0.01, ny * 0.01, 0.01}}}}},
         {"time", {{"dt", 1e-4}, {"end", 1e-3}, {"output_interval", 1e-3}}}};
     ParticleSet p = generate_particles(parse_scene(j.dump(), "w.json"));
-    const long want = static_cast<long>(nx + 6) * (ny + 6) * (nz + 6) - static_cast<long>(nx) * ny * (nz + 3);
+    const long want =
+        static_cast<long>(nx + 6) * (ny + 6) * (nz + 6) - static_cast<long>(nx) * ny * (nz + 3);
     EXPECT_EQ(static_cast<long>(p.count(kWall)), want) << nx << " " << ny << " " << nz;
     EXPECT_EQ(static_cast<long>(p.count(kFluid)), 2L * ny * 2);  // x and z: 0 and 0.01
   }
@@ -83,11 +87,17 @@ TEST(Generation, SizeEstimateCountsExactlyWhatGenerationMakes) {
       }
       columns.push_back({{"min", lo}, {"max", hi}});
     }
-    nlohmann::json j = {
-        {"name", "e"}, {"spacing", l0},
-        {"tank", {{"length", n[0] * l0}, {"width", n[1] * l0}, {"height", n[2] * l0}, {"closed_top", cells(0, 1) == 1}}},
-        {"wall_layers", cells(1, 4)}, {"headroom_layers", cells(0, 12)}, {"columns", columns},
-        {"time", {{"dt", 1e-4}, {"end", 1e-3}, {"output_interval", 1e-3}}}};
+    nlohmann::json j = {{"name", "e"},
+                        {"spacing", l0},
+                        {"tank",
+                         {{"length", n[0] * l0},
+                          {"width", n[1] * l0},
+                          {"height", n[2] * l0},
+                          {"closed_top", cells(0, 1) == 1}}},
+                        {"wall_layers", cells(1, 4)},
+                        {"headroom_layers", cells(0, 12)},
+                        {"columns", columns},
+                        {"time", {{"dt", 1e-4}, {"end", 1e-3}, {"output_interval", 1e-3}}}};
     SCOPED_TRACE(j.dump());
     const Scene scene = parse_scene(j.dump(), "e.json");
     const SceneSize size = estimate_size(scene);
@@ -109,7 +119,8 @@ TEST(Generation, TooLargeAScaleIsRefusedBeforeBuilding) {
     generate_particles(s);
     FAIL() << "generated " << size.particles() << " particles";
   } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find(std::to_string(size.fluid) + " fluid"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(std::to_string(size.fluid) + " fluid"), std::string::npos)
+        << e.what();
     EXPECT_NE(std::string(e.what()).find("--max-particles"), std::string::npos) << e.what();
   }
   EXPECT_THROW(make_params(s), SceneError);
@@ -117,12 +128,12 @@ TEST(Generation, TooLargeAScaleIsRefusedBeforeBuilding) {
 
 TEST(Generation, InsideTestUsesIndicesNotRoundedFloats) {
   // 0.3 / 0.02 = 14.999999999999998 in floating point: the column still has 16 layers.
-  nlohmann::json j = {
-      {"name", "f"}, {"spacing", 0.02},
-      {"tank", {{"length", 0.4}, {"width", 0.04}, {"height", 0.4}}},
-      {"wall_layers", 1},
-      {"columns", {{{"min", {0, 0, 0}}, {"max", {0.06, 0.04, 0.3}}}}},
-      {"time", {{"dt", 1e-4}, {"end", 1e-3}, {"output_interval", 1e-3}}}};
+  nlohmann::json j = {{"name", "f"},
+                      {"spacing", 0.02},
+                      {"tank", {{"length", 0.4}, {"width", 0.04}, {"height", 0.4}}},
+                      {"wall_layers", 1},
+                      {"columns", {{{"min", {0, 0, 0}}, {"max", {0.06, 0.04, 0.3}}}}},
+                      {"time", {{"dt", 1e-4}, {"end", 1e-3}, {"output_interval", 1e-3}}}};
   ParticleSet p = generate_particles(parse_scene(j.dump(), "f.json"));
   EXPECT_EQ(p.count(kFluid), 4u * 2u * 16u);
 }
@@ -132,7 +143,8 @@ TEST(Generation, NumberedInLatticeOrderZThenYThenX) {
   for (std::size_t i = 1; i < p.size(); ++i) {
     const double* a = &p.pos[3 * (i - 1)];
     const double* b = &p.pos[3 * i];
-    const bool ordered = a[2] < b[2] || (a[2] == b[2] && (a[1] < b[1] || (a[1] == b[1] && a[0] < b[0])));
+    const bool ordered =
+        a[2] < b[2] || (a[2] == b[2] && (a[1] < b[1] || (a[1] == b[1] && a[0] < b[0])));
     ASSERT_TRUE(ordered) << "particle " << i;
   }
   EXPECT_DOUBLE_EQ(p.pos[0], -0.06);
@@ -153,7 +165,7 @@ void expect_buckets_complete(const Params& params, const ParticleSet& state) {
   AosState s;
   s.params = params;
   s.load(state);
-  aos_serial::bucket(s);
+  aos::build_buckets(s);
   std::size_t in_buckets = 0;
   for (int b = 0; b < params.buckets; ++b)
     for (int j = s.bucket_first[b]; j != -1; j = s.next[j]) {
@@ -177,8 +189,9 @@ void expect_buckets_complete(const Params& params, const ParticleSet& state) {
 }
 
 TEST(Buckets, EveryNeighbourIsACandidateInClouds) {
-  for (auto spec : {reference::CloudSpec{.jitter = 0.0}, reference::CloudSpec{.jitter = 0.45, .seed = 3},
-                    reference::CloudSpec{.random = true, .seed = 5}}) {
+  for (auto spec :
+       {reference::CloudSpec{.jitter = 0.0}, reference::CloudSpec{.jitter = 0.45, .seed = 3},
+        reference::CloudSpec{.random = true, .seed = 5}}) {
     reference::Cloud c = reference::make_cloud(spec);
     expect_buckets_complete(c.params, c.state);
   }

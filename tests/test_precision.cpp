@@ -28,14 +28,16 @@ Differences at_origin(const std::string& layout, double offset, long steps) {
   const ParticleSet initial = generate_particles(scene);
   const ParticleSet ref = run_steps(resolve_choice(layout, "", 2), params, initial, steps);
   auto run = [&](const char* suffix) {
-    return compare_states(ref, run_steps(resolve_choice(layout + suffix, "", 2), params, initial, steps), params.l0);
+    return compare_states(
+        ref, run_steps(resolve_choice(layout + suffix, "", 2), params, initial, steps), params.l0);
   };
-  return {run("_mixed"), layout.starts_with("nlist_") ? StateDifference{} : run("_fp32")};  // no nlist fp32
+  return {run("_mixed"),
+          layout.starts_with("nlist_") ? StateDifference{} : run("_fp32")};  // no nlist fp32
 }
 
 void print(const std::string& what, const StateDifference& d) {
-  std::printf("  %-32s position %.2e l0, velocity %.2e, pressure %.2e, same ghosts %s\n", what.c_str(),
-              d.position_l0, d.velocity, d.pressure, d.ghosts_equal ? "yes" : "no");
+  std::printf("  %-32s position %.2e l0, velocity %.2e, pressure %.2e, same ghosts %s\n",
+              what.c_str(), d.position_l0, d.velocity, d.pressure, d.ghosts_equal ? "yes" : "no");
 }
 
 TEST(Precision, MixedDoesNotDependOnWhereTheTankSits) {

@@ -8,12 +8,15 @@
 #include "kernels/reference.hpp"
 #include "tests/test_helpers.hpp"
 #include "variants/aosoa_avx512/kernels.hpp"
+#include "variants/common/aosoa_blocks.hpp"
 #include "variants/registry.hpp"
 
 namespace mps {
 namespace {
 
-bool aosoa_available() { return find_variant("aosoa_avx512")->availability().available; }
+bool aosoa_available() {
+  return find_variant("aosoa_avx512")->availability().available;
+}
 
 void expect_consistent(const AosoaState& s) {
   const Params& p = s.params;
@@ -70,15 +73,32 @@ void expect_mirrored(const AosoaState& s, const char* after) {
 
 void run_kernel(AosoaState& s, Kernel k) {
   switch (k) {
-    case Kernel::bucket: aosoa_avx512::bucket(s); break;
-    case Kernel::relocate: aosoa_avx512::relocate(s); break;
-    case Kernel::viscosity: aosoa_avx512::viscosity(s); break;
-    case Kernel::update1: aosoa_avx512::update1(s); break;
-    case Kernel::collision: aosoa_avx512::collision(s); break;
-    case Kernel::pressure: aosoa_avx512::pressure(s); break;
-    case Kernel::pressure_gradient: aosoa_avx512::pressure_gradient(s); break;
-    case Kernel::update2: aosoa_avx512::update2(s); break;
-    case Kernel::pressure_output: aosoa_avx512::pressure_output(s); break;
+    case Kernel::bucket:
+      count_into_buckets(s);
+      break;
+    case Kernel::relocate:
+      relocate_into_blocks(s);
+      break;
+    case Kernel::viscosity:
+      aosoa_avx512::viscosity(s);
+      break;
+    case Kernel::update1:
+      aosoa_avx512::update1(s);
+      break;
+    case Kernel::collision:
+      aosoa_avx512::collision(s);
+      break;
+    case Kernel::pressure:
+      aosoa_avx512::pressure(s);
+      break;
+    case Kernel::pressure_gradient:
+      aosoa_avx512::pressure_gradient(s);
+      break;
+    case Kernel::update2:
+      aosoa_avx512::update2(s);
+      break;
+    default:
+      break;  // pressure_output is not a step kernel; the phases are timed inside others
   }
 }
 
@@ -102,14 +122,14 @@ TEST(Relocation, EveryParticleInOneSlotOfItsBucket) {
   Scene scene = test::reference_scene("textbook_19136");
   AosoaState s(make_params(scene), SolverOptions{});
   s.load(generate_particles(scene));
-  aosoa_avx512::bucket(s);
-  aosoa_avx512::relocate(s);
+  count_into_buckets(s);
+  relocate_into_blocks(s);
   expect_consistent(s);
   // After particles move (and buckets empty out and fill up) the next relocation is clean too.
   for (int step = 0; step < 30; ++step)
     for (Kernel k : kStepKernels) run_kernel(s, k);
-  aosoa_avx512::bucket(s);
-  aosoa_avx512::relocate(s);
+  count_into_buckets(s);
+  relocate_into_blocks(s);
   expect_consistent(s);
   // An overflow in the middle of a run, with live slots: shrink, then the next build grows.
   const long overflows = s.overflows;
@@ -117,8 +137,8 @@ TEST(Relocation, EveryParticleInOneSlotOfItsBucket) {
   for (Kernel k : kStepKernels) run_kernel(s, k);
   EXPECT_EQ(s.overflows, overflows + 1);
   EXPECT_GE(s.capacity, s.max_occupancy);
-  aosoa_avx512::bucket(s);
-  aosoa_avx512::relocate(s);
+  count_into_buckets(s);
+  relocate_into_blocks(s);
   expect_consistent(s);
 }
 
@@ -131,10 +151,10 @@ TEST(Relocation, OverflowGrowsTheBlocksAndKeepsTheResults) {
   AosoaState s(params, SolverOptions{1, kDefaultTuning, 8, ""});
   s.load(initial);
   EXPECT_EQ(s.capacity, 8);
-  aosoa_avx512::bucket(s);
+  count_into_buckets(s);
   EXPECT_EQ(s.overflows, 1);
   EXPECT_GE(s.capacity, s.max_occupancy);
-  aosoa_avx512::relocate(s);
+  relocate_into_blocks(s);
   expect_consistent(s);
 
   std::vector<std::pair<std::string, double>> counters;

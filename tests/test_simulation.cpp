@@ -1,6 +1,5 @@
 // The time-step loop: stability guard, interruption, output series, determinism, fixed walls.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <atomic>
@@ -33,7 +32,8 @@ Loaded load_scene_solver(const char* name, double dt = 0) {
 }
 
 fs::path temp_dir(const char* name) {
-  fs::path d = fs::temp_directory_path() / ("mps_test_" + std::string(name) + "_" + std::to_string(::getpid()));
+  fs::path d = fs::temp_directory_path() /
+               ("mps_test_" + std::string(name) + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   return d;
 }
@@ -109,7 +109,8 @@ TEST(Simulation, OutputStepsRunPressureOutputAndWriteTheSeries) {
   RunResult r = run_simulation(*s.solver, s.params, cfg);
   EXPECT_EQ(r.kernels.calls[index(Kernel::pressure_output)], 2);
   EXPECT_TRUE(fs::exists(dir / "h.pvd"));
-  for (const char* f : {"h_000000.vtu", "h_000010.vtu", "h_000020.vtu"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+  for (const char* f : {"h_000000.vtu", "h_000010.vtu", "h_000020.vtu"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
   std::ifstream in(dir / "h.pvd");
   std::stringstream ss;
   ss << in.rdbuf();

@@ -47,7 +47,7 @@ struct SolverOptions {
   int threads = 1;
   Tuning tuning = kSerialTuning;  // OpenMP schedule of the neighbour loops
   int bucket_capacity = 0;        // AoSoA slots per bucket; 0: from the initial state
-  std::string isa;                // dispatched variants: the target by Highway's name ("" the best this CPU runs)
+  std::string isa;  // dispatched variants: the target by Highway's name ("" the best this CPU runs)
 };
 
 struct VariantInfo {
@@ -56,17 +56,21 @@ struct VariantInfo {
   std::string_view parallelism;  // serial, OpenMP
   std::string_view isa;          // scalar, AVX-512F
   std::string_view precision;    // fp64
-  std::string_view description;  // what it is and the techniques it uses
+  std::string_view description;  // one line; the techniques are in docs/variants/<family>.md
   bool tunable;                  // takes the OpenMP tunings (else only "none")
   bool affinity = false;         // implements the affinity schedule (else not offered)
   Tuning default_tuning = kDefaultTuning;  // what a tunable variant runs when not told
   // Its place by speed in the committed side-by-side runs (1 the fastest): the sweeps take
   // the fastest this CPU can run.
   int speed_rank = 100;
+  // The variants/ folder that builds it (set by the registry); one folder may build several.
+  std::string_view family = {};
 };
 
 // The tuning a variant runs when none is asked for: "none" for serial ones.
-inline Tuning default_tuning_of(const VariantInfo& v) { return v.tunable ? v.default_tuning : kSerialTuning; }
+inline Tuning default_tuning_of(const VariantInfo& v) {
+  return v.tunable ? v.default_tuning : kSerialTuning;
+}
 
 using SolverFactory = std::unique_ptr<Solver> (*)(const Params&, const SolverOptions&);
 

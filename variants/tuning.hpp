@@ -19,11 +19,16 @@ struct Tuning {
 
   std::string name() const {
     switch (schedule) {
-      case Schedule::none: return "none";
-      case Schedule::static_: return "static";
-      case Schedule::guided: return "guided";
-      case Schedule::affinity: return "affinity";
-      case Schedule::dynamic: return "dynamic," + std::to_string(chunk);
+      case Schedule::none:
+        return "none";
+      case Schedule::static_:
+        return "static";
+      case Schedule::guided:
+        return "guided";
+      case Schedule::affinity:
+        return "affinity";
+      case Schedule::dynamic:
+        return "dynamic," + std::to_string(chunk);
     }
     return "?";
   }
@@ -34,10 +39,10 @@ struct Tuning {
 inline constexpr Tuning kSerialTuning{Schedule::none, 0};
 inline constexpr Tuning kDefaultTuning{Schedule::dynamic, 64};  // the paper's choice
 inline constexpr std::array kTunings = {
-    Tuning{Schedule::static_, 0},    Tuning{Schedule::dynamic, 1},   Tuning{Schedule::dynamic, 8},
-    Tuning{Schedule::dynamic, 16},   Tuning{Schedule::dynamic, 32},  Tuning{Schedule::dynamic, 64},
-    Tuning{Schedule::dynamic, 128},  Tuning{Schedule::dynamic, 256}, Tuning{Schedule::dynamic, 512},
-    Tuning{Schedule::guided, 0},     Tuning{Schedule::affinity, 0},
+    Tuning{Schedule::static_, 0},   Tuning{Schedule::dynamic, 1},   Tuning{Schedule::dynamic, 8},
+    Tuning{Schedule::dynamic, 16},  Tuning{Schedule::dynamic, 32},  Tuning{Schedule::dynamic, 64},
+    Tuning{Schedule::dynamic, 128}, Tuning{Schedule::dynamic, 256}, Tuning{Schedule::dynamic, 512},
+    Tuning{Schedule::guided, 0},    Tuning{Schedule::affinity, 0},
 };
 
 inline std::optional<Tuning> tuning_from_name(std::string_view s) {

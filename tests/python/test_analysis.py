@@ -315,3 +315,55 @@ def test_the_schemas_refuse_what_the_analysis_cannot_use():
         (("pressure_l2_reference", 0), "pressure_l2_reference[0] lacks ['relative_l2']")
     assert schema_problem(dict(rec, particles=float("nan"), ghosts=None), "run_record") is None
 
+
+
+def test_figure_4_scales_shorter_runs_to_the_papers_step_count(results_dir, tmp_path, monkeypatch):
+    """A 200-step run stands on the paper's 2,000-step axis only scaled (x10), and says so."""
+    lines = []
+    for rec in raw_records(results_dir):
+        rec["steps"], rec["measured_steps"] = 200, 199
+        lines.append(json.dumps(rec))
+    (results_dir / "runs.jsonl").write_text("\n".join(lines) + "\n")
+    drawn = {}
+    monkeypatch.setattr(figures, "_finish",
+                        lambda fig, results, out, title, bottom=0.03: drawn.setdefault("fig", fig))
+    r = load(results_dir)
+    figures.figure_paper(r, stats.summarize(r), tmp_path / "fig4.png")
+    time_axis = drawn["fig"].axes[0]
+    ours = next(line for line in time_axis.get_lines() if "aos_omp" in line.get_label()
+                and "this machine" in line.get_label())
+    records = [x for x in raw_records(results_dir) if x["status"] == "ok"
+               and (x["variant"], x["tuning"], x["threads"]) == ("aos_omp", "dynamic,64", 1)]
+    median = statistics.median(x["wall_seconds"] + x["warmup_seconds"] for x in records)
+    assert list(ours.get_xdata()).index(1) == 0
+    assert ours.get_ydata()[0] == pytest.approx(median * 2000 / 200)
+    assert "200-step runs scaled to 2,000 steps" in ours.get_label()
+    assert "2,000-step run" in time_axis.get_ylabel() and "scaled" in time_axis.get_ylabel()
+
+
+def repeated_kernels(directory, name, times):
+    """kernels.json holding one benchmark measured len(times) times (Google Benchmark's format)."""
+    directory.mkdir()
+    shutil.copy(FIXTURE / "runs.jsonl", directory / "runs.jsonl")
+    shutil.copy(FIXTURE / "context.json", directory / "context.json")
+    runs = [{"name": name, "run_name": name, "run_type": "iteration", "repetitions": len(times),
+             "repetition_index": i, "threads": 1, "iterations": 10, "real_time": t, "cpu_time": t,
+             "time_unit": "ms"} for i, t in enumerate(times)]
+    (directory / "kernels.json").write_text(json.dumps({"context": {}, "benchmarks": runs}))
+    return directory
+
+
+def test_kernel_comparison_is_google_benchmarks_u_test(tmp_path):
+    """With nine repetitions a steady 5 % slow-down (below the 10 % assumed for unmeasured
+    noise) is flagged by compare.py's U test; the output names the tool."""
+    name = "pressure/aos_omp/dynamic,64/threads:2/real_time"
+    old = repeated_kernels(tmp_path / "old", name, [10.0 + 0.01 * i for i in range(9)])
+    new = repeated_kernels(tmp_path / "new", name, [10.5 + 0.01 * i for i in range(9)])
+    lines = []
+    assert compare.run(load(old), load(new), out=lines.append) == 1
+    text = "\n".join(lines)
+    assert "Google Benchmark's tools/compare.py" in text and "suite's ratio of medians" in text
+    changed = [line for line in lines if "CHANGED" in line and "pressure/aos_omp" in line]
+    assert len(changed) == 1 and "U test p = " in changed[0] and "1.05x slower" in changed[0]
+    steady = repeated_kernels(tmp_path / "steady", name, [10.0 + 0.01 * i for i in range(9)][::-1])
+    assert compare.run(load(old), load(steady), out=[].append) == 0

@@ -124,3 +124,17 @@ def test_option_rules(run_mps):
     assert r.returncode == 2 and "must be > 0" in r.stderr
     r = run_mps("run", "--scene", "hydrostatic", "--steps", "2", "--output", "/proc/no/such")
     assert r.returncode == 2
+
+
+def test_list_names_each_variants_family_folder(run_mps):
+    """`mps list --json` gives every variant its family, a variants/ folder; the text names it."""
+    from conftest import ROOT
+
+    r = run_mps("list", "--json")
+    assert r.returncode == 0, r.stderr
+    catalogue = json.loads(r.stdout)
+    for v in catalogue["variants"]:
+        assert (ROOT / "variants" / v["family"] / "variant.cpp").is_file(), v
+    text = run_mps("list").stdout
+    families = {v["family"] for v in catalogue["variants"]}
+    assert all(f"family: {f} (docs/variants/{f}.md)" in text for f in families)

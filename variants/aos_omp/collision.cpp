@@ -1,4 +1,5 @@
-// aos_omp collision (textbook ChkCol): stage new velocities in parallel (tuned), commit in parallel.
+// aos_omp collision (textbook ChkCol): stage new velocities in parallel (tuned), commit in
+// parallel.
 #include "variants/aos_omp/kernels.hpp"
 #include "variants/common/aos_kernels.hpp"
 

@@ -1,13 +1,16 @@
-// aos_omp: the textbook AoS code with OpenMP loops, one function per kernel of the table.
+// aos_omp: the textbook AoS code's own kernels in OpenMP loops (the bucket build is
+// variants/common's, the rest TableSolver's defaults).
 #pragma once
 
-#include "kernels/kernel_table.hpp"
 #include "variants/common/aos_state.hpp"
 
 namespace mps::aos_omp {
 
-#define MPS_DECLARE_KERNEL(id, ...) void id(AosState& s);
-MPS_KERNELS(MPS_DECLARE_KERNEL)
-#undef MPS_DECLARE_KERNEL
+void viscosity(AosState& s);
+void update1(AosState& s);
+void collision(AosState& s);
+void pressure(AosState& s);
+void pressure_gradient(AosState& s);
+void update2(AosState& s);
 
 }  // namespace mps::aos_omp

@@ -12,8 +12,10 @@ void pressure(AosState& s) {
 #pragma omp parallel for schedule(runtime)
   for (int i = 0; i < n; ++i) {
     if (s.p.type[i] == kGhost) continue;
-    if (dry_wall(s.params, wet, s.p.type[i], x[3 * i], x[3 * i + 1], x[3 * i + 2])) s.p.prs[i] = 0.0;
-    else aos::pressure_of(s, i);
+    if (dry_wall(s.params, wet, s.p.type[i], x[3 * i], x[3 * i + 1], x[3 * i + 2]))
+      s.p.prs[i] = 0.0;
+    else
+      aos::pressure_of(s, i);
   }
 }
 

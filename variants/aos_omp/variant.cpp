@@ -1,26 +1,41 @@
 // aos_omp: registry entry for the paper's "loop parallel only" method (textbook AoS + OpenMP).
 #include "variants/aos_omp/kernels.hpp"
+#include "variants/common/aos_kernels.hpp"
 #include "variants/common/table_solver.hpp"
 
 namespace mps {
 
+namespace {
+
+constexpr KernelFunctions<AosState> kFunctions = kernel_functions<AosState>({
+    {Kernel::bucket, &aos::build_buckets},
+    {Kernel::viscosity, &aos_omp::viscosity},
+    {Kernel::update1, &aos_omp::update1},
+    {Kernel::collision, &aos_omp::collision},
+    {Kernel::pressure, &aos_omp::pressure},
+    {Kernel::pressure_gradient, &aos_omp::pressure_gradient},
+    {Kernel::update2, &aos_omp::update2},
+});
+
+}  // namespace
+
 std::vector<VariantEntry> aos_omp_entries() {
   VariantEntry e{};
-  e.info = {"aos_omp", "AoS", "OpenMP", "scalar", "fp64",
-            "The paper's loop-parallel-only method: the textbook AoS data and linked-list "
-            "buckets, every particle loop under omp parallel for; neighbour loops take the "
-            "tuning's schedule, update loops are static.",
+  e.info = {"aos_omp",
+            "AoS",
+            "OpenMP",
+            "scalar",
+            "fp64",
+            "The paper's loop-parallel-only method: the textbook AoS code under omp parallel for.",
             true};
   e.info.speed_rank = 5;
-  e.make = [](const Params& p, const SolverOptions& o) -> std::unique_ptr<Solver> {
-#define MPS_FN(id, ...) &aos_omp::id,
-    return make_table_solver<AosState>(p, o, true, {MPS_KERNELS(MPS_FN)});
-#undef MPS_FN
+  e.make = [](const Params& p, const SolverOptions& o) {
+    return make_table_solver<AosState>(p, o, true, kFunctions);
   };
   e.availability = [] { return Availability{}; };
   e.sharing[index(Kernel::bucket)] = "serial, as in the textbook: a serial fraction";
   e.sharing[index(Kernel::relocate)] = "none: the AoS layout walks the linked lists directly";
-  e.sharing[index(Kernel::pressure_output)] = "same code as pressure";
+  describe_defaults(e, kFunctions);
   return {e};
 }
 

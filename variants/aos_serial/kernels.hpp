@@ -1,13 +1,16 @@
-// aos_serial: the reference variant, one function per kernel of the table.
+// aos_serial: the reference variant's own kernels (the bucket build is variants/common's, the
+// rest TableSolver's defaults).
 #pragma once
 
-#include "kernels/kernel_table.hpp"
 #include "variants/common/aos_state.hpp"
 
 namespace mps::aos_serial {
 
-#define MPS_DECLARE_KERNEL(id, ...) void id(AosState& s);
-MPS_KERNELS(MPS_DECLARE_KERNEL)
-#undef MPS_DECLARE_KERNEL
+void viscosity(AosState& s);
+void update1(AosState& s);
+void collision(AosState& s);
+void pressure(AosState& s);
+void pressure_gradient(AosState& s);
+void update2(AosState& s);
 
 }  // namespace mps::aos_serial

@@ -11,8 +11,10 @@ void pressure(AosState& s) {
   const auto wet = wet_buckets_if_skipping(s.params, n, s.p.type.data(), x, x + 1, x + 2, 3);
   for (int i = 0; i < n; ++i) {
     if (s.p.type[i] == kGhost) continue;
-    if (dry_wall(s.params, wet, s.p.type[i], x[3 * i], x[3 * i + 1], x[3 * i + 2])) s.p.prs[i] = 0.0;
-    else aos::pressure_of(s, i);
+    if (dry_wall(s.params, wet, s.p.type[i], x[3 * i], x[3 * i + 1], x[3 * i + 2]))
+      s.p.prs[i] = 0.0;
+    else
+      aos::pressure_of(s, i);
   }
 }
 

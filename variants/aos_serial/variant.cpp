@@ -1,24 +1,40 @@
 // aos_serial: registry entry for the reference solver (textbook AoS, linked-list buckets, serial).
 #include "variants/aos_serial/kernels.hpp"
+#include "variants/common/aos_kernels.hpp"
 #include "variants/common/table_solver.hpp"
 
 namespace mps {
 
+namespace {
+
+constexpr KernelFunctions<AosState> kFunctions = kernel_functions<AosState>({
+    {Kernel::bucket, &aos::build_buckets},
+    {Kernel::viscosity, &aos_serial::viscosity},
+    {Kernel::update1, &aos_serial::update1},
+    {Kernel::collision, &aos_serial::collision},
+    {Kernel::pressure, &aos_serial::pressure},
+    {Kernel::pressure_gradient, &aos_serial::pressure_gradient},
+    {Kernel::update2, &aos_serial::update2},
+});
+
+}  // namespace
+
 std::vector<VariantEntry> aos_serial_entries() {
   VariantEntry e{};
-  e.info = {"aos_serial", "AoS", "serial", "scalar", "fp64",
-            "Reference: the textbook's EMPS code ported as it is; AoS Pos[3i+k], linked-list "
-            "buckets walked in z, y, x order, double precision, one thread.",
+  e.info = {"aos_serial",
+            "AoS",
+            "serial",
+            "scalar",
+            "fp64",
+            "Reference: the textbook's EMPS code as it is, AoS, linked-list buckets, one thread.",
             false};
   e.info.speed_rank = 6;
-  e.make = [](const Params& p, const SolverOptions& o) -> std::unique_ptr<Solver> {
-#define MPS_FN(id, ...) &aos_serial::id,
-    return make_table_solver<AosState>(p, o, false, {MPS_KERNELS(MPS_FN)});
-#undef MPS_FN
+  e.make = [](const Params& p, const SolverOptions& o) {
+    return make_table_solver<AosState>(p, o, false, kFunctions);
   };
   e.availability = [] { return Availability{}; };
   e.sharing[index(Kernel::relocate)] = "none: the AoS layout walks the linked lists directly";
-  e.sharing[index(Kernel::pressure_output)] = "same code as pressure";
+  describe_defaults(e, kFunctions);
   return {e};
 }
 

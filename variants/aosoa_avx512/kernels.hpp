@@ -1,13 +1,17 @@
-// aosoa_avx512: one function per kernel of the table (compiled with -mavx512f).
+// aosoa_avx512: the layout's own kernels (compiled with -mavx512f); the bucket counts and the
+// relocation into the blocks are variants/common/aosoa_blocks.hpp's, pressure_output
+// TableSolver's default.
 #pragma once
 
-#include "kernels/kernel_table.hpp"
 #include "variants/aosoa_avx512/state.hpp"
 
 namespace mps::aosoa_avx512 {
 
-#define MPS_DECLARE_KERNEL(id, ...) void id(AosoaState& s);
-MPS_KERNELS(MPS_DECLARE_KERNEL)
-#undef MPS_DECLARE_KERNEL
+void viscosity(AosoaState& s);
+void update1(AosoaState& s);
+void collision(AosoaState& s);
+void pressure(AosoaState& s);
+void pressure_gradient(AosoaState& s);
+void update2(AosoaState& s);
 
 }  // namespace mps::aosoa_avx512

@@ -9,7 +9,9 @@
 namespace mps::aosoa_avx512 {
 namespace {
 
-struct Block {
+// One register of candidates (a list slot per lane, or neighbours of one particle) and their
+// separations from the target particles; the live lanes hold a candidate.
+struct CandidateBatch {
   std::size_t group;  // offset of the group's x in block_pos / block_vel
   long slot;          // global slot of lane 0 (block_prs, slot_index)
   __mmask8 live;      // lanes holding a particle that is not i and still in the domain
@@ -33,13 +35,13 @@ inline void for_each_block(const AosoaState& s, int i, double xi, double yi, dou
         const int b = jz * p.nbxy + jy * p.nbx + jx;
         const long first = static_cast<long>(b) * s.capacity;
         for (int k = 0; k < used[b]; k += AosoaState::kLanes) {
-          Block blk;
+          CandidateBatch blk;
           blk.slot = first + k;
           blk.group = AosoaState::block_offset(blk.slot);
           const __m512i idx = _mm512_castsi256_si512(
               _mm256_load_si256(reinterpret_cast<const __m256i*>(index + blk.slot)));
-          const __mmask8 filled = static_cast<__mmask8>(
-              _mm512_mask_cmpge_epi32_mask(simd::tail_mask(used[b] - k), idx, _mm512_setzero_si512()));
+          const __mmask8 filled = static_cast<__mmask8>(_mm512_mask_cmpge_epi32_mask(
+              simd::tail_mask(used[b] - k), idx, _mm512_setzero_si512()));
           blk.live = simd::not_self(filled, _mm512_castsi512_si256(idx), i) & s.lane_mask;
           blk.dx = _mm512_sub_pd(_mm512_load_pd(pos + blk.group), vx);
           blk.dy = _mm512_sub_pd(_mm512_load_pd(pos + blk.group + 8), vy);

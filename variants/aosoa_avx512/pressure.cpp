@@ -21,7 +21,7 @@ void pressure(AosoaState& s) {
     }
     const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
     __m512d ni = _mm512_setzero_pd();
-    for_each_block(s, i, xi[0], xi[1], xi[2], [&](const Block& b) {
+    for_each_block(s, i, xi[0], xi[1], xi[2], [&](const CandidateBatch& b) {
       const __mmask8 m = simd::below(b.live, b.dist2, re2);
       ni = _mm512_mask_add_pd(ni, m, ni, simd::weight(m, b.dist2, re));
     });

@@ -8,7 +8,9 @@
 namespace mps {
 
 namespace {
-int round_up(int n, int to) { return (n + to - 1) / to * to; }
+int round_up(int n, int to) {
+  return (n + to - 1) / to * to;
+}
 }  // namespace
 
 AosoaState::AosoaState(const Params& prm, const SolverOptions& o)

@@ -45,7 +45,9 @@ struct AosoaState {
   // Reallocates the blocks for a new capacity (all slots empty).
   void allocate(int new_capacity);
 
-  static std::size_t block_offset(long g) { return static_cast<std::size_t>(g / kLanes * 3 * kLanes + g % kLanes); }
+  static std::size_t block_offset(long g) {
+    return static_cast<std::size_t>(g / kLanes * 3 * kLanes + g % kLanes);
+  }
   // What a slot stores for coordinate x (absolute, in double).
   static double block_coordinate(double x, int /*bucket*/, int /*axis*/) { return x; }
 

@@ -6,24 +6,37 @@
 
 namespace mps {
 
+namespace {
+
+constexpr KernelFunctions<AosoaState> kFunctions = kernel_functions<AosoaState>({
+    {Kernel::bucket, &count_into_buckets<AosoaState>},
+    {Kernel::relocate, &relocate_into_blocks<AosoaState>},
+    {Kernel::viscosity, &aosoa_avx512::viscosity},
+    {Kernel::update1, &aosoa_avx512::update1},
+    {Kernel::collision, &aosoa_avx512::collision},
+    {Kernel::pressure, &aosoa_avx512::pressure},
+    {Kernel::pressure_gradient, &aosoa_avx512::pressure_gradient},
+    {Kernel::update2, &aosoa_avx512::update2},
+});
+
+}  // namespace
+
 std::vector<VariantEntry> aosoa_avx512_entries() {
   VariantEntry e{};
-  e.info = {"aosoa_avx512", "AoSoA", "OpenMP", "AVX-512F", "fp64",
-            "The paper's method: AoS arrays for everything else and, every step after the bucket "
-            "build, each bucket's particles relocated in id order into AoSoA blocks of 8 (x8 y8 "
-            "z8 positions and velocities, a slot -> particle index, a count; empty slots 0 and "
-            "-1); neighbour loops stream the 27 buckets' blocks with aligned AVX-512F loads and "
-            "masks; updates mirror into the slots; capacity from the initial state, grown (and "
-            "counted) on overflow; OpenMP over particles with the tuning.",
+  e.info = {"aosoa_avx512",
+            "AoSoA",
+            "OpenMP",
+            "AVX-512F",
+            "fp64",
+            "The paper's method: each bucket relocated into AoSoA blocks of 8, AVX-512F loads.",
             true};
   e.info.speed_rank = 3;
-  e.make = [](const Params& p, const SolverOptions& o) -> std::unique_ptr<Solver> {
-#define MPS_FN(id, ...) &aosoa_avx512::id,
-    return make_table_solver<AosoaState>(p, o, true, {MPS_KERNELS(MPS_FN)});
-#undef MPS_FN
+  e.make = [](const Params& p, const SolverOptions& o) {
+    return make_table_solver<AosoaState>(p, o, true, kFunctions);
   };
   e.availability = avx512f_availability;
   describe_aosoa_sharing(e);
+  describe_defaults(e, kFunctions);
   return {e};
 }
 

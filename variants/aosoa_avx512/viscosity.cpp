@@ -16,7 +16,7 @@ void viscosity(AosoaState& s) {
     const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
     const __m512d u = _mm512_set1_pd(ui[0]), v = _mm512_set1_pd(ui[1]), w = _mm512_set1_pd(ui[2]);
     __m512d sx = _mm512_setzero_pd(), sy = sx, sz = sx;
-    for_each_block(s, i, xi[0], xi[1], xi[2], [&](const Block& b) {
+    for_each_block(s, i, xi[0], xi[1], xi[2], [&](const CandidateBatch& b) {
       const __mmask8 m = simd::below(b.live, b.dist2, re2);
       if (!m) return;
       simd::viscosity_pair(m, b.dist2, re, _mm512_sub_pd(_mm512_load_pd(vel + b.group), u),

@@ -12,8 +12,8 @@ void collision_impl(AosoaFloatState<M>& s) {
   using R = Real<M>;
   const Params& p = s.params;
   const int n = static_cast<int>(s.size());
-  const float mass = collision_mass(static_cast<float>(p.collision_coefficient), static_cast<float>(p.density),
-                                    static_cast<float>(p.density));
+  const float mass = collision_mass(static_cast<float>(p.collision_coefficient),
+                                    static_cast<float>(p.density), static_cast<float>(p.density));
   const float* vel = s.block_vel.data();
 #pragma omp parallel
   {
@@ -23,16 +23,17 @@ void collision_impl(AosoaFloatState<M>& s) {
       const double* xi = &s.p.pos[3 * i];
       const double* ui = &s.p.vel[3 * i];
       const __m512 rlim2 = _mm512_set1_ps(static_cast<float>(p.rlim2)), cm = _mm512_set1_ps(mass);
-      const __m512 u = _mm512_set1_ps(static_cast<float>(ui[0])), v = _mm512_set1_ps(static_cast<float>(ui[1])),
+      const __m512 u = _mm512_set1_ps(static_cast<float>(ui[0])),
+                   v = _mm512_set1_ps(static_cast<float>(ui[1])),
                    w = _mm512_set1_ps(static_cast<float>(ui[2]));
       __m512 dvx = _mm512_setzero_ps(), dvy = dvx, dvz = dvx;
-      for_each_block(s, i, xi, [&](const Block& b) {
+      for_each_block(s, i, xi, [&](const CandidateBatch& b) {
         const __mmask16 m = simd16::below(b.live, b.dist2, rlim2);
         if (!m) return;
-        simd16::collision_pair(m, b.dx, b.dy, b.dz, b.dist2,
-                               _mm512_sub_ps(u, _mm512_load_ps(vel + b.group)),
-                               _mm512_sub_ps(v, _mm512_load_ps(vel + b.group + 16)),
-                               _mm512_sub_ps(w, _mm512_load_ps(vel + b.group + 32)), cm, dvx, dvy, dvz);
+        simd16::collision_pair(
+            m, b.dx, b.dy, b.dz, b.dist2, _mm512_sub_ps(u, _mm512_load_ps(vel + b.group)),
+            _mm512_sub_ps(v, _mm512_load_ps(vel + b.group + 16)),
+            _mm512_sub_ps(w, _mm512_load_ps(vel + b.group + 32)), cm, dvx, dvy, dvz);
       });
       double* a = &s.p.acc[3 * i];
       a[0] = static_cast<R>(ui[0]) - static_cast<R>(_mm512_reduce_add_ps(dvx));

@@ -10,7 +10,9 @@
 namespace mps::aosoa_avx512_float {
 namespace {
 
-struct Block {
+// One register of candidates (a list slot per lane, or neighbours of one particle) and their
+// separations from the target particles; the live lanes hold a candidate.
+struct CandidateBatch {
   std::size_t group;  // offset of the group's x in block_pos / block_vel
   long slot;          // global slot of lane 0 (block_prs, slot_index)
   __mmask16 live;     // lanes holding a particle that is not i and still in the domain
@@ -31,20 +33,23 @@ inline void for_each_block(const AosoaFloatState<M>& s, int i, const double* xi,
   __m512 vy = _mm512_set1_ps(static_cast<float>(xi[1]));
   __m512 vz = _mm512_set1_ps(static_cast<float>(xi[2]));
   for (int jz = iz - 1; jz <= iz + 1; ++jz) {
-    if constexpr (M == FloatMode::mixed) vz = _mm512_set1_ps(static_cast<float>(xi[2] - s.corner_at(jz, 2)));
+    if constexpr (M == FloatMode::mixed)
+      vz = _mm512_set1_ps(static_cast<float>(xi[2] - s.corner_at(jz, 2)));
     for (int jy = iy - 1; jy <= iy + 1; ++jy) {
-      if constexpr (M == FloatMode::mixed) vy = _mm512_set1_ps(static_cast<float>(xi[1] - s.corner_at(jy, 1)));
+      if constexpr (M == FloatMode::mixed)
+        vy = _mm512_set1_ps(static_cast<float>(xi[1] - s.corner_at(jy, 1)));
       for (int jx = ix - 1; jx <= ix + 1; ++jx) {
-        if constexpr (M == FloatMode::mixed) vx = _mm512_set1_ps(static_cast<float>(xi[0] - s.corner_at(jx, 0)));
+        if constexpr (M == FloatMode::mixed)
+          vx = _mm512_set1_ps(static_cast<float>(xi[0] - s.corner_at(jx, 0)));
         const int b = jz * p.nbxy + jy * p.nbx + jx;
         const long first = static_cast<long>(b) * s.capacity;
         for (int k = 0; k < used[b]; k += AosoaFloatState<M>::kLanes) {
-          Block blk;
+          CandidateBatch blk;
           blk.slot = first + k;
           blk.group = AosoaFloatState<M>::block_offset(blk.slot);
           const __m512i idx = _mm512_load_si512(index + blk.slot);
-          const __mmask16 filled =
-              _mm512_mask_cmpge_epi32_mask(simd16::tail_mask(used[b] - k), idx, _mm512_setzero_si512());
+          const __mmask16 filled = _mm512_mask_cmpge_epi32_mask(simd16::tail_mask(used[b] - k), idx,
+                                                                _mm512_setzero_si512());
           blk.live = simd16::not_self(filled, idx, i) & s.lane_mask;
           blk.dx = _mm512_sub_ps(_mm512_load_ps(pos + blk.group), vx);
           blk.dy = _mm512_sub_ps(_mm512_load_ps(pos + blk.group + 16), vy);

@@ -22,9 +22,10 @@ void pressure_impl(AosoaFloatState<M>& s) {
       s.p.prs[i] = s.block_prs[s.slot_of[i]] = 0.0f;
       continue;
     }
-    const __m512 re = _mm512_set1_ps(static_cast<float>(p.re)), re2 = _mm512_set1_ps(static_cast<float>(p.re2));
+    const __m512 re = _mm512_set1_ps(static_cast<float>(p.re)),
+                 re2 = _mm512_set1_ps(static_cast<float>(p.re2));
     __m512 ni = _mm512_setzero_ps();
-    for_each_block(s, i, &s.p.pos[3 * i], [&](const Block& b) {
+    for_each_block(s, i, &s.p.pos[3 * i], [&](const CandidateBatch& b) {
       const __mmask16 m = simd16::below(b.live, b.dist2, re2);
       ni = _mm512_mask_add_ps(ni, m, ni, simd16::weight(m, b.dist2, re));
     });

@@ -15,7 +15,6 @@
 
 namespace mps {
 
-
 template <FloatMode M>
 struct AosoaFloatState {
   static constexpr int kLanes = 16;
@@ -23,7 +22,7 @@ struct AosoaFloatState {
   static constexpr int kLeft = -2;   // slot of a particle that became a ghost after relocation
 
   Params params;
-  ParticleSet p;  // canonical AoS arrays; in fp32 every value in them is a float
+  ParticleSet p;     // canonical AoS arrays; in fp32 every value in them is a float
   int capacity = 0;  // slots per bucket, a multiple of 16, grown on overflow
   long overflows = 0;
   int max_occupancy = 0;
@@ -48,14 +47,21 @@ struct AosoaFloatState {
     return static_cast<std::size_t>(g / kLanes * 3 * kLanes + g % kLanes);
   }
   // The lower corner along axis a of the buckets with coordinate c on that axis.
-  double corner_at(int c, int a) const { return params.domain_min[a] + (c - 1) * params.bucket_edge; }
+  double corner_at(int c, int a) const {
+    return params.domain_min[a] + (c - 1) * params.bucket_edge;
+  }
   double corner(int b, int a) const {
-    return corner_at(a == 0 ? b % params.nbx : a == 1 ? b / params.nbx % params.nby : b / params.nbxy, a);
+    return corner_at(a == 0   ? b % params.nbx
+                     : a == 1 ? b / params.nbx % params.nby
+                              : b / params.nbxy,
+                     a);
   }
   // What a slot of bucket b stores for coordinate x along axis a.
   float block_coordinate(double x, int b, int a) const {
-    if constexpr (M == FloatMode::mixed) return static_cast<float>(x - corner(b, a));
-    else return static_cast<float>(x);
+    if constexpr (M == FloatMode::mixed)
+      return static_cast<float>(x - corner(b, a));
+    else
+      return static_cast<float>(x);
   }
 
  private:

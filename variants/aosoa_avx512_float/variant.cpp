@@ -9,16 +9,28 @@ namespace mps {
 namespace {
 
 template <FloatMode M>
-VariantEntry float_entry(std::string_view name, std::string_view precision, std::string_view description) {
+constexpr KernelFunctions<AosoaFloatState<M>> kFunctions = kernel_functions<AosoaFloatState<M>>({
+    {Kernel::bucket, &count_into_buckets<AosoaFloatState<M>>},
+    {Kernel::relocate, &relocate_into_blocks<AosoaFloatState<M>>},
+    {Kernel::viscosity, &aosoa_avx512_float::viscosity},
+    {Kernel::update1, &aosoa_avx512_float::update1},
+    {Kernel::collision, &aosoa_avx512_float::collision},
+    {Kernel::pressure, &aosoa_avx512_float::pressure},
+    {Kernel::pressure_gradient, &aosoa_avx512_float::pressure_gradient},
+    {Kernel::update2, &aosoa_avx512_float::update2},
+});
+
+template <FloatMode M>
+VariantEntry float_entry(std::string_view name, std::string_view precision,
+                         std::string_view description) {
   VariantEntry e{};
   e.info = {name, "AoSoA", "OpenMP", "AVX-512F", precision, description, true};
-  e.make = [](const Params& p, const SolverOptions& o) -> std::unique_ptr<Solver> {
-#define MPS_FN(id, ...) static_cast<void (*)(AosoaFloatState<M>&)>(&aosoa_avx512_float::id),
-    return make_table_solver<AosoaFloatState<M>>(p, o, true, {MPS_KERNELS(MPS_FN)});
-#undef MPS_FN
+  e.make = [](const Params& p, const SolverOptions& o) {
+    return make_table_solver<AosoaFloatState<M>>(p, o, true, kFunctions<M>);
   };
   e.availability = avx512f_availability;
   describe_aosoa_sharing(e);
+  describe_defaults(e, kFunctions<M>);
   return e;
 }
 
@@ -27,16 +39,11 @@ VariantEntry float_entry(std::string_view name, std::string_view precision, std:
 std::vector<VariantEntry> aosoa_avx512_float_entries() {
   return {float_entry<FloatMode::fp32>(
               "aosoa_avx512_fp32", "fp32",
-              "aosoa_avx512 in single precision: the whole state in float (positions, velocities, "
-              "pressure, every update), AoSoA blocks of 16 (x16 y16 z16), 16-lane AVX-512F pair "
-              "arithmetic and float sums. Its accuracy depends on where the tank sits: float "
-              "spacing at 1,000 m is 6e-5 m."),
+              "aosoa_avx512 in blocks of 16 floats, the whole state in float."),
           float_entry<FloatMode::mixed>(
               "aosoa_avx512_mixed", "mixed",
-              "aosoa_avx512 in mixed precision: positions, velocities and updates in double; the "
-              "slots hold float positions relative to their bucket's corner and float velocities "
-              "and pressures, particle i is taken relative to each neighbour bucket's corner in "
-              "double, then every pair is 16-lane float arithmetic: accurate anywhere.")};
+              "aosoa_avx512 in blocks of 16 floats relative to each bucket's corner, state in "
+              "double.")};
 }
 
 }  // namespace mps

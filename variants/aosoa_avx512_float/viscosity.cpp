@@ -17,11 +17,13 @@ void viscosity_impl(AosoaFloatState<M>& s) {
     if (s.p.type[i] != kFluid) continue;
     const double* xi = &s.p.pos[3 * i];
     const double* ui = &s.p.vel[3 * i];
-    const __m512 re = _mm512_set1_ps(static_cast<float>(p.re)), re2 = _mm512_set1_ps(static_cast<float>(p.re2));
-    const __m512 u = _mm512_set1_ps(static_cast<float>(ui[0])), v = _mm512_set1_ps(static_cast<float>(ui[1])),
+    const __m512 re = _mm512_set1_ps(static_cast<float>(p.re)),
+                 re2 = _mm512_set1_ps(static_cast<float>(p.re2));
+    const __m512 u = _mm512_set1_ps(static_cast<float>(ui[0])),
+                 v = _mm512_set1_ps(static_cast<float>(ui[1])),
                  w = _mm512_set1_ps(static_cast<float>(ui[2]));
     __m512 sx = _mm512_setzero_ps(), sy = sx, sz = sx;
-    for_each_block(s, i, xi, [&](const Block& b) {
+    for_each_block(s, i, xi, [&](const CandidateBatch& b) {
       const __mmask16 m = simd16::below(b.live, b.dist2, re2);
       if (!m) return;
       simd16::viscosity_pair(m, b.dist2, re, _mm512_sub_ps(_mm512_load_ps(vel + b.group), u),

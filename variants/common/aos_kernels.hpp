@@ -104,7 +104,8 @@ inline void pressure_of(AosState& s, int i) {
   for_each_candidate(s, xi, yi, zi, [&](int j) {
     const double dx = pos[3 * j] - xi, dy = pos[3 * j + 1] - yi, dz = pos[3 * j + 2] - zi;
     const double dist2 = separation2(dx, dy, dz, p.min_dist2);
-    if (in_range(dist2, p.re2) && j != i && type[j] != kGhost) ni += number_density_pair(dist2, p.re);
+    if (in_range(dist2, p.re2) && j != i && type[j] != kGhost)
+      ni += number_density_pair(dist2, p.re);
   });
   s.p.prs[i] = mps::pressure_of(ni, p.n0, p.A2, p.density);
 }

@@ -31,7 +31,8 @@ void prepare_slots(State& st, int requested_capacity) {
   int fullest = 0;
   for (std::size_t i = 0; i < n; ++i)
     if (st.p.type[i] != kGhost)
-      fullest = std::max(fullest, ++st.count[bucket_of(st.params, st.p.pos[3 * i], st.p.pos[3 * i + 1], st.p.pos[3 * i + 2])]);
+      fullest = std::max(fullest, ++st.count[bucket_of(st.params, st.p.pos[3 * i],
+                                                       st.p.pos[3 * i + 1], st.p.pos[3 * i + 2])]);
   std::fill(st.count.begin(), st.count.end(), 0);
   st.max_occupancy = fullest;
   st.allocate(requested_capacity > 0 ? requested_capacity : fullest);

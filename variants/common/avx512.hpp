@@ -54,8 +54,8 @@ inline void viscosity_pair(__mmask8 m, __m512d dist2, __m512d re, __m512d du, __
 // the removed velocity (the scalar code subtracts each term at once; here they are summed per
 // lane and subtracted after the reduction).
 inline void collision_pair(__mmask8 m, __m512d dx, __m512d dy, __m512d dz, __m512d dist2,
-                           __m512d du, __m512d dv, __m512d dw, __m512d collision_mass,
-                           __m512d& rx, __m512d& ry, __m512d& rz) {
+                           __m512d du, __m512d dv, __m512d dw, __m512d collision_mass, __m512d& rx,
+                           __m512d& ry, __m512d& rz) {
   __m512d f = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(du, dx), _mm512_mul_pd(dv, dy)),
                             _mm512_mul_pd(dw, dz));
   m = _mm512_mask_cmp_pd_mask(m, f, _mm512_setzero_pd(), _CMP_GT_OQ);
@@ -78,7 +78,8 @@ inline void pressure_gradient_pair(__mmask8 m, __m512d dx, __m512d dy, __m512d d
 // y <- y (3/2 - (r^2/2) y y), each doubling the correct bits (14 -> 28 -> 52, then rounding):
 // within 4 ulp of 1/sqrt (tests/test_nlist.cpp), for a fraction of a square root and a division.
 inline __m512d inverse_distance(__m512d dist2) {
-  const __m512d half = _mm512_mul_pd(dist2, _mm512_set1_pd(0.5)), three_halves = _mm512_set1_pd(1.5);
+  const __m512d half = _mm512_mul_pd(dist2, _mm512_set1_pd(0.5)),
+                three_halves = _mm512_set1_pd(1.5);
   __m512d y = _mm512_rsqrt14_pd(dist2);
   y = _mm512_mul_pd(y, _mm512_fnmadd_pd(_mm512_mul_pd(half, y), y, three_halves));
   y = _mm512_mul_pd(y, _mm512_fnmadd_pd(_mm512_mul_pd(half, y), y, three_halves));
@@ -90,26 +91,18 @@ inline __m512d weight_from_inverse(__mmask8 m, __m512d inv_dist, __m512d re) {
   return _mm512_maskz_sub_pd(m, _mm512_mul_pd(re, inv_dist), _mm512_set1_pd(1.0));
 }
 
-inline void viscosity_pair_from_inverse(__mmask8 m, __m512d inv_dist, __m512d re, __m512d du, __m512d dv,
-                                        __m512d dw, __m512d& sx, __m512d& sy, __m512d& sz) {
+inline void viscosity_pair_from_inverse(__mmask8 m, __m512d inv_dist, __m512d re, __m512d du,
+                                        __m512d dv, __m512d dw, __m512d& sx, __m512d& sy,
+                                        __m512d& sz) {
   const __m512d w = weight_from_inverse(m, inv_dist, re);
   sx = add_product(sx, m, du, w);
   sy = add_product(sy, m, dv, w);
   sz = add_product(sz, m, dw, w);
 }
 
-inline void pressure_gradient_pair_from_inverse(__mmask8 m, __m512d dx, __m512d dy, __m512d dz,
-                                                __m512d inv_dist, __m512d re, __m512d dp, __m512d& sx,
-                                                __m512d& sy, __m512d& sz) {
-  const __m512d w = _mm512_mul_pd(weight_from_inverse(m, inv_dist, re),
-                                  _mm512_mul_pd(dp, _mm512_mul_pd(inv_dist, inv_dist)));
-  sx = add_product(sx, m, dx, w);
-  sy = add_product(sy, m, dy, w);
-  sz = add_product(sz, m, dz, w);
-}
-
 inline __mmask8 tail_mask(int remaining) {
-  return remaining >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << remaining) - 1);
+  return remaining >= 8 ? static_cast<__mmask8>(0xFF)
+                        : static_cast<__mmask8>((1u << remaining) - 1);
 }
 
 }  // namespace

@@ -26,8 +26,8 @@ inline __mmask16 below(__mmask16 m, __m512 dist2, __m512 radius2) {
 
 // dx*dx + dy*dy + dz*dz left to right, floored at floor2 (a NaN distance stays NaN).
 inline __m512 separation2(__m512 dx, __m512 dy, __m512 dz, __m512 floor2) {
-  const __m512 d2 =
-      _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)), _mm512_mul_ps(dz, dz));
+  const __m512 d2 = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)),
+                                  _mm512_mul_ps(dz, dz));
   return _mm512_max_ps(floor2, d2);
 }
 
@@ -81,8 +81,8 @@ inline __m512 weight_from_inverse(__mmask16 m, __m512 inv_dist, __m512 re) {
   return _mm512_maskz_sub_ps(m, _mm512_mul_ps(re, inv_dist), _mm512_set1_ps(1.0f));
 }
 
-inline void viscosity_pair_from_inverse(__mmask16 m, __m512 inv_dist, __m512 re, __m512 du, __m512 dv,
-                                        __m512 dw, __m512& sx, __m512& sy, __m512& sz) {
+inline void viscosity_pair_from_inverse(__mmask16 m, __m512 inv_dist, __m512 re, __m512 du,
+                                        __m512 dv, __m512 dw, __m512& sx, __m512& sy, __m512& sz) {
   const __m512 w = weight_from_inverse(m, inv_dist, re);
   sx = add_product(sx, m, du, w);
   sy = add_product(sy, m, dv, w);

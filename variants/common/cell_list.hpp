@@ -22,7 +22,8 @@ void build_cell_list(State& s) {
   for (int i = 0; i < n; ++i)
     if (s.type[i] != kGhost) ++start[bucket_of(p, s.x[i], s.y[i], s.z[i]) + 1];
   for (int b = 0; b < p.buckets; ++b) start[b + 1] += start[b];
-  for (int b = 0; b < p.buckets; ++b) fill[b] = start[b];  // (std::copy here trips gcc 12's -Wstringop-overflow)
+  for (int b = 0; b < p.buckets; ++b)
+    fill[b] = start[b];  // (std::copy here trips gcc 12's -Wstringop-overflow)
   for (int i = 0; i < n; ++i)
     if (s.type[i] != kGhost) s.bucket_particles[fill[bucket_of(p, s.x[i], s.y[i], s.z[i])]++] = i;
 }

@@ -25,7 +25,8 @@ inline Availability avx512f_availability() {
     return {false, "AVX-512 disabled by MPS_FORCE_NO_AVX512"};
 #if defined(__x86_64__)
   if (!__builtin_cpu_supports("avx512f")) return {false, "this CPU has no AVX-512F"};
-  if (!os_saves_avx512_state()) return {false, "the OS does not enable AVX-512 register state (XCR0)"};
+  if (!os_saves_avx512_state())
+    return {false, "the OS does not enable AVX-512 register state (XCR0)"};
   return {};
 #else
   return {false, "AVX-512 is x86-64 only"};

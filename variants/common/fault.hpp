@@ -1,6 +1,7 @@
 // Test-only fault injection, so the tests can prove mps check catches a broken kernel:
 // MPS_INJECT_FAULT=drop_lane makes the SIMD neighbour loops ignore their last lane (7 of 8,
-// 15 of 16), as a masking bug would. Read once when a solver is made (baseline code); the harness warns when it is set.
+// 15 of 16), as a masking bug would. Read once when a solver is made (baseline code); the harness
+// warns when it is set.
 #pragma once
 
 #include <cstdlib>

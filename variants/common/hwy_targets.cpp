@@ -21,13 +21,16 @@ std::vector<HwyTarget> targets_in(std::int64_t mask) {
   std::vector<HwyTarget> out;
   // Lower bits are better targets.
   for (int b = 0; b < 63; ++b)
-    if (mask & (std::int64_t{1} << b)) out.push_back({hwy::TargetName(std::int64_t{1} << b), std::int64_t{1} << b});
+    if (mask & (std::int64_t{1} << b))
+      out.push_back({hwy::TargetName(std::int64_t{1} << b), std::int64_t{1} << b});
   return out;
 }
 
 }  // namespace
 
-std::vector<HwyTarget> compiled_hwy_targets() { return targets_in(HWY_TARGETS); }
+std::vector<HwyTarget> compiled_hwy_targets() {
+  return targets_in(HWY_TARGETS);
+}
 
 std::vector<HwyTarget> runnable_hwy_targets() {
   std::int64_t mask = HWY_TARGETS & hwy::SupportedTargets();
@@ -43,7 +46,8 @@ HwyTarget choose_hwy_target(const std::string& isa) {
   std::string names;
   for (const HwyTarget& t : runnable) names += " " + t.name;
   throw std::invalid_argument("Highway target '" + isa + "' cannot run here" +
-                              (avx512_forced_off() ? " (MPS_FORCE_NO_AVX512)" : "") + "; this CPU runs:" + names);
+                              (avx512_forced_off() ? " (MPS_FORCE_NO_AVX512)" : "") +
+                              "; this CPU runs:" + names);
 }
 
 std::size_t hwy_dispatch_index(std::int64_t bit) {
@@ -53,7 +57,10 @@ std::size_t hwy_dispatch_index(std::int64_t bit) {
 }
 
 void set_hwy_availability(VariantEntry& e) {
-  e.availability = [] { return runnable_hwy_targets().empty() ? Availability{false, "no Highway target runs here"} : Availability{}; };
+  e.availability = [] {
+    return runnable_hwy_targets().empty() ? Availability{false, "no Highway target runs here"}
+                                          : Availability{};
+  };
   e.targets = [] {
     std::vector<std::string> names;
     for (const HwyTarget& t : runnable_hwy_targets()) names.push_back(t.name);

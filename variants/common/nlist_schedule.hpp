@@ -17,7 +17,9 @@ namespace mps::nlist_schedule {
 namespace {
 
 // The first group holding fluid: the walls are sorted first (none before the first sort).
-inline int first_fluid_group(const NlistState& s) { return s.walls() / 8; }
+inline int first_fluid_group(const NlistState& s) {
+  return s.walls() / 8;
+}
 
 // Whether the affinity schedule partitions this region's loops: the tuning asks for it and the
 // last list build set shares for this many threads.
@@ -27,19 +29,24 @@ inline bool shares_apply(const NlistState& s, int threads) {
 
 // Thread t's part of [lo, hi): its share (in units of `unit` per group) where shares apply,
 // else the t-th of equal parts; the first part starts at lo and the last ends at hi.
-inline std::pair<int, int> my_part(const NlistState& s, int lo, int hi, int unit, int t, int threads) {
+inline std::pair<int, int> my_part(const NlistState& s, int lo, int hi, int unit, int t,
+                                   int threads) {
   if (!shares_apply(s, threads))
     return {lo + static_cast<int>(static_cast<long>(hi - lo) * t / threads),
             lo + static_cast<int>(static_cast<long>(hi - lo) * (t + 1) / threads)};
   const auto at = [&](int q) {
-    return q == 0 ? lo : q == threads ? hi : std::clamp(static_cast<int>(static_cast<long>(unit) * s.share[q]), lo, hi);
+    return q == 0 ? lo
+           : q == threads
+               ? hi
+               : std::clamp(static_cast<int>(static_cast<long>(unit) * s.share[q]), lo, hi);
   };
   return {at(t), std::max(at(t), at(t + 1))};
 }
 
 // The cursors for `threads` shares, before a region that claims chunks (serial code).
 inline void prepare_claims(NlistState& s, int threads) {
-  if (s.cursors.count < threads) s.cursors.at.reset(new NlistState::ShareCursors::Cursor[threads]), s.cursors.count = threads;
+  if (s.cursors.count < threads)
+    s.cursors.at.reset(new NlistState::ShareCursors::Cursor[threads]), s.cursors.count = threads;
   if (++s.walk == 0) s.walk = 1;  // 0 marks a cursor no walk has used
 }
 
@@ -58,7 +65,8 @@ inline void claim_chunks(NlistState& s, int lo, int hi, int chunk, Range&& range
   // Claims one chunk of share q (its part `part`) from the front or the back: its index, or -1.
   const auto claim = [&](int q, const std::pair<int, int>& part, bool front) {
     const int size = chunk_of(part);
-    const std::uint64_t chunks = static_cast<std::uint64_t>((part.second - part.first + size - 1) / size);
+    const std::uint64_t chunks =
+        static_cast<std::uint64_t>((part.second - part.first + size - 1) / size);
     std::atomic<std::uint64_t>& cursor = s.cursors.at[q].left;
     std::uint64_t seen = cursor.load(std::memory_order_relaxed);
     for (;;) {
@@ -66,7 +74,8 @@ inline void claim_chunks(NlistState& s, int lo, int hi, int chunk, Range&& range
       const std::uint64_t f = fresh ? (seen >> 16) & 0xFFFF : 0, b = fresh ? seen & 0xFFFF : chunks;
       if (f >= b) return -1;
       const std::uint64_t next = walk << 32 | (front ? (f + 1) << 16 | b : f << 16 | (b - 1));
-      if (cursor.compare_exchange_weak(seen, next, std::memory_order_relaxed)) return static_cast<int>(front ? f : b - 1);
+      if (cursor.compare_exchange_weak(seen, next, std::memory_order_relaxed))
+        return static_cast<int>(front ? f : b - 1);
     }
   };
   const auto run = [&](const std::pair<int, int>& part, int c) {

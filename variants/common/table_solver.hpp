@@ -2,7 +2,10 @@
 #pragma once
 
 #include <cmath>
+#include <initializer_list>
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "variants/common/openmp.hpp"
 #include "variants/solver.hpp"
@@ -43,14 +46,53 @@ inline ParticleView view_of(const ParticleSet& p, std::size_t i) {
   return {p.type[i], x[0], x[1], x[2], u[0], u[1], u[2]};
 }
 
+// One function per kernel of the table (kernels/kernel_table.hpp) for a layout's State; a null
+// entry is a kernel the layout leaves to its default (with_defaults).
+template <class State>
+using KernelFunctions = std::array<void (*)(State&), kKernelCount>;
+
+// A table from the layout's own (kernel, function) pairs; the kernels not named stay null.
+template <class State>
+constexpr KernelFunctions<State> kernel_functions(
+    std::initializer_list<std::pair<Kernel, void (*)(State&)>> own) {
+  KernelFunctions<State> f{};
+  for (const auto& [kernel, function] : own) f[index(kernel)] = function;
+  return f;
+}
+
+// What a kernel a layout leaves out does: pressure_output (the textbook's second MkPrs, on
+// output steps) runs the layout's pressure; relocate (filling AoSoA blocks) does nothing in a
+// layout without blocks; a phase row (sort, list_build: timed inside another kernel's call,
+// never called by the step) does nothing. Every other kernel is the layout's own: a table
+// without one is a programming error, thrown when a solver is made.
+template <class State>
+KernelFunctions<State> with_defaults(KernelFunctions<State> f) {
+  auto& pressure_output = f[index(Kernel::pressure_output)];
+  if (!pressure_output) pressure_output = f[index(Kernel::pressure)];
+  for (const auto& k : kKernels)
+    if ((k.id == Kernel::relocate || k.phase) && !f[index(k.id)]) f[index(k.id)] = [](State&) {};
+  for (const auto& k : kKernels)
+    if (!f[index(k.id)]) throw std::logic_error("no function for kernel " + std::string(k.name));
+  return f;
+}
+
+// The registry's note on each kernel a table leaves to its default, unless the entry has its own.
+template <class State>
+void describe_defaults(VariantEntry& e, const KernelFunctions<State>& f) {
+  auto describe = [&](Kernel k, std::string_view how) {
+    if (!f[index(k)] && e.sharing[index(k)].empty()) e.sharing[index(k)] = how;
+  };
+  describe(Kernel::pressure_output, "same code as pressure");
+  describe(Kernel::relocate, "none: no AoSoA blocks to fill");
+}
+
 // State must provide: State(const Params&, const SolverOptions&), load(const ParticleSet&),
 // const ParticleSet& canonical(), view(i) -> ParticleView, size(), ghost_count(), counters().
 template <class State>
 class TableSolver final : public Solver {
  public:
-  using Function = void (*)(State&);
-  TableSolver(const Params& p, const SolverOptions& o, const std::array<Function, kKernelCount>& f)
-      : state_(p, o), options_(o), functions_(f) {}
+  TableSolver(const Params& p, const SolverOptions& o, const KernelFunctions<State>& f)
+      : state_(p, o), options_(o), functions_(with_defaults(f)) {}
   void load(const ParticleSet& s) override { state_.load(s); }
   const ParticleSet& canonical() override { return state_.canonical(); }
   void run(Kernel k) override {
@@ -70,18 +112,20 @@ class TableSolver final : public Solver {
   void assign(const Solver& other) override {
     state_ = dynamic_cast<const TableSolver&>(other).state_;
   }
-  std::vector<std::pair<std::string, double>> counters() const override { return state_.counters(); }
+  std::vector<std::pair<std::string, double>> counters() const override {
+    return state_.counters();
+  }
 
  private:
   State state_;
   SolverOptions options_;
-  std::array<Function, kKernelCount> functions_;
+  KernelFunctions<State> functions_;
 };
 
 // A variant's factory: an OpenMP variant asked for no tuning gets the default one.
 template <class State>
 std::unique_ptr<Solver> make_table_solver(const Params& p, SolverOptions o, bool tunable,
-                                          const std::array<void (*)(State&), kKernelCount>& f) {
+                                          const KernelFunctions<State>& f) {
   if (tunable && o.tuning == kSerialTuning) o.tuning = kDefaultTuning;
   return std::make_unique<TableSolver<State>>(p, o, f);
 }

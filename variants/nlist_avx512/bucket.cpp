@@ -1,18 +1,21 @@
 // nlist_avx512 bucket build (in a run, at the first step only: update1 sorts after moving the
-// fluid, see sort_by_bucket's callers): a stable counting sort of the state by (kind, bucket): the walls in
-// bucket order, then the fluid in bucket order, then the ghosts, so each bucket of a kind, and
-// each row of 3 neighbouring buckets, is one contiguous range. Walls never move: after the first
-// sort they keep their places and only the fluid and the ghosts after them are sorted. Every
+// fluid, see sort_by_bucket's callers): a stable counting sort of the state by (kind, bucket): the
+// walls in bucket order, then the fluid in bucket order, then the ghosts, so each bucket of a kind,
+// and each row of 3 neighbouring buckets, is one contiguous range. Walls never move: after the
+// first sort they keep their places and only the fluid and the ghosts after them are sorted. Every
 // part runs in parallel: per-thread histograms over contiguous ranges of particles, a two-level
 // scan over (bucket, thread), the scatter, then every array permuted in one parallel region (the
 // accelerations only when some bit of them is set: at a step's start they are all +0), the
 // coordinates copied back with the list build's float and reference copies alongside.
-#include <algorithm>
-#include <cmath>
 #include <omp.h>
 
+#include <algorithm>
+#include <cmath>
+
+#include "kernels/phase.hpp"
 #include "variants/nlist_avx512/kernels.hpp"
-#include "variants/nlist_avx512/neighbours.hpp"
+#include "variants/nlist_avx512/list_walk.hpp"
+#include "variants/nlist_avx512/moves.hpp"
 
 namespace mps::nlist_avx512 {
 
@@ -30,8 +33,9 @@ void copy_back(const Array& from, Array& to, int lo, int hi) {
 
 // A coordinate copied back, and with it the list build's: relative to the domain's corner in
 // float (ghosts at +inf), and the position the lists will date from (relocate.cpp).
-void copy_back_coordinate(const AlignedVector<double>& from, AlignedVector<double>& to, AlignedVector<float>& as_float,
-                          AlignedVector<double>& at_build, double corner, int lo, int hi) {
+void copy_back_coordinate(const AlignedVector<double>& from, AlignedVector<double>& to,
+                          AlignedVector<float>& as_float, AlignedVector<double>& at_build,
+                          double corner, int lo, int hi) {
   for (int j = lo; j < hi; ++j) {
     to[j] = at_build[j] = from[j];
     as_float[j] = static_cast<float>(from[j] - corner);
@@ -42,16 +46,18 @@ void copy_back_coordinate(const AlignedVector<double>& from, AlignedVector<doubl
 
 void bucket(NlistState& s) {
   s.fluid_density_ready = false;
-  if (!s.sorted_in_update1) sort_by_bucket(s);  // else only update2's a dt^2 moved them since
+  // Else only update2's a dt^2 moved them since update1 sorted.
+  if (!s.phase.set_up_by_update1()) sort_by_bucket(s);
 }
 
 void sort_by_bucket(NlistState& s, bool move_fluid) {
+  const Phase phase(Kernel::sort);
   s.fluid_density_ready = false;  // by sorted index
   const Params& p = s.params;
   const int n = static_cast<int>(s.size());
   // The range to sort, [first, n), and its keys, [key0, 2B]: walls' buckets, fluid's, ghosts.
-  const int first = s.walls_sorted ? s.walls() : 0;
-  const int key0 = s.walls_sorted ? p.buckets : 0;
+  const int first = s.phase.walls_sorted() ? s.walls() : 0;
+  const int key0 = s.phase.walls_sorted() ? p.buckets : 0;
   const int keys = 2 * p.buckets + 1 - key0;  // counted from key0
   s.key.resize(n);
   s.order.resize(n);
@@ -64,7 +70,8 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
   std::vector<unsigned char> accelerations;
   bool move_accelerations = true;
   // Scratch copies of the arrays to permute, copied back over the sorted range.
-  AlignedVector<double>* doubles[] = {&s.x, &s.y, &s.z, &s.u, &s.v, &s.w, &s.ax, &s.ay, &s.az, &s.p};
+  AlignedVector<double>* doubles[] = {&s.x, &s.y,  &s.z,  &s.u,  &s.v,
+                                      &s.w, &s.ax, &s.ay, &s.az, &s.p};
   constexpr int kDoubles = 10;
   const auto is_acceleration = [](int a) { return a >= 6 && a <= 8; };
   s.sort_doubles.resize(kDoubles);
@@ -98,16 +105,17 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
       const __mmask8 m = simd::tail_mask(hi - k);
       const __mmask16 m16 = m;
       const auto lanes_of = [&](int type) {
-        return static_cast<__mmask8>(_mm512_mask_cmpeq_epi32_mask(m16, _mm512_maskz_loadu_epi32(m16, s.type.data() + k),
-                                                                  _mm512_set1_epi32(type)));
+        return static_cast<__mmask8>(_mm512_mask_cmpeq_epi32_mask(
+            m16, _mm512_maskz_loadu_epi32(m16, s.type.data() + k), _mm512_set1_epi32(type)));
       };
       if (move_fluid)
         if (const __mmask8 fluid = lanes_of(kFluid)) provisional_move_lanes(s, k, fluid);
       const __mmask8 wall = lanes_of(kWall), ghost = lanes_of(kGhost);  // after any leave
-      const __m512i bucket = _mm512_zextsi256_si512(bucket_of_lanes(p, _mm512_maskz_loadu_pd(m, s.x.data() + k),
-                                                                    _mm512_maskz_loadu_pd(m, s.y.data() + k),
-                                                                    _mm512_maskz_loadu_pd(m, s.z.data() + k)));
-      __m512i key = _mm512_mask_add_epi32(bucket, static_cast<__mmask16>(m & ~wall), bucket, _mm512_set1_epi32(p.buckets));
+      const __m512i bucket = _mm512_zextsi256_si512(bucket_of_lanes(
+          p, _mm512_maskz_loadu_pd(m, s.x.data() + k), _mm512_maskz_loadu_pd(m, s.y.data() + k),
+          _mm512_maskz_loadu_pd(m, s.z.data() + k)));
+      __m512i key = _mm512_mask_add_epi32(bucket, static_cast<__mmask16>(m & ~wall), bucket,
+                                          _mm512_set1_epi32(p.buckets));
       key = _mm512_mask_mov_epi32(key, ghost, _mm512_set1_epi32(2 * p.buckets));
       key = _mm512_sub_epi32(key, _mm512_set1_epi32(key0));
       _mm512_mask_storeu_epi32(s.key.data() + k, m16, key);
@@ -117,8 +125,9 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
       // Counted a run of equal keys at a time (the particles come sorted from the last step):
       // one increment per run, not a chain of increments of one count.
       _mm512_store_si512(lane_key, key);
-      const __mmask16 next_differs = _mm512_mask_cmpneq_epi32_mask(
-          static_cast<__mmask16>(m >> 1), key, _mm512_alignr_epi32(key, key, 1));  // lane l vs l + 1
+      const __mmask16 next_differs =
+          _mm512_mask_cmpneq_epi32_mask(static_cast<__mmask16>(m >> 1), key,
+                                        _mm512_alignr_epi32(key, key, 1));  // lane l vs l + 1
       unsigned run_ends = (next_differs & 0x7Fu) | (1u << (std::min(8, hi - k) - 1));
       for (int from = 0; run_ends; run_ends &= run_ends - 1) {
         const int end = __builtin_ctz(run_ends);
@@ -137,7 +146,8 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
     }
 #pragma omp barrier
 #pragma omp single
-    move_accelerations = std::find(accelerations.begin(), accelerations.end(), 1) != accelerations.end();
+    move_accelerations =
+        std::find(accelerations.begin(), accelerations.end(), 1) != accelerations.end();
     // The keys scanned: [low, high] then the ghosts' (keys - 1), `span` of them; no particle has
     // any other key.
     const int low = *std::min_element(lowest.begin(), lowest.end());
@@ -150,7 +160,8 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
     const int key_hi = static_cast<int>(static_cast<long>(span) * (t + 1) / threads);
     int running = 0;
     for (int v = key_lo; v < key_hi; ++v)
-      for (int q = 0; q < threads; ++q) running += count[static_cast<std::size_t>(q) * keys + key_at(v)];
+      for (int q = 0; q < threads; ++q)
+        running += count[static_cast<std::size_t>(q) * keys + key_at(v)];
     block_total[t + 1] = running;
 #pragma omp barrier
     int offset = first;
@@ -168,7 +179,7 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
     if (t == threads - 1) start[keys] = n;
 #pragma omp barrier
     for (int k = lo; k < hi; ++k) s.order[mine[s.key[k]]++] = k;
-    // The empty buckets outside the scanned keys start where the next scanned key does.
+      // The empty buckets outside the scanned keys start where the next scanned key does.
 #pragma omp for schedule(static) nowait
     for (int b = 0; b < std::min(low, keys - 1); ++b) start[b] = first;
 #pragma omp for schedule(static) nowait
@@ -176,7 +187,8 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
 #pragma omp barrier
     // Every array in sorted order, each thread a contiguous range of destinations.
     for (int a = 0; a < kDoubles; ++a)
-      if (move_accelerations || !is_acceleration(a)) permute_into(*doubles[a], s.sort_doubles[a], s.order, lo, hi);
+      if (move_accelerations || !is_acceleration(a))
+        permute_into(*doubles[a], s.sort_doubles[a], s.order, lo, hi);
     permute_into(s.type, s.sort_type, s.order, lo, hi);
     for (int j = lo; j < hi; ++j) {
       const int i = s.id[s.order[j]];
@@ -186,18 +198,19 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
     }
 #pragma omp barrier
     for (int a = 0; a < 3; ++a)
-      copy_back_coordinate(s.sort_doubles[a], *doubles[a], *as_float[a], *at_build[a], p.domain_min[a], lo, hi);
+      copy_back_coordinate(s.sort_doubles[a], *doubles[a], *as_float[a], *at_build[a],
+                           p.domain_min[a], lo, hi);
     for (int a = 3; a < kDoubles; ++a)
-      if (move_accelerations || !is_acceleration(a)) copy_back(s.sort_doubles[a], *doubles[a], lo, hi);
+      if (move_accelerations || !is_acceleration(a))
+        copy_back(s.sort_doubles[a], *doubles[a], lo, hi);
     copy_back(s.sort_type, s.type, lo, hi);
     copy_back(s.sort_id, s.id, lo, hi);
   }
   std::copy(start.begin(), start.end() - 1, s.bucket_start.begin() + key0);
   s.live = start[keys - 1];
-  // The walls' list coordinates are written once, by the first sort or build.
-  s.list_coordinates_fresh = first == 0 || s.walls_prepared;
-  s.moves_measured = false;
-  s.walls_sorted = true;
+  // Every particle's list coordinates now hold: the walls' were written by the first sort (or
+  // build), which covered them, and walls never move.
+  s.phase.sorted();
 }
 
 }  // namespace mps::nlist_avx512

@@ -3,9 +3,10 @@
 // new velocities staged in a[] as the textbook does, then committed. Pressure comes next and
 // sees the same positions, so the same walk sums the fluid's number density for it (in the
 // order pressure would: the same values) and adds each pair with a wall to that wall's sums
-// (walls have no lists: neighbours.hpp, add_to_walls).
+// (walls have no lists: wall_sums.hpp, add_to_walls).
 #include "variants/nlist_avx512/kernels.hpp"
-#include "variants/nlist_avx512/neighbours.hpp"
+#include "variants/nlist_avx512/list_walk.hpp"
+#include "variants/nlist_avx512/wall_sums.hpp"
 
 namespace mps::nlist_avx512 {
 
@@ -25,14 +26,15 @@ void collision(NlistState& s) {
                       vi = _mm512_maskz_loadu_pd(fluid, s.v.data() + k0),
                       wi = _mm512_maskz_loadu_pd(fluid, s.w.data() + k0);
         __m512d dvx = _mm512_setzero_pd(), dvy = dvx, dvz = dvx;
-        const double *const u = s.u.data(), *const v = s.v.data(), *const w = s.w.data();  // see for_each_slot
-        for_each_slot(s, g, fluid, [&](const Block& b) {
+        const double *const u = s.u.data(), *const v = s.v.data(),
+                            *const w = s.w.data();  // see for_each_slot
+        for_each_slot(s, g, fluid, [&](const CandidateBatch& b) {
           add_number_density(mine, b, re, re2, ni);
           const __mmask8 m = simd::below(b.live, b.dist2, rlim2);
           if (!m) return;
           simd::collision_pair(m, b.dx, b.dy, b.dz, b.dist2, _mm512_sub_pd(ui, gather(b, m, u)),
-                               _mm512_sub_pd(vi, gather(b, m, v)), _mm512_sub_pd(wi, gather(b, m, w)), cm, dvx, dvy,
-                               dvz);
+                               _mm512_sub_pd(vi, gather(b, m, v)),
+                               _mm512_sub_pd(wi, gather(b, m, w)), cm, dvx, dvy, dvz);
         });
         _mm512_mask_storeu_pd(s.ax.data() + k0, fluid, _mm512_sub_pd(ui, dvx));
         _mm512_mask_storeu_pd(s.ay.data() + k0, fluid, _mm512_sub_pd(vi, dvy));
@@ -40,7 +42,8 @@ void collision(NlistState& s) {
         _mm512_mask_storeu_pd(s.fluid_density.data() + k0, fluid, ni);
       },
       [&] {  // the staged velocities committed once every group has read the old ones
-        const auto [lo, hi] = my_part(s, s.walls(), n, 8, omp_get_thread_num(), omp_get_num_threads());
+        const auto [lo, hi] =
+            my_part(s, s.walls(), n, 8, omp_get_thread_num(), omp_get_num_threads());
         for (int k = lo; k < hi; ++k)
           if (s.type[k] == kFluid) s.u[k] = s.ax[k], s.v[k] = s.ay[k], s.w[k] = s.az[k];
       });

@@ -4,7 +4,8 @@
 // run on these positions (output steps, scenes without collision), the same walk without the
 // collision test first. Walls the list build found dry (when the scene skips them) get P = 0.
 #include "variants/nlist_avx512/kernels.hpp"
-#include "variants/nlist_avx512/neighbours.hpp"
+#include "variants/nlist_avx512/list_walk.hpp"
+#include "variants/nlist_avx512/wall_sums.hpp"
 
 namespace mps::nlist_avx512 {
 
@@ -17,7 +18,8 @@ void sum_number_densities(NlistState& s) {
       s,
       [&](int g, __mmask8 fluid, WallSums& mine) {
         __m512d ni = _mm512_setzero_pd();
-        for_each_slot(s, g, fluid, [&](const Block& b) { add_number_density(mine, b, re, re2, ni); });
+        for_each_slot(s, g, fluid,
+                      [&](const CandidateBatch& b) { add_number_density(mine, b, re, re2, ni); });
         _mm512_mask_storeu_pd(s.fluid_density.data() + 8 * g, fluid, ni);
       },
       [] {});
@@ -39,14 +41,16 @@ void pressure(NlistState& s) {
     // pressure_of lane by lane: (n - n0) A2 rho where n > n0, else 0 (and 0 for dry walls).
     const __m512d n0 = _mm512_set1_pd(p.n0);
     const __mmask8 compressed = _mm512_mask_cmp_pd_mask(wet, ni, n0, _CMP_GT_OQ);
-    const __m512d prs = _mm512_maskz_mul_pd(compressed, _mm512_mul_pd(_mm512_sub_pd(ni, n0), _mm512_set1_pd(p.A2)),
-                                            _mm512_set1_pd(p.density));
+    const __m512d prs =
+        _mm512_maskz_mul_pd(compressed, _mm512_mul_pd(_mm512_sub_pd(ni, n0), _mm512_set1_pd(p.A2)),
+                            _mm512_set1_pd(p.density));
     _mm512_mask_storeu_pd(s.p.data() + 8 * g, present, prs);
   }
 }
 
 void inverse_distances(const double* dist2, double* out, int n) {
-  for (int i = 0; i < n; i += 8) _mm512_storeu_pd(out + i, simd::inverse_distance(_mm512_loadu_pd(dist2 + i)));
+  for (int i = 0; i < n; i += 8)
+    _mm512_storeu_pd(out + i, simd::inverse_distance(_mm512_loadu_pd(dist2 + i)));
 }
 
 }  // namespace mps::nlist_avx512

@@ -3,7 +3,7 @@
 // 1/r: no square root, no division), so the minimum and both sums come from the same gathers
 // (kernels/pair_interactions.hpp, pressure_gradient_terms_from_inverse).
 #include "variants/nlist_avx512/kernels.hpp"
-#include "variants/nlist_avx512/neighbours.hpp"
+#include "variants/nlist_avx512/list_walk.hpp"
 
 namespace mps::nlist_avx512 {
 
@@ -21,21 +21,26 @@ void pressure_gradient(NlistState& s) {
     const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
     __m512d lowest = _mm512_maskz_loadu_pd(fluid, s.p.data() + k0);
     __m512d ax = _mm512_setzero_pd(), ay = ax, az = ax, bx = ax, by = ax, bz = ax;
-    for_each_slot(s, g, fluid, [&](const Block& b) {
+    for_each_slot(s, g, fluid, [&](const CandidateBatch& b) {
       const __mmask8 m = simd::below(b.live, b.dist2, re2);
       const __m512d pj = gather(b, m, s.p.data());
       // min(a, b) returns b when a is NaN: P_j first, so a NaN P_j is ignored as in the
       // scalar `if (P_j < Pmin)`.
       lowest = _mm512_mask_min_pd(lowest, m, pj, lowest);
       const __m512d inv = simd::inverse_distance(b.dist2);
-      const __m512d q = _mm512_mul_pd(simd::weight_from_inverse(m, inv, re), _mm512_mul_pd(inv, inv));
-      const __m512d qx = _mm512_mul_pd(b.dx, q), qy = _mm512_mul_pd(b.dy, q), qz = _mm512_mul_pd(b.dz, q);
-      bx = _mm512_mask_add_pd(bx, m, bx, qx), by = _mm512_mask_add_pd(by, m, by, qy), bz = _mm512_mask_add_pd(bz, m, bz, qz);
-      ax = simd::add_product(ax, m, qx, pj), ay = simd::add_product(ay, m, qy, pj), az = simd::add_product(az, m, qz, pj);
+      const __m512d q =
+          _mm512_mul_pd(simd::weight_from_inverse(m, inv, re), _mm512_mul_pd(inv, inv));
+      const __m512d qx = _mm512_mul_pd(b.dx, q), qy = _mm512_mul_pd(b.dy, q),
+                    qz = _mm512_mul_pd(b.dz, q);
+      bx = _mm512_mask_add_pd(bx, m, bx, qx), by = _mm512_mask_add_pd(by, m, by, qy),
+      bz = _mm512_mask_add_pd(bz, m, bz, qz);
+      ax = simd::add_product(ax, m, qx, pj), ay = simd::add_product(ay, m, qy, pj),
+      az = simd::add_product(az, m, qz, pj);
     });
     const auto finish = [&](__m512d a, __m512d b) {
-      return _mm512_mul_pd(_mm512_mul_pd(_mm512_sub_pd(a, _mm512_mul_pd(lowest, b)), _mm512_set1_pd(inv_density)),
-                           _mm512_set1_pd(p.A3));
+      return _mm512_mul_pd(
+          _mm512_mul_pd(_mm512_sub_pd(a, _mm512_mul_pd(lowest, b)), _mm512_set1_pd(inv_density)),
+          _mm512_set1_pd(p.A3));
     };
     _mm512_mask_storeu_pd(s.ax.data() + k0, fluid, finish(ax, bx));
     _mm512_mask_storeu_pd(s.ay.data() + k0, fluid, finish(ay, by));

@@ -8,7 +8,10 @@
 namespace mps {
 
 NlistState::NlistState(const Params& prm, const SolverOptions& o)
-    : params(prm), skin(kSkin * prm.re), affinity(o.tuning.schedule == Schedule::affinity), lane_mask(simd_lane_mask()) {
+    : params(prm),
+      skin(kSkin * prm.re),
+      affinity(o.tuning.schedule == Schedule::affinity),
+      lane_mask(simd_lane_mask()) {
   list_radius2 = (prm.re + skin) * (prm.re + skin);
 }
 
@@ -35,18 +38,18 @@ void NlistState::load(const ParticleSet& s) {
   bucket_start.assign(2 * params.buckets + 1, 0);
   wall_density.assign(n, 0.0);
   wall_sum.clear();  // laid out by the number of walls
-  walls_sorted = walls_prepared = fluid_density_ready = sorted_in_update1 = false;
+  fluid_density_ready = false;
+  phase.reset();
   ell.clear(), ell_offset.clear(), ell_length.clear();
   ell_used = 0;
   share.clear();
-  relisted_since_build = false;
   x0.assign(n, 0.0), y0.assign(n, 0.0), z0.assign(n, 0.0);
-  moved = moves_measured = list_coordinates_fresh = false;
 }
 
 ParticleView NlistState::view(std::size_t i) const {
   const std::size_t k = static_cast<std::size_t>(where[i]);
-  if (type[k] == kGhost) return {kGhost, left_at[i][0], left_at[i][1], left_at[i][2], u[k], v[k], w[k]};
+  if (type[k] == kGhost)
+    return {kGhost, left_at[i][0], left_at[i][1], left_at[i][2], u[k], v[k], w[k]};
   return {type[k], x[k], y[k], z[k], u[k], v[k], w[k]};
 }
 
@@ -85,8 +88,9 @@ const ParticleSet& NlistState::canonical() const {
 
 float NlistState::float_list_radius2() const {
   const Params& p = params;
-  const double extent = 2.0 * std::max({p.domain_max[0] - p.domain_min[0], p.domain_max[1] - p.domain_min[1],
-                                        p.domain_max[2] - p.domain_min[2]});
+  const double extent =
+      2.0 * std::max({p.domain_max[0] - p.domain_min[0], p.domain_max[1] - p.domain_min[1],
+                      p.domain_max[2] - p.domain_min[2]});
   const float inf = std::numeric_limits<float>::infinity();
   const double ulp = std::nextafter(static_cast<float>(extent), inf) - static_cast<float>(extent);
   const double widened = (std::sqrt(list_radius2) + 2.0 * std::sqrt(3.0) * ulp) * (1.0 + 1e-6);
@@ -97,7 +101,8 @@ std::vector<std::pair<std::string, double>> NlistState::counters() const {
   double entries = 0, slots = 0;
   for (std::size_t g = 0; g < ell_length.size(); ++g) {
     slots += 8.0 * ell_length[g];
-    for (int t = 0; t < 8 * ell_length[g]; ++t) entries += ell[ell_offset[g] + t] != static_cast<int>(8 * g + t % 8);
+    for (int t = 0; t < 8 * ell_length[g]; ++t)
+      entries += ell[ell_offset[g] + t] != static_cast<int>(8 * g + t % 8);
   }
   return {{"neighbour_list_builds", static_cast<double>(list_builds)},
           {"neighbour_list_rebuilds_mid_step", static_cast<double>(list_rebuilds)},

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <atomic>
+#include <cassert>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -17,6 +18,123 @@
 #include "variants/common/table_solver.hpp"
 
 namespace mps {
+
+// Where a step is, as the kernels move it on: three facts apart, each an enum whose values name
+// what holds. The walls' one-time set-up, the lists against the positions (the per-step life
+// cycle), and who sets the lists up for the step. The kernels read it through the predicates and
+// move it through the named transitions, each of which asserts in debug builds that it is
+// allowed from where the state is:
+//
+//   transition           lists: from -> to                            walls / set-up
+//   reset (load)         any -> unlisted                              -> unsorted / due
+//   sorted               any -> sorted (lists stale until the build)  unsorted -> sorted
+//   walls_prepared_now   -                                            sorted -> prepared
+//   lists_built          any -> listed                                -
+//   moved_by_update1     any -> moved (its sort and build follow)     -
+//   listed_by_update1    listed -> listed                             -> by_update1
+//   moved_by_update2     relisted, moved_after_relist                 -
+//                          -> moved_after_relist;
+//                        any other but moved -> moved_measured
+//   lists_checked        moved, moved_measured -> listed              -
+//   partly_relisted      moved, moved_measured -> relisted            -
+//   set_up_taken         -                                            by_update1 -> due
+class NlistPhase {
+ public:
+  enum class Walls : std::uint8_t {
+    unsorted,  // not yet in their places
+    sorted,    // in their places (the first walls() sorted indices) for good: walls never move
+    prepared,  // and their wall-wall density, list coordinates and x0 written, for good
+  };
+  enum class Lists : std::uint8_t {
+    unlisted,            // loaded: no lists
+    sorted,              // a sort wrote the list build's coordinates (xf, x0) of every particle
+    listed,              // every list complete for the positions (built, or checked since)
+    relisted,            // some lists rebuilt after a move: the lists date from two instants
+    moved,               // positions changed since the lists were last checked, not measured
+    moved_measured,      // update2 moved the fluid and measured each move from x0 (moved_by)
+    moved_after_relist,  // positions changed after a partial relist: the next check builds all
+  };
+  // update1 sorts and lists where the fluid moved to: the next step's bucket build has nothing
+  // to sort and relocate only checks update2's moves against the skin.
+  enum class SetUp : std::uint8_t { due, by_update1 };
+
+  Walls walls() const { return walls_; }
+  Lists lists() const { return lists_; }
+  bool walls_sorted() const { return walls_ != Walls::unsorted; }
+  bool walls_prepared() const { return walls_ == Walls::prepared; }
+  // The sort wrote xf/yf/zf and x0/y0/z0 (the list build's coordinates): the build need not.
+  bool coordinates_fresh() const { return lists_ == Lists::sorted; }
+  bool lists_moved() const {
+    return lists_ == Lists::moved || lists_ == Lists::moved_measured ||
+           lists_ == Lists::moved_after_relist;
+  }
+  // The next list check takes update2's distances (moved_by, worst_move) instead of reading
+  // every position again.
+  bool moves_measured() const { return lists_ == Lists::moved_measured; }
+  bool relisted_since_build() const {
+    return lists_ == Lists::relisted || lists_ == Lists::moved_after_relist;
+  }
+  bool set_up_by_update1() const { return set_up_ == SetUp::by_update1; }
+
+  void reset() { walls_ = Walls::unsorted, lists_ = Lists::unlisted, set_up_ = SetUp::due; }
+  void sorted() {
+    if (walls_ == Walls::unsorted) walls_ = Walls::sorted;
+    lists_ = Lists::sorted;
+  }
+  void walls_prepared_now() {
+    assert(walls_ == Walls::sorted && "walls are prepared once, after their sort");
+    walls_ = Walls::prepared;
+  }
+  void lists_built() { lists_ = Lists::listed; }
+  void moved_by_update1() { lists_ = Lists::moved; }
+  void listed_by_update1() {
+    assert(lists_ == Lists::listed && "update1 lists after its move and sort");
+    set_up_ = SetUp::by_update1;
+  }
+  void moved_by_update2() {
+    assert(lists_ != Lists::moved && "update2 follows a sort or a list, never a move unlisted");
+    lists_ = relisted_since_build() ? Lists::moved_after_relist : Lists::moved_measured;
+  }
+  void lists_checked() {
+    assert((lists_ == Lists::moved || lists_ == Lists::moved_measured) && "a check follows a move");
+    lists_ = Lists::listed;
+  }
+  void partly_relisted() {
+    assert((lists_ == Lists::moved || lists_ == Lists::moved_measured) &&
+           "a relist follows a move");
+    lists_ = Lists::relisted;
+  }
+  void set_up_taken() {
+    assert(set_up_ == SetUp::by_update1 && "relocate takes what update1 set up");
+    set_up_ = SetUp::due;
+  }
+
+ private:
+  Walls walls_ = Walls::unsorted;
+  Lists lists_ = Lists::unlisted;
+  SetUp set_up_ = SetUp::due;
+};
+
+// The mixed variants' float pairs (xy, zw, uv) against the double state: what a walk must
+// rewrite before it reads them. Any sequence of kernels sees the state it is given.
+//   pack: any -> current (walls_unwritten until the walls are sorted: before, none are placed)
+//   collision: current -> velocities_stale        update2: any but walls_unwritten -> stale
+enum class FloatPairs : std::uint8_t {
+  walls_unwritten,   // the walls' pairs (written once, after their sort) not yet written
+  stale,             // positions moved since the pairs were written
+  velocities_stale,  // positions current, velocities changed (collision)
+  current,
+};
+inline bool pairs_to_write(FloatPairs f, bool velocities) {
+  return f == FloatPairs::walls_unwritten || f == FloatPairs::stale ||
+         (velocities && f == FloatPairs::velocities_stale);
+}
+inline FloatPairs velocities_changed(FloatPairs f) {
+  return f == FloatPairs::current ? FloatPairs::velocities_stale : f;
+}
+inline FloatPairs positions_changed(FloatPairs f) {
+  return f == FloatPairs::walls_unwritten ? f : FloatPairs::stale;
+}
 
 struct NlistState {
   // Where a ghost's coordinates point in x[], y[], z[]: any distance to it is +inf, so no
@@ -30,34 +148,33 @@ struct NlistState {
   // Sorted order: index k holds particle id[k]. Walls, then fluid, in bucket order, ghosts last.
   AlignedVector<double> x, y, z, u, v, w, ax, ay, az, p;
   std::vector<int> type, id, where;  // where[id[k]] = k
-  std::vector<std::array<double, 3>> left_at;  // by particle id: a ghost's last position (never sorted)
+  std::vector<std::array<double, 3>>
+      left_at;  // by particle id: a ghost's last position (never sorted)
   // The walls of bucket b are sorted [start[b], start[b + 1]), its fluid [start[B + b],
   // start[B + b + 1]) (B buckets); start[2 B] = live. Walls never move: once sorted, the first
   // walls() indices stay as they are.
   std::vector<int> bucket_start;
-  bool walls_sorted = false;
-  // update1 sorted the state and built the lists after moving the fluid: the next step's bucket
-  // build has nothing to sort and relocate only checks update2's moves against the skin.
-  bool sorted_in_update1 = false;
-  int walls() const { return bucket_start.empty() ? 0 : bucket_start[params.buckets]; }  // 0 until sorted
-  int live = 0;                                // particles before the ghosts
+  int walls() const {
+    return bucket_start.empty() ? 0 : bucket_start[params.buckets];
+  }              // 0 until sorted
+  int live = 0;  // particles before the ghosts
   // The neighbour lists, padded (ELLPACK) as the kernels read them: group g holds the
   // particles 8g .. 8g + 7, one SIMD lane each; slot t of lane l is ell[ell_offset[g] + 8 t + l],
-  // ell_length[g] slots, each lane's sorted indices (a wall's, if walls have lists: only fluid) within
-  // list_radius of it when its list was built (the 27 buckets' candidates in the walk order),
-  // padded with its own index (no list holds its own particle). Groups rebuilt mid-step are appended after ell_used. x0/y0/z0: the
-  // positions at the last full build. Valid while every particle has moved less than skin / 2
-  // since: a pair inside re now was inside re + skin then (ensure_list).
-  // Walls never move, so the wall-wall part of a wall's number density never changes: summed
-  // once (by particle id, 0 for the fluid), and no list of a wall holds a wall.
+  // ell_length[g] slots, each lane's sorted indices (a wall's, if walls have lists: only fluid)
+  // within list_radius of it when its list was built (the 27 buckets' candidates in the walk
+  // order), padded with its own index (no list holds its own particle). Groups rebuilt mid-step are
+  // appended after ell_used. x0/y0/z0: the positions at the last full build. Valid while every
+  // particle has moved less than skin / 2 since: a pair inside re now was inside re + skin then
+  // (ensure_list). Walls never move, so the wall-wall part of a wall's number density never
+  // changes: summed once (by particle id, 0 for the fluid), and no list of a wall holds a wall.
   std::vector<double> wall_density;
   std::vector<double> wall_density_sorted;  // the same by sorted index (walls keep theirs)
-  // Set once after the walls' sort: their wall-wall density, float coordinates and x0.
-  bool walls_prepared = false;
-  long static_wall_pairs = 0;  // (wall, wall) pairs within re, summed once
+  long static_wall_pairs = 0;               // (wall, wall) pairs within re, summed once
   // Collision and pressure see the same positions (collision changes only velocities), so
   // collision's walk also sums the fluid's number density (per sorted index) for pressure to
-  // take; ready from collision until pressure takes it or anything moves or sorts.
+  // take; ready from collision until pressure takes it or anything moves or sorts. A fact apart
+  // from the list phase: the sums hold across list checks and partial relists (which move
+  // nothing), so as list phases it would double listed and relisted.
   AlignedVector<double> fluid_density;
   bool fluid_density_ready = false;
   // Walls get no lists (nlist_avx512): the fluid's walk adds each wall's fluid part to it, in
@@ -72,21 +189,16 @@ struct NlistState {
   std::vector<int> ell_offset, ell_length;
   std::size_t ell_used = 0;
   AlignedVector<double> x0, y0, z0;
-  std::vector<double> moved_by;  // distance from x0 at the last check
-  // update2 measured every fluid particle's distance from x0 as it moved them (moved_by,
-  // worst_move): the next list check takes them instead of reading every position again.
-  bool moves_measured = false;
-  double worst_move = 0;
-  // The sort wrote xf/yf/zf and x0/y0/z0 for what it sorted (the list build's coordinates):
-  // the build that follows need not (cleared by any move).
-  bool list_coordinates_fresh = false;
-  bool relisted_since_build = false;
+  std::vector<double> moved_by;     // distance from x0 at the last check (or update2's move)
+  double worst_move = 0;            // the largest of moved_by (NlistPhase::Lists::moved_measured)
   AlignedVector<float> xf, yf, zf;  // the list build's coordinates (relocate.cpp)
   double skin = 0, list_radius2 = 0;
-  bool moved = false;  // positions changed since the list was last checked
-  std::vector<unsigned char> dry;  // per sorted index: a wall whose pressure is 0 (no list, no fluid near)
-  std::vector<int> key, order;     // the sort's scratch
-  std::vector<int> sorted_key;     // per sorted index: the key it was sorted by (walls' from the first sort)
+  NlistPhase phase;  // where the step is
+  std::vector<unsigned char>
+      dry;  // per sorted index: a wall whose pressure is 0 (no list, no fluid near)
+  std::vector<int> key, order;  // the sort's scratch
+  std::vector<int>
+      sorted_key;  // per sorted index: the key it was sorted by (walls' from the first sort)
   AlignedVector<int> candidates_scratch;  // the list build's candidates by key, a slice a thread
   // The affinity schedule (the tuning "affinity"): thread t's share of the groups, [share[t],
   // share[t + 1]), of about equal list work, the same in every kernel of a step (so each core

@@ -2,13 +2,12 @@
 // check (in the sort's first pass); the state sorted by bucket and the lists built where the
 // fluid now is.
 #include "variants/nlist_avx512/kernels.hpp"
-#include "variants/nlist_avx512/neighbours.hpp"
+#include "variants/nlist_avx512/list_walk.hpp"
 
 namespace mps::nlist_avx512 {
 
 void update1(NlistState& s) {
-  s.moved = true;
-  s.moves_measured = false;
+  s.phase.moved_by_update1();
   s.fluid_density_ready = false;
   // Sorted and listed where collision, pressure and the gradient will see them: those walks need
   // no skin, and the next step's viscosity sees them moved by update2's a dt^2 only.
@@ -16,7 +15,7 @@ void update1(NlistState& s) {
   // over the fluid and the ghosts after it: walls never move).
   sort_by_bucket(s, true);
   build_lists(s);
-  s.sorted_in_update1 = true;
+  s.phase.listed_by_update1();
 }
 
 }  // namespace mps::nlist_avx512

@@ -3,7 +3,8 @@
 #include <algorithm>
 
 #include "variants/nlist_avx512/kernels.hpp"
-#include "variants/nlist_avx512/neighbours.hpp"
+#include "variants/nlist_avx512/list_walk.hpp"
+#include "variants/nlist_avx512/moves.hpp"
 
 namespace mps::nlist_avx512 {
 
@@ -33,28 +34,31 @@ void update2(NlistState& s) {
       __m512d moved[3], dist2 = zero;
       for (int a = 0; a < 3; ++a) {
         const __m512d gained = _mm512_mul_pd(_mm512_maskz_loadu_pd(fluid, acceleration[a]), step);
-        _mm512_mask_storeu_pd(velocity[a], fluid, _mm512_add_pd(_mm512_maskz_loadu_pd(fluid, velocity[a]), gained));
-        moved[a] = _mm512_add_pd(_mm512_maskz_loadu_pd(fluid, position[a]), _mm512_mul_pd(gained, step));
+        _mm512_mask_storeu_pd(velocity[a], fluid,
+                              _mm512_add_pd(_mm512_maskz_loadu_pd(fluid, velocity[a]), gained));
+        moved[a] =
+            _mm512_add_pd(_mm512_maskz_loadu_pd(fluid, position[a]), _mm512_mul_pd(gained, step));
         _mm512_mask_storeu_pd(position[a], fluid, moved[a]);
         _mm512_mask_storeu_pd(acceleration[a], fluid, zero);
         const __m512d d = _mm512_sub_pd(moved[a], _mm512_maskz_loadu_pd(fluid, listed_at[a]));
-        dist2 = _mm512_add_pd(dist2, _mm512_mul_pd(d, d));  // (dx dx + dy dy) + dz dz, as the scalar
+        dist2 =
+            _mm512_add_pd(dist2, _mm512_mul_pd(d, d));  // (dx dx + dy dy) + dz dz, as the scalar
       }
       const __mmask8 leaving = outside_domain_lanes(s.params, fluid, moved[0], moved[1], moved[2]);
       const __mmask8 staying = static_cast<__mmask8>(fluid & ~leaving);
       const __m512d distance = _mm512_sqrt_pd(dist2);
       _mm512_mask_storeu_pd(s.moved_by.data() + k, staying, distance);
-      farthest = _mm512_mask_max_pd(farthest, staying, distance, farthest);  // a NaN is skipped, as by std::max
-      for (__mmask8 l = leaving; l; l &= static_cast<__mmask8>(l - 1)) leave(s, k + __builtin_ctz(l));
+      farthest = _mm512_mask_max_pd(farthest, staying, distance,
+                                    farthest);  // a NaN is skipped, as by std::max
+      for (__mmask8 l = leaving; l; l &= static_cast<__mmask8>(l - 1))
+        leave(s, k + __builtin_ctz(l));
     }
     alignas(64) double lane[8];
     _mm512_store_pd(lane, farthest);
     for (double d : lane) worst = std::max(worst, d);
   }
   s.worst_move = worst;
-  s.moves_measured = true;
-  s.list_coordinates_fresh = false;
-  s.moved = true;
+  s.phase.moved_by_update2();
   s.fluid_density_ready = false;
 }
 

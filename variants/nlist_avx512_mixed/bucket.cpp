@@ -1,6 +1,7 @@
 // nlist_avx512_mixed bucket build: nlist_avx512's parallel counting sort (walls first, once),
 // then the float pairs the neighbour walks gather, rewritten from the sorted double state
 // (the walls' once).
+#include "kernels/phase.hpp"
 #include "variants/nlist_avx512/kernels.hpp"
 #include "variants/nlist_avx512_mixed/kernels.hpp"
 
@@ -13,7 +14,8 @@ void pack_range(NlistMixedState& s, int lo, int hi) {
   float *xy = s.xy.data(), *zw = s.zw.data(), *uv = s.uv.data();
 #pragma omp parallel for schedule(static)
   for (int k = lo; k < hi; ++k) {
-    xy[2 * k] = static_cast<float>(s.x[k] - o[0]), xy[2 * k + 1] = static_cast<float>(s.y[k] - o[1]);
+    xy[2 * k] = static_cast<float>(s.x[k] - o[0]),
+           xy[2 * k + 1] = static_cast<float>(s.y[k] - o[1]);
     zw[2 * k] = static_cast<float>(s.z[k] - o[2]), zw[2 * k + 1] = static_cast<float>(s.w[k]);
     uv[2 * k] = static_cast<float>(s.u[k]), uv[2 * k + 1] = static_cast<float>(s.v[k]);
   }
@@ -22,20 +24,19 @@ void pack_range(NlistMixedState& s, int lo, int hi) {
 }  // namespace
 
 void pack(NlistMixedState& s) {
+  const Phase phase(Kernel::list_build);                 // the lists' float pairs
   const std::size_t floats = 16 * ((s.size() + 7) / 8);  // whole groups: the walks load 8 pairs
   if (s.xy.size() != floats)
     for (auto* a : {&s.xy, &s.zw, &s.uv, &s.zp}) a->assign(floats, 0.0f);
-  if (!s.walls_packed) {
-    pack_range(s, 0, s.walls());
-    s.walls_packed = s.walls_sorted;  // before the first sort they are not yet in place
-  }
+  if (s.pairs == FloatPairs::walls_unwritten) pack_range(s, 0, s.walls());
   pack_range(s, s.walls(), s.live);  // ghosts are in no list
-  s.positions_stale = s.velocities_stale = false;
+  // Before the first sort the walls are not yet in place.
+  s.pairs = s.phase.walls_sorted() ? FloatPairs::current : FloatPairs::walls_unwritten;
   s.zp_stale = true;
 }
 
 void ensure_pairs(NlistMixedState& s, bool velocities) {
-  if (s.positions_stale || (velocities && s.velocities_stale)) pack(s);
+  if (pairs_to_write(s.pairs, velocities)) pack(s);
 }
 
 void bucket(NlistMixedState& s) {

@@ -21,24 +21,30 @@ void pressure(NlistMixedState& s) {
   for_groups(s, 0, groups, [&](int g) {
     const __mmask8 present = group_targets(s, g, true);
     const __mmask8 wet = without_dry_walls(s, g, present);
-    const __m512 re = _mm512_set1_ps(static_cast<float>(p.re)), re2 = _mm512_set1_ps(static_cast<float>(p.re2));
+    const __m512 re = _mm512_set1_ps(static_cast<float>(p.re)),
+                 re2 = _mm512_set1_ps(static_cast<float>(p.re2));
     __m512 sum = _mm512_setzero_ps();
     const __mmask8 fluid = fluid_summed ? group_targets(s, g, false) : 0;
     const __mmask8 walk = wet & static_cast<__mmask8>(~fluid);
-    if (walk) for_each_slot_pair(s, g, walk, s.zw.data(), [&](const Block& b) {
-      const __mmask16 m = simd16::below(b.live, b.dist2, re2);
-      sum = _mm512_mask_add_ps(sum, m, sum, simd16::weight_from_inverse(m, simd16::inverse_distance(b.dist2), re));
-    });
+    if (walk)
+      for_each_slot_pair(s, g, walk, s.zw.data(), [&](const CandidateBatch& b) {
+        const __mmask16 m = simd16::below(b.live, b.dist2, re2);
+        sum = _mm512_mask_add_ps(
+            sum, m, sum, simd16::weight_from_inverse(m, simd16::inverse_distance(b.dist2), re));
+      });
     // The wall-wall part by particle id (0 for the fluid), plus the listed part.
     const __m256i ids = _mm512_castsi512_si256(_mm512_maskz_loadu_epi32(wet, s.id.data() + 8 * g));
     const __m512d ni = _mm512_mask_loadu_pd(
-        _mm512_add_pd(_mm512_mask_i32gather_pd(_mm512_setzero_pd(), wet, ids, s.wall_density.data(), 8), fold_to_double(sum)),
+        _mm512_add_pd(
+            _mm512_mask_i32gather_pd(_mm512_setzero_pd(), wet, ids, s.wall_density.data(), 8),
+            fold_to_double(sum)),
         fluid, s.fluid_density.data() + 8 * g);
     // pressure_of lane by lane: (n - n0) A2 rho where n > n0, else 0 (and 0 for dry walls).
     const __m512d n0 = _mm512_set1_pd(p.n0);
     const __mmask8 compressed = _mm512_mask_cmp_pd_mask(wet, ni, n0, _CMP_GT_OQ);
-    const __m512d prs = _mm512_maskz_mul_pd(compressed, _mm512_mul_pd(_mm512_sub_pd(ni, n0), _mm512_set1_pd(p.A2)),
-                                            _mm512_set1_pd(p.density));
+    const __m512d prs =
+        _mm512_maskz_mul_pd(compressed, _mm512_mul_pd(_mm512_sub_pd(ni, n0), _mm512_set1_pd(p.A2)),
+                            _mm512_set1_pd(p.density));
     _mm512_mask_storeu_pd(s.p.data() + 8 * g, present, prs);
     store_z_pressure(s, g, prs);
   });
@@ -46,7 +52,8 @@ void pressure(NlistMixedState& s) {
 }
 
 void inverse_distances(const float* dist2, float* out, int n) {
-  for (int i = 0; i < n; i += 16) _mm512_storeu_ps(out + i, simd16::inverse_distance(_mm512_loadu_ps(dist2 + i)));
+  for (int i = 0; i < n; i += 16)
+    _mm512_storeu_ps(out + i, simd16::inverse_distance(_mm512_loadu_ps(dist2 + i)));
 }
 
 }  // namespace mps::nlist_avx512_mixed

@@ -14,7 +14,9 @@ void pressure_gradient(NlistMixedState& s) {
   nlist_avx512::ensure_list(s);
   ensure_pairs(s, false);
   if (s.zp_stale) {  // the positions moved since pressure wrote (z, P)
-    for (int g = 0; g < (s.live + 7) / 8; ++g) store_z_pressure(s, g, _mm512_maskz_loadu_pd(simd::tail_mask(s.live - 8 * g), s.p.data() + 8 * g));
+    for (int g = 0; g < (s.live + 7) / 8; ++g)
+      store_z_pressure(s, g,
+                       _mm512_maskz_loadu_pd(simd::tail_mask(s.live - 8 * g), s.p.data() + 8 * g));
     s.zp_stale = false;
   }
   const Params& p = s.params;
@@ -26,29 +28,37 @@ void pressure_gradient(NlistMixedState& s) {
     const __mmask8 fluid = group_targets(s, g, false);
     if (!fluid) return;
     const int k0 = 8 * g;
-    const __m512 re = _mm512_set1_ps(static_cast<float>(p.re)), re2 = _mm512_set1_ps(static_cast<float>(p.re2));
+    const __m512 re = _mm512_set1_ps(static_cast<float>(p.re)),
+                 re2 = _mm512_set1_ps(static_cast<float>(p.re2));
     const __m512 pi = own_pairs(s.zp.data(), k0).b;
     __m512 lowest = pi;
     __m512 ax = _mm512_setzero_ps(), ay = ax, az = ax, bx = ax, by = ax, bz = ax;
-    for_each_slot_pair(s, g, fluid, s.zp.data(), [&](const Block& b) {
+    for_each_slot_pair(s, g, fluid, s.zp.data(), [&](const CandidateBatch& b) {
       const __mmask16 m = simd16::below(b.live, b.dist2, re2);
       const __m512 pj = b.second;
       // min(a, b) returns b when a is NaN: P_j first, so a NaN P_j is ignored as in the
       // scalar `if (P_j < Pmin)`.
       lowest = _mm512_mask_min_ps(lowest, m, pj, lowest);
       const __m512 inv = simd16::inverse_distance(b.dist2);
-      const __m512 q = _mm512_mul_ps(simd16::weight_from_inverse(m, inv, re), _mm512_mul_ps(inv, inv));
-      const __m512 qx = _mm512_mul_ps(b.dx, q), qy = _mm512_mul_ps(b.dy, q), qz = _mm512_mul_ps(b.dz, q);
-      bx = _mm512_mask_add_ps(bx, m, bx, qx), by = _mm512_mask_add_ps(by, m, by, qy), bz = _mm512_mask_add_ps(bz, m, bz, qz);
+      const __m512 q =
+          _mm512_mul_ps(simd16::weight_from_inverse(m, inv, re), _mm512_mul_ps(inv, inv));
+      const __m512 qx = _mm512_mul_ps(b.dx, q), qy = _mm512_mul_ps(b.dy, q),
+                   qz = _mm512_mul_ps(b.dz, q);
+      bx = _mm512_mask_add_ps(bx, m, bx, qx), by = _mm512_mask_add_ps(by, m, by, qy),
+      bz = _mm512_mask_add_ps(bz, m, bz, qz);
       const __m512 dp = _mm512_sub_ps(pj, pi);
-      ax = simd16::add_product(ax, m, qx, dp), ay = simd16::add_product(ay, m, qy, dp), az = simd16::add_product(az, m, qz, dp);
+      ax = simd16::add_product(ax, m, qx, dp), ay = simd16::add_product(ay, m, qy, dp),
+      az = simd16::add_product(az, m, qz, dp);
     });
-    const __m256 low8 = _mm256_min_ps(_mm512_castps512_ps256(lowest),
-                                      _mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(lowest), 1)));
-    const __m512d spread = _mm512_sub_pd(_mm512_cvtps_pd(_mm512_castps512_ps256(pi)), _mm512_cvtps_pd(low8));
+    const __m256 low8 =
+        _mm256_min_ps(_mm512_castps512_ps256(lowest),
+                      _mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(lowest), 1)));
+    const __m512d spread =
+        _mm512_sub_pd(_mm512_cvtps_pd(_mm512_castps512_ps256(pi)), _mm512_cvtps_pd(low8));
     const __m512d scale = _mm512_set1_pd(inv_density * p.A3);
     const auto finish = [&](__m512 a, __m512 b) {
-      return _mm512_mul_pd(_mm512_add_pd(fold_to_double(a), _mm512_mul_pd(spread, fold_to_double(b))), scale);
+      return _mm512_mul_pd(
+          _mm512_add_pd(fold_to_double(a), _mm512_mul_pd(spread, fold_to_double(b))), scale);
     };
     _mm512_mask_storeu_pd(s.ax.data() + k0, fluid, finish(ax, bx));
     _mm512_mask_storeu_pd(s.ay.data() + k0, fluid, finish(ay, by));

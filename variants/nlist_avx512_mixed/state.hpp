@@ -12,17 +12,20 @@ struct NlistMixedState : NlistState {
   // (u, v) and (z, P). Coordinates relative to the domain's corner, rounded once from double as
   // the list build's are (ghosts at +inf); P written by the pressure kernel.
   AlignedVector<float> xy, zw, uv, zp;
-  bool walls_packed = false;  // the walls' pairs, written once after their sort (they never move)
-  // What no longer mirrors the double state: positions (update2 moved the fluid), velocities
-  // (collision changed them), zp (written only by pressure). The kernels that read them
-  // refresh them first, so any sequence of kernels sees the state it is given.
-  bool positions_stale = true, velocities_stale = true, zp_stale = true;
+  // What of xy, zw, uv no longer mirrors the double state (the walls' pairs are written once,
+  // after their sort: they never move). The kernels that read them refresh them first.
+  FloatPairs pairs = FloatPairs::walls_unwritten;
+  // zp, written only by pressure, is stale after any pack: a cache of pressure's output, apart
+  // from the pairs (the pressure gradient rewrites it only when pressure did not).
+  bool zp_stale = true;
 
-  NlistMixedState(const Params& prm, const SolverOptions& o) : NlistState(prm, o) { walls_from_fluid_walk = false; }
+  NlistMixedState(const Params& prm, const SolverOptions& o) : NlistState(prm, o) {
+    walls_from_fluid_walk = false;
+  }
   void load(const ParticleSet& s) {
     NlistState::load(s);
-    walls_packed = false;
-    positions_stale = velocities_stale = zp_stale = true;
+    pairs = FloatPairs::walls_unwritten;
+    zp_stale = true;
   }
 };
 

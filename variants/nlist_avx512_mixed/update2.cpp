@@ -7,7 +7,7 @@ namespace mps::nlist_avx512_mixed {
 
 void update2(NlistMixedState& s) {
   nlist_avx512::update2(s);
-  s.positions_stale = true;
+  s.pairs = positions_changed(s.pairs);
 }
 
 }  // namespace mps::nlist_avx512_mixed

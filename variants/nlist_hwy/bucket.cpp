@@ -21,13 +21,14 @@ void sort_by_bucket_on(NlistHwyState& s, bool move_fluid) {
   s.fluid_density_ready = false;  // by sorted index
   const Params& p = s.params;
   const int n = static_cast<int>(s.size());
-  const int first = s.walls_sorted ? s.walls() : 0;
-  const int key0 = s.walls_sorted ? p.buckets : 0;  // the range's keys: [key0, 2B]
-  const int keys = 2 * p.buckets + 1 - key0;        // counted from key0
+  const int first = s.phase.walls_sorted() ? s.walls() : 0;
+  const int key0 = s.phase.walls_sorted() ? p.buckets : 0;  // the range's keys: [key0, 2B]
+  const int keys = 2 * p.buckets + 1 - key0;                // counted from key0
   const int threads = omp_get_max_threads();
   s.key.resize(n), s.order.resize(n), s.sorted_key.resize(n);
   std::vector<int> count(static_cast<std::size_t>(threads) * keys, 0), start(keys + 1, 0);
-  AlignedVector<double>* doubles[] = {&s.x, &s.y, &s.z, &s.u, &s.v, &s.w, &s.ax, &s.ay, &s.az, &s.p};
+  AlignedVector<double>* doubles[] = {&s.x, &s.y,  &s.z,  &s.u,  &s.v,
+                                      &s.w, &s.ax, &s.ay, &s.az, &s.p};
   s.sort_doubles.resize(10);
   for (auto& a : s.sort_doubles) a.resize(n);
   s.sort_type.resize(n), s.sort_id.resize(n);
@@ -47,10 +48,12 @@ void sort_by_bucket_on(NlistHwyState& s, bool move_fluid) {
         for (int l = 0; l < here; ++l) fluid |= static_cast<unsigned>(s.type[k + l] == kFluid) << l;
         if (fluid) provisional_move_lanes(s, k, fluid);
       }
-      for (int j = k; j < k + here; ++j) {  // after any leave: a wall's bucket, the fluid's after, ghosts last
+      for (int j = k; j < k + here;
+           ++j) {  // after any leave: a wall's bucket, the fluid's after, ghosts last
         const int type = s.type[j];
-        const int key = type == kGhost ? 2 * p.buckets
-                                       : bucket_of(p, s.x[j], s.y[j], s.z[j]) + (type == kWall ? 0 : p.buckets);
+        const int key =
+            type == kGhost ? 2 * p.buckets
+                           : bucket_of(p, s.x[j], s.y[j], s.z[j]) + (type == kWall ? 0 : p.buckets);
         s.key[j] = key - key0;
         ++mine[key - key0];
       }
@@ -92,30 +95,34 @@ void sort_by_bucket_on(NlistHwyState& s, bool move_fluid) {
       const double* const from = s.sort_doubles[a].data();
       double* const listed = at_build[a]->data();
       float* const relative = as_float[a]->data();
-      for (int j = lo; j < hi; ++j) listed[j] = from[j], relative[j] = static_cast<float>(from[j] - p.domain_min[a]);
+      for (int j = lo; j < hi; ++j)
+        listed[j] = from[j], relative[j] = static_cast<float>(from[j] - p.domain_min[a]);
     }
     for (int j = lo; j < hi; ++j) s.type[j] = s.sort_type[j], s.id[j] = s.sort_id[j];
   }
   std::copy(start.begin(), start.end() - 1, s.bucket_start.begin() + key0);
   s.live = start[keys - 1];
-  s.list_coordinates_fresh = true;  // the float and reference coordinates of every particle
-  s.moves_measured = false;
-  s.walls_sorted = true;
+  s.phase.sorted();  // the float and reference coordinates of every particle written
 }
 
 }  // namespace mps::nlist_hwy::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
+#include "kernels/phase.hpp"
 #include "variants/nlist_hwy/dispatch.hpp"
 namespace mps::nlist_hwy {
 
 HWY_EXPORT(sort_by_bucket_on);
-void sort_by_bucket(NlistHwyState& s, bool move_fluid) { HWY_DISPATCH_TABLE(sort_by_bucket_on)[s.dispatch](s, move_fluid); }
+void sort_by_bucket(NlistHwyState& s, bool move_fluid) {
+  const Phase phase(Kernel::sort);
+  HWY_DISPATCH_TABLE(sort_by_bucket_on)[s.dispatch](s, move_fluid);
+}
 
 void bucket(NlistHwyState& s) {
   s.fluid_density_ready = false;
-  if (!s.sorted_in_update1) sort_by_bucket(s, false);  // else only update2's a dt^2 moved them since
+  // Else only update2's a dt^2 moved them since update1 sorted.
+  if (!s.phase.set_up_by_update1()) sort_by_bucket(s, false);
 }
 
 }  // namespace mps::nlist_hwy

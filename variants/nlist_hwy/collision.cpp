@@ -24,7 +24,8 @@ void collision_on(NlistHwyState& s) {
         const D d;
         const int k = 8 * g + l0;
         const M fluid = mask_of(lanes);
-        const V rlim2 = hn::Set(d, p.rlim2), cm = hn::Set(d, mass), re = hn::Set(d, p.re), re2 = hn::Set(d, p.re2);
+        const V rlim2 = hn::Set(d, p.rlim2), cm = hn::Set(d, mass), re = hn::Set(d, p.re),
+                re2 = hn::Set(d, p.re2);
         const V ui = load_lanes(s.u.data() + k, n - k), vi = load_lanes(s.v.data() + k, n - k),
                 wi = load_lanes(s.w.data() + k, n - k);
         V ni = hn::Zero(d), rx = ni, ry = ni, rz = ni;
@@ -34,7 +35,8 @@ void collision_on(NlistHwyState& s) {
           if (hn::AllFalse(d, m)) return;
           // collision_pair lane by lane, du = u_i - u_j: approaching (f > 0) pairs add
           // d f (collision_mass / r^2) to what is removed.
-          const V du = hn::Sub(ui, gather(b, m, s.u.data())), dv = hn::Sub(vi, gather(b, m, s.v.data())),
+          const V du = hn::Sub(ui, gather(b, m, s.u.data())),
+                  dv = hn::Sub(vi, gather(b, m, s.v.data())),
                   dw = hn::Sub(wi, gather(b, m, s.w.data()));
           V f = hn::Add(hn::Add(hn::Mul(du, b.dx), hn::Mul(dv, b.dy)), hn::Mul(dw, b.dz));
           m = hn::And(m, hn::Gt(f, hn::Zero(d)));
@@ -49,7 +51,8 @@ void collision_on(NlistHwyState& s) {
         store_lanes(ni, fluid, s.fluid_density.data() + k, n - k);
       },
       [&] {  // the staged velocities committed once every group has read the old ones
-        const auto [lo, hi] = nlist_schedule::my_part(s, s.walls(), s.live, 8, omp_get_thread_num(), omp_get_num_threads());
+        const auto [lo, hi] = nlist_schedule::my_part(s, s.walls(), s.live, 8, omp_get_thread_num(),
+                                                      omp_get_num_threads());
         for (int k = lo; k < hi; ++k)
           if (s.type[k] == kFluid) s.u[k] = s.ax[k], s.v[k] = s.ay[k], s.w[k] = s.az[k];
       });

@@ -5,6 +5,8 @@
 
 #include <hwy/highway.h>
 
-#define MPS_HWY_DISPATCHED(State, kernel) \
-  HWY_EXPORT(kernel##_on);                \
-  void kernel(State& s) { HWY_DISPATCH_TABLE(kernel##_on)[s.dispatch](s); }
+#define MPS_HWY_DISPATCHED(State, kernel)           \
+  HWY_EXPORT(kernel##_on);                          \
+  void kernel(State& s) {                           \
+    HWY_DISPATCH_TABLE(kernel##_on)[s.dispatch](s); \
+  }

@@ -27,7 +27,7 @@ namespace {
 
 namespace hn = hwy::HWY_NAMESPACE;
 using D = hn::CappedTag<double, 8>;
-using DI = hn::RebindToSigned<D>;      // int64 lanes: gather indices
+using DI = hn::RebindToSigned<D>;     // int64 lanes: gather indices
 using DI32 = hn::Rebind<int32_t, D>;  // the lists' int32 indices, N of them
 using V = hn::Vec<D>;
 using M = hn::Mask<D>;
@@ -67,7 +67,9 @@ HWY_INLINE M mask_of(unsigned bits) {
 }
 
 // sum + x on the lanes of m, sum elsewhere (as the AVX-512 masked add: no +0 added).
-HWY_INLINE V add_where(M m, V sum, V x) { return hn::IfThenElse(m, hn::Add(sum, x), sum); }
+HWY_INLINE V add_where(M m, V sum, V x) {
+  return hn::IfThenElse(m, hn::Add(sum, x), sum);
+}
 
 // separation2 of pair_interactions.hpp lane by lane: (dx dx + dy dy) + dz dz, floored (NaN stays).
 HWY_INLINE V separation2(V dx, V dy, V dz, V floor2) {
@@ -93,7 +95,9 @@ HWY_INLINE V inverse_distance(V dist2) {
 }
 
 // weight_from_inverse: re (1/r) - 1 (the caller masks the cutoff).
-HWY_INLINE V weight_from_inverse(V inv, V re) { return hn::Sub(hn::Mul(re, inv), hn::Set(D(), 1.0)); }
+HWY_INLINE V weight_from_inverse(V inv, V re) {
+  return hn::Sub(hn::Mul(re, inv), hn::Set(D(), 1.0));
+}
 
 // One slot of the padded lists for the N lanes from particle k (lanes l0 .. l0 + N - 1 of its
 // group): the neighbours' sorted indices, the lanes holding a neighbour (not the padding),
@@ -120,8 +124,10 @@ HWY_INLINE V gather_at(hn::Vec<DI32> idx32, hn::Vec<DI> idx, M m, const double* 
 #elif HWY_TARGET == HWY_AVX2
   (void)idx, (void)m;
   const __m128i i = idx32.raw;
-  const __m128d lo = _mm_loadh_pd(_mm_load_sd(a + _mm_cvtsi128_si32(i)), a + _mm_extract_epi32(i, 1));
-  const __m128d hi = _mm_loadh_pd(_mm_load_sd(a + _mm_extract_epi32(i, 2)), a + _mm_extract_epi32(i, 3));
+  const __m128d lo =
+      _mm_loadh_pd(_mm_load_sd(a + _mm_cvtsi128_si32(i)), a + _mm_extract_epi32(i, 1));
+  const __m128d hi =
+      _mm_loadh_pd(_mm_load_sd(a + _mm_extract_epi32(i, 2)), a + _mm_extract_epi32(i, 3));
   return V{_mm256_insertf128_pd(_mm256_castpd128_pd256(lo), hi, 1)};
 #else
   (void)idx32, (void)m;
@@ -130,7 +136,9 @@ HWY_INLINE V gather_at(hn::Vec<DI32> idx32, hn::Vec<DI> idx, M m, const double* 
 }
 
 // a[] of the slot's neighbours in the lanes of m.
-HWY_INLINE V gather(const Slot& b, M m, const double* a) { return gather_at(b.idx32, b.idx, m, a); }
+HWY_INLINE V gather(const Slot& b, M m, const double* a) {
+  return gather_at(b.idx32, b.idx, m, a);
+}
 
 // The particles among the group's 8 that a kernel works for, as bits: fluid only, or every
 // non-ghost; lanes past the live range never.

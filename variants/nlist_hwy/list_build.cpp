@@ -1,4 +1,4 @@
-// nlist_hwy list build: the target-independent parts (baseline code; relocate.cpp has the tests).
+// nlist_hwy list build, the target-independent parts (baseline; list_build_lanes.cpp: the tests).
 #include "variants/nlist_hwy/list_build.hpp"
 
 #include <omp.h>
@@ -16,7 +16,9 @@ namespace mps::nlist_hwy {
 namespace {
 
 // The fluid's keys come after the walls' (B of each).
-int rows_base(const Params& p, bool fluid_rows) { return fluid_rows ? p.buckets : 0; }
+int rows_base(const Params& p, bool fluid_rows) {
+  return fluid_rows ? p.buckets : 0;
+}
 
 template <class Row>
 void for_each_row(const NlistState& s, int key, Row&& row) {
@@ -53,7 +55,8 @@ void sum_wall_density(NlistState& s) {
         const int r = b + dz * p.nbxy + dy * p.nbx - 1;
         for (int j = s.bucket_start[r]; j < s.bucket_start[r + 3]; ++j) {
           if (j == k) continue;
-          const double d2 = separation2(s.x[j] - s.x[k], s.y[j] - s.y[k], s.z[j] - s.z[k], p.min_dist2);
+          const double d2 =
+              separation2(s.x[j] - s.x[k], s.y[j] - s.y[k], s.z[j] - s.z[k], p.min_dist2);
           if (!in_range(d2, p.re2)) continue;
           n += weight_from_inverse(1.0 / std::sqrt(d2), p.re);
           ++pairs;
@@ -68,7 +71,8 @@ void sum_wall_density(NlistState& s) {
 
 void collect_candidates(const NlistState& s, int key, CandidateRun& run) {
   const std::size_t need = static_cast<std::size_t>(candidates_of_key(s, key)) + kOverrun;
-  if (run.x.size() < need) run.x.resize(need), run.y.resize(need), run.z.resize(need), run.idx.resize(need);
+  if (run.x.size() < need)
+    run.x.resize(need), run.y.resize(need), run.z.resize(need), run.idx.resize(need);
   int at = 0;
   for_each_row(s, key, [&](int first, int end) {
     std::copy(s.xf.begin() + first, s.xf.begin() + end, run.x.begin() + at);
@@ -95,8 +99,11 @@ std::vector<unsigned char> prepare_build(NlistState& s) {
   const Params& p = s.params;
   const int n = static_cast<int>(s.size());
   s.dry.assign(n, 0);
-  if (s.walls_sorted && !s.walls_prepared) sum_wall_density(s), s.walls_prepared = true;
-  if (!s.list_coordinates_fresh) {
+  if (s.phase.walls_sorted() && !s.phase.walls_prepared()) {
+    sum_wall_density(s);
+    s.phase.walls_prepared_now();
+  }
+  if (!s.phase.coordinates_fresh()) {
     s.xf.resize(n), s.yf.resize(n), s.zf.resize(n), s.x0.resize(n), s.y0.resize(n), s.z0.resize(n);
 #pragma omp parallel for schedule(static)
     for (int k = 0; k < n; ++k) {
@@ -106,7 +113,6 @@ std::vector<unsigned char> prepare_build(NlistState& s) {
       s.x0[k] = s.x[k], s.y0[k] = s.y[k], s.z0[k] = s.z[k];
     }
   }
-  s.list_coordinates_fresh = s.moves_measured = false;
   return wet_buckets_if_skipping(p, s.live, s.type.data(), s.x.data(), s.y.data(), s.z.data(), 1);
 }
 
@@ -123,7 +129,8 @@ std::vector<std::size_t> size_lists(NlistState& s, int threads) {
       if (s.sorted_key[k] != key) key = s.sorted_key[k], of_key = candidates_of_key(s, key);
       most = std::max(most, of_key);
     }
-    room_before[g + 1] = most ? static_cast<std::size_t>(most) + kOverrun : 0;  // a group of walls: none
+    room_before[g + 1] =
+        most ? static_cast<std::size_t>(most) + kOverrun : 0;  // a group of walls: none
   }
   for (int g = 0; g < groups; ++g) room_before[g + 1] += room_before[g];
   const std::size_t rooms = room_before[groups];
@@ -133,16 +140,16 @@ std::vector<std::size_t> size_lists(NlistState& s, int threads) {
     // until the next build.
     s.share.assign(threads + 1, groups);
     for (int q = 0; q < threads; ++q)
-      s.share[q] = static_cast<int>(std::lower_bound(room_before.begin(), room_before.end() - 1, rooms * q / threads) -
-                                    room_before.begin());
+      s.share[q] = static_cast<int>(
+          std::lower_bound(room_before.begin(), room_before.end() - 1, rooms * q / threads) -
+          room_before.begin());
   }
   return room_before;
 }
 
 void finish_build(NlistState& s, const std::vector<std::size_t>& room_before) {
   s.ell_used = 8 * room_before.back();
-  s.moved = false;
-  s.relisted_since_build = false;
+  s.phase.lists_built();
   ++s.list_builds;
 }
 

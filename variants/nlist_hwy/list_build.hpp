@@ -1,5 +1,6 @@
-// nlist_hwy list build, the parts that are the same on every target (baseline code, list_build.cpp):
-// the candidate runs, which particles get lists, the rooms and shares, the padded transpose.
+// nlist_hwy list build, the parts that are the same on every target (baseline code,
+// list_build.cpp): the candidate runs, which particles get lists, the rooms and shares, the padded
+// transpose.
 #pragma once
 
 #include <cstddef>
@@ -10,7 +11,8 @@
 
 namespace mps::nlist_hwy {
 
-inline constexpr std::size_t kOverrun = 16;  // room past a run or a list: a whole vector (<= 16 lanes)
+inline constexpr std::size_t kOverrun =
+    16;  // room past a run or a list: a whole vector (<= 16 lanes)
 
 // The candidates of the rows around one bucket in one run: float coordinates and sorted indices,
 // with room for a whole vector past the end.
@@ -35,7 +37,8 @@ void collect_candidates(const NlistState& s, int key, CandidateRun& run);
 // Whether particle k gets a list (live, not a ghost, not a dry wall); sets its dry flag.
 bool needs_list(NlistState& s, const std::vector<unsigned char>& wet, int k);
 // Before a build: the dry flags' room, the walls' wall-wall densities (once), the float
-// coordinates where the sort did not write them; returns the wet buckets (if the scene skips dry walls).
+// coordinates where the sort did not write them; returns the wet buckets (if the scene skips dry
+// walls).
 std::vector<unsigned char> prepare_build(NlistState& s);
 // Each group's room (its most candidates + kOverrun), the padded lists sized for them, and the
 // affinity schedule's shares (equal rooms); returns the rooms before each group.

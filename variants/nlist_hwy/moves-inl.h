@@ -31,9 +31,11 @@ inline void leave(NlistState& s, int k) {
 HWY_INLINE M inside_domain(const Params& p, V x, V y, V z) {
   const D d;
   const auto within = [&](V at, int a) HWY_ATTR {
-    return hn::And(hn::Le(at, hn::Set(d, p.domain_max[a])), hn::Ge(at, hn::Set(d, p.domain_min[a])));
+    return hn::And(hn::Le(at, hn::Set(d, p.domain_max[a])),
+                   hn::Ge(at, hn::Set(d, p.domain_min[a])));
   };
-  return hn::And(hn::And(hn::And(hn::Not(hn::FirstN(d, 0)), within(x, 0)), within(y, 1)), within(z, 2));
+  return hn::And(hn::And(hn::And(hn::Not(hn::FirstN(d, 0)), within(x, 0)), within(y, 1)),
+                 within(z, 2));
 }
 
 // The lanes of m (from particle k) become ghosts: they left the domain (rare).
@@ -54,7 +56,8 @@ HWY_INLINE void provisional_move_lanes(NlistState& s, int k, unsigned lanes) {
   double* const position[3] = {s.x.data() + k, s.y.data() + k, s.z.data() + k};
   double* const acceleration[3] = {s.ax.data() + k, s.ay.data() + k, s.az.data() + k};
   const auto move = [&](int a) HWY_ATTR {  // axis a; returns the new coordinates
-    const V gained = hn::Mul(hn::Add(load_lanes(acceleration[a], have), hn::Set(d, p.gravity[a])), dt);
+    const V gained =
+        hn::Mul(hn::Add(load_lanes(acceleration[a], have), hn::Set(d, p.gravity[a])), dt);
     const V u = hn::Add(load_lanes(velocity[a], have), gained);
     store_lanes(u, fluid, velocity[a], have);
     const V moved = hn::Add(load_lanes(position[a], have), hn::Mul(u, dt));
@@ -91,12 +94,14 @@ HWY_INLINE double correct_lanes(NlistState& s, int k, unsigned lanes) {
     return moved;
   };
   const V x = correct(0), y = correct(1), z = correct(2);
-  const M inside = inside_domain(s.params, x, y, z), stay = hn::And(fluid, inside), gone = hn::AndNot(inside, fluid);
+  const M inside = inside_domain(s.params, x, y, z), stay = hn::And(fluid, inside),
+          gone = hn::AndNot(inside, fluid);
   const V distance = hn::Sqrt(dist2);
   store_lanes(distance, stay, s.moved_by.data() + k, s.live - k);
   if (!hn::AllFalse(d, gone)) leave_lanes(s, k, gone);
   // The largest of the lanes that stay; a NaN is skipped, as by std::max.
-  const V zero = hn::Zero(d), kept = hn::IfThenElse(hn::And(stay, hn::Gt(distance, zero)), distance, zero);
+  const V zero = hn::Zero(d),
+          kept = hn::IfThenElse(hn::And(stay, hn::Gt(distance, zero)), distance, zero);
   return hn::GetLane(hn::MaxOfLanes(d, kept));
 }
 

@@ -24,7 +24,8 @@ void sum_number_densities(NlistHwyState& s) {
       s,
       [&](int g, int l0, unsigned lanes, WallSums& mine) HWY_ATTR {
         V ni = hn::Zero(D());
-        for_each_slot(s, g, l0, lanes, [&](const Slot& b) HWY_ATTR { add_number_density(mine, b, re, re2, ni); });
+        for_each_slot(s, g, l0, lanes,
+                      [&](const Slot& b) HWY_ATTR { add_number_density(mine, b, re, re2, ni); });
         store_lanes(ni, mask_of(lanes), s.fluid_density.data() + 8 * g + l0, n - 8 * g - l0);
       },
       [] {});
@@ -49,7 +50,8 @@ void pressure_on(NlistHwyState& s) {
       // pressure_of lane by lane: (n - n0) A2 rho where n > n0, else 0 (and 0 for dry walls).
       const V n0 = hn::Set(d, p.n0);
       const M compressed = hn::And(wet_lanes, hn::Gt(ni, n0));
-      const V prs = hn::IfThenElseZero(compressed, hn::Mul(hn::Mul(hn::Sub(ni, n0), hn::Set(d, p.A2)), hn::Set(d, p.density)));
+      const V prs = hn::IfThenElseZero(
+          compressed, hn::Mul(hn::Mul(hn::Sub(ni, n0), hn::Set(d, p.A2)), hn::Set(d, p.density)));
       store_lanes(prs, mask_of(lanes), s.p.data() + k, n - k);
     });
   }

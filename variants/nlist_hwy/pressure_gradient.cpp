@@ -35,10 +35,12 @@ void pressure_gradient_on(NlistHwyState& s) {
         const V q = hn::Mul(weight_from_inverse(inv, re), hn::Mul(inv, inv));
         const V qx = hn::Mul(b.dx, q), qy = hn::Mul(b.dy, q), qz = hn::Mul(b.dz, q);
         bx = add_where(m, bx, qx), by = add_where(m, by, qy), bz = add_where(m, bz, qz);
-        ax = add_where(m, ax, hn::Mul(qx, pj)), ay = add_where(m, ay, hn::Mul(qy, pj)), az = add_where(m, az, hn::Mul(qz, pj));
+        ax = add_where(m, ax, hn::Mul(qx, pj)), ay = add_where(m, ay, hn::Mul(qy, pj)),
+        az = add_where(m, az, hn::Mul(qz, pj));
       });
       const auto finish = [&](V a, V b) HWY_ATTR {
-        return hn::Mul(hn::Mul(hn::Sub(a, hn::Mul(lowest, b)), hn::Set(d, inv_density)), hn::Set(d, p.A3));
+        return hn::Mul(hn::Mul(hn::Sub(a, hn::Mul(lowest, b)), hn::Set(d, inv_density)),
+                       hn::Set(d, p.A3));
       };
       store_lanes(finish(ax, bx), fluid, s.ax.data() + k, n - k);
       store_lanes(finish(ay, by), fluid, s.ay.data() + k, n - k);

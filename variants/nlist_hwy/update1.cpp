@@ -7,12 +7,11 @@
 namespace mps::nlist_hwy {
 
 void update1(NlistHwyState& s) {
-  s.moved = true;
-  s.moves_measured = false;
+  s.phase.moved_by_update1();
   s.fluid_density_ready = false;
   sort_by_bucket(s, true);
   build_lists(s);
-  s.sorted_in_update1 = true;
+  s.phase.listed_by_update1();
 }
 
 }  // namespace mps::nlist_hwy

@@ -16,7 +16,8 @@ void update2_on(NlistHwyState& s) {
   double worst = 0.0;
 #pragma omp parallel reduction(max : worst)
   {
-    const auto [lo, hi] = nlist_schedule::my_part(s, first, s.live, 8, omp_get_thread_num(), omp_get_num_threads());
+    const auto [lo, hi] =
+        nlist_schedule::my_part(s, first, s.live, 8, omp_get_thread_num(), omp_get_num_threads());
     // Groups of 8 from lo (a multiple of 8 unless it is the first fluid particle).
     for (int k = lo; k < hi; k += 8) {
       const int count = std::min(8, hi - k);
@@ -29,9 +30,7 @@ void update2_on(NlistHwyState& s) {
     }
   }
   s.worst_move = worst;
-  s.moves_measured = true;
-  s.list_coordinates_fresh = false;
-  s.moved = true;
+  s.phase.moved_by_update2();
   s.fluid_density_ready = false;
 }
 

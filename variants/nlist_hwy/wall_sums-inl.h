@@ -50,8 +50,10 @@ HWY_INLINE void add_to_walls(WallSums& mine, const Slot& b, M in_range, V w) {
 #if MPS_HWY_AVX512
   // Compressed in registers, whole vectors stored (the buffer has the room).
   const DI32 di32;
-  hn::StoreU(hn::Compress(b.idx32, hn::Mask<DI32>{to_walls.raw}), di32, mine.wall + mine.count);  // the same 8 mask bits
-  hn::StoreU(hn::Compress(hn::Mul(w, hn::Set(d, kWallSumScale)), to_walls), d, mine.scaled + mine.count);
+  hn::StoreU(hn::Compress(b.idx32, hn::Mask<DI32>{to_walls.raw}), di32,
+             mine.wall + mine.count);  // the same 8 mask bits
+  hn::StoreU(hn::Compress(hn::Mul(w, hn::Set(d, kWallSumScale)), to_walls), d,
+             mine.scaled + mine.count);
   mine.count += static_cast<int>(hn::CountTrue(d, to_walls));
 #else
   HWY_ALIGN int64_t idx[8];
@@ -86,7 +88,8 @@ inline void finish_wall_densities(NlistState& s, WallSums& mine, int thread, int
 #pragma omp barrier
   int first = std::numeric_limits<int>::max(), last = -1;
   for (int t = 0; t < threads; ++t)
-    first = std::min(first, s.wall_sum_span[2 * t]), last = std::max(last, s.wall_sum_span[2 * t + 1]);
+    first = std::min(first, s.wall_sum_span[2 * t]),
+    last = std::max(last, s.wall_sum_span[2 * t + 1]);
   const std::size_t stride = static_cast<std::size_t>(s.walls());
   const int walls = s.walls();
 #pragma omp for schedule(static)
@@ -122,9 +125,11 @@ HWY_INLINE void walk_fluid_summing_walls(NlistState& s, Body&& body, After&& aft
     WallSums mine;
     mine.sum = s.wall_sum.data() + thread * static_cast<std::size_t>(s.walls());
     mine.walls = s.walls();
-    nlist_schedule::for_groups(s, nlist_schedule::first_fluid_group(s), groups, [&](int g) HWY_ATTR {
-      for_each_vector(group_bits(s, g, false), [&](int l0, unsigned lanes) HWY_ATTR { body(g, l0, lanes, mine); });
-    });
+    nlist_schedule::for_groups(
+        s, nlist_schedule::first_fluid_group(s), groups, [&](int g) HWY_ATTR {
+          for_each_vector(group_bits(s, g, false),
+                          [&](int l0, unsigned lanes) HWY_ATTR { body(g, l0, lanes, mine); });
+        });
 #pragma omp barrier
     after();
     finish_wall_densities(s, mine, thread, threads);

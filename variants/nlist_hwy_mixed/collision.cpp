@@ -16,14 +16,16 @@ void collision_on(NlistHwyMixedState& s) {
   ensure_pairs(s, true);
   const Params& p = s.params;
   const int n = static_cast<int>(s.size());
-  const float mass = static_cast<float>(collision_mass(p.collision_coefficient, p.density, p.density));
+  const float mass =
+      static_cast<float>(collision_mass(p.collision_coefficient, p.density, p.density));
   fp64::walk_fluid_summing_walls(
       s,
       [&](int g, int l0, unsigned lanes, fp64::WallSums& mine) HWY_ATTR {
         const DF d;
         const int k = 8 * g + l0;
         const VF rlim2 = hn::Set(d, static_cast<float>(p.rlim2)), cm = hn::Set(d, mass);
-        const VF re = hn::Set(d, static_cast<float>(p.re)), re2 = hn::Set(d, static_cast<float>(p.re2));
+        const VF re = hn::Set(d, static_cast<float>(p.re)),
+                 re2 = hn::Set(d, static_cast<float>(p.re2));
         const VF ui = own_first(s.uv.data(), k), vi = own_second(s.uv.data(), k);
         const VF wi = own_second(s.zw.data(), k);
         VF ni = hn::Zero(d), rx = ni, ry = ni, rz = ni;
@@ -45,18 +47,21 @@ void collision_on(NlistHwyMixedState& s) {
         });
         const M fluid = fp64::mask_of(lanes);
         const auto stage = [&](double* a, const double* u, VF r) HWY_ATTR {
-          fp64::store_lanes(hn::Sub(fp64::load_lanes(u + k, n - k), fold_to_double(r)), fluid, a + k, n - k);
+          fp64::store_lanes(hn::Sub(fp64::load_lanes(u + k, n - k), fold_to_double(r)), fluid,
+                            a + k, n - k);
         };
-        stage(s.ax.data(), s.u.data(), rx), stage(s.ay.data(), s.v.data(), ry), stage(s.az.data(), s.w.data(), rz);
+        stage(s.ax.data(), s.u.data(), rx), stage(s.ay.data(), s.v.data(), ry),
+            stage(s.az.data(), s.w.data(), rz);
         fp64::store_lanes(fold_to_double(ni), fluid, s.fluid_density.data() + k, n - k);
       },
       [&] {  // the staged velocities committed once every group has read the old ones
-        const auto [lo, hi] = nlist_schedule::my_part(s, s.walls(), s.live, 8, omp_get_thread_num(), omp_get_num_threads());
+        const auto [lo, hi] = nlist_schedule::my_part(s, s.walls(), s.live, 8, omp_get_thread_num(),
+                                                      omp_get_num_threads());
         for (int k = lo; k < hi; ++k)
           if (s.type[k] == kFluid) s.u[k] = s.ax[k], s.v[k] = s.ay[k], s.w[k] = s.az[k];
       });
   s.fluid_density_ready = true;
-  s.velocities_stale = true;
+  s.pairs = velocities_changed(s.pairs);
 }
 
 }  // namespace mps::nlist_hwy_mixed::HWY_NAMESPACE

@@ -3,9 +3,10 @@
 // as its double vectors (2N floats: slot t in the lower N lanes, slot t + 1 in the upper, the
 // same N particles in both halves; one slot a step on SCALAR), each value read from a float
 // pair ((x, y), (z, w), (u, v), (z, P)): on AVX2 and AVX-512 one 64-bit element brings both
-// values of a neighbour (nlist_hwy's gather_at: N loads, or one masked gather). The two halves are folded and widened to double at the end;
-// the arithmetic follows variants/common/avx512_float.hpp (nlist_avx512_mixed) lane by lane.
-// (Include guard toggled per target, as Highway's own -inl headers do.)
+// values of a neighbour (nlist_hwy's gather_at: N loads, or one masked gather). The two halves are
+// folded and widened to double at the end; the arithmetic follows variants/common/avx512_float.hpp
+// (nlist_avx512_mixed) lane by lane. (Include guard toggled per target, as Highway's own -inl
+// headers do.)
 #if defined(MPS_NLIST_HWY_MIXED_FLOAT_LANES_INL_H_) == defined(HWY_TARGET_TOGGLE)
 #ifdef MPS_NLIST_HWY_MIXED_FLOAT_LANES_INL_H_
 #undef MPS_NLIST_HWY_MIXED_FLOAT_LANES_INL_H_
@@ -41,11 +42,14 @@ using MF = hn::Mask<DF>;
 
 // The lanes of `bits` (lane l: bit l, up to 16 lanes) as a float mask.
 HWY_INLINE MF float_mask_of(unsigned bits) {
-  const uint8_t bytes[8] = {static_cast<uint8_t>(bits), static_cast<uint8_t>(bits >> 8), 0, 0, 0, 0, 0, 0};
+  const uint8_t bytes[8] = {
+      static_cast<uint8_t>(bits), static_cast<uint8_t>(bits >> 8), 0, 0, 0, 0, 0, 0};
   return hn::LoadMaskBits(DF(), bytes);
 }
 
-HWY_INLINE VF add_where(MF m, VF sum, VF x) { return hn::IfThenElse(m, hn::Add(sum, x), sum); }
+HWY_INLINE VF add_where(MF m, VF sum, VF x) {
+  return hn::IfThenElse(m, hn::Add(sum, x), sum);
+}
 
 // separation2 in float, lane by lane: (dx dx + dy dy) + dz dz, floored (NaN stays).
 HWY_INLINE VF separation2(VF dx, VF dy, VF dz, VF floor2) {
@@ -130,7 +134,7 @@ HWY_INLINE VF own_second(const float* pairs, int k) {
 // References to the walk's own vectors (SVE vectors cannot be members); inlined, the same code
 // as a struct of values.
 struct Slots {
-  const hn::Vec<DI32> &lo, &hi;
+  const hn::Vec<DI32>&lo, &hi;
   const hn::Vec<DFI>& idx;  // lo then hi
   const MF& live;
   const VF &dx, &dy, &dz, &dist2, &second;
@@ -150,7 +154,8 @@ HWY_INLINE void gather_pairs_at(hn::Vec<DI32> lo_idx, hn::Vec<DI32> hi_idx, hn::
   const unsigned bits = m.raw;
   const M lo_mask{static_cast<__mmask8>(bits)}, hi_mask{static_cast<__mmask8>(bits >> 8)};
 #else
-  const M lo_mask = hn::FirstN(D(), hn::Lanes(D())), hi_mask = lo_mask;  // the loads take every lane
+  const M lo_mask = hn::FirstN(D(), hn::Lanes(D())),
+          hi_mask = lo_mask;  // the loads take every lane
   (void)m;
 #endif
   (void)idx;
@@ -172,8 +177,8 @@ HWY_INLINE void gather_pairs(const Slots& b, MF m, const float* pairs, VF& first
 // Walks the padded lists of lanes l0 .. l0 + N - 1 of group g two slots at a time: the lanes in
 // `lanes` whose slot holds a neighbour are live; positions from xy and z_pairs (zw or zp).
 template <class F>
-HWY_INLINE void for_each_slot_pair(const NlistHwyMixedState& s, int g, int l0, unsigned lanes, const float* z_pairs,
-                                   F&& f) {
+HWY_INLINE void for_each_slot_pair(const NlistHwyMixedState& s, int g, int l0, unsigned lanes,
+                                   const float* z_pairs, F&& f) {
   const DF d;
   const DFI di;
   const DI32 di32;
@@ -188,7 +193,8 @@ HWY_INLINE void for_each_slot_pair(const NlistHwyMixedState& s, int g, int l0, u
   const VF floor2 = hn::Set(d, static_cast<float>(s.params.min_dist2));
   const unsigned targets = lanes & (s.lane_mask >> l0);
   const int* slot = s.ell.data() + s.ell_offset[g] + l0;
-  for (int t = 0, slots = s.ell_length[g]; t < slots; t += kSlotsPerStep, slot += 8 * kSlotsPerStep) {
+  for (int t = 0, slots = s.ell_length[g]; t < slots;
+       t += kSlotsPerStep, slot += 8 * kSlotsPerStep) {
     const hn::Vec<DI32> lo = hn::LoadU(di32, slot);
 #if HWY_TARGET == HWY_SCALAR
     const hn::Vec<DI32> hi = lo;
@@ -217,7 +223,8 @@ HWY_INLINE void add_number_density(fp64::WallSums& mine, const Slots& b, VF re, 
   const MF in_range = hn::And(b.live, hn::Lt(b.dist2, re2));
   const VF w = weight_from_inverse(in_range, inverse_distance(b.dist2), re);
   ni = add_where(in_range, ni, w);
-  const MF to_walls = hn::And(in_range, hn::RebindMask(d, hn::Lt(b.idx, hn::Set(DFI(), mine.walls))));
+  const MF to_walls =
+      hn::And(in_range, hn::RebindMask(d, hn::Lt(b.idx, hn::Set(DFI(), mine.walls))));
   if (hn::AllFalse(d, to_walls)) return;
   HWY_ALIGN int32_t idx[16];
   HWY_ALIGN float weights[16];

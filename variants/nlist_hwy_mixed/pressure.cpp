@@ -15,15 +15,18 @@ void pressure_on(NlistHwyMixedState& s) {
   nlist_hwy::ensure_list(s);
   if (!s.fluid_density_ready) {
     ensure_pairs(s, false);
-    const VF re = hn::Set(DF(), static_cast<float>(s.params.re)), re2 = hn::Set(DF(), static_cast<float>(s.params.re2));
+    const VF re = hn::Set(DF(), static_cast<float>(s.params.re)),
+             re2 = hn::Set(DF(), static_cast<float>(s.params.re2));
     const int n = static_cast<int>(s.size());
     fp64::walk_fluid_summing_walls(
         s,
         [&](int g, int l0, unsigned lanes, fp64::WallSums& mine) HWY_ATTR {
           VF ni = hn::Zero(DF());
-          for_each_slot_pair(s, g, l0, lanes, s.zw.data(),
-                             [&](const Slots& b) HWY_ATTR { add_number_density(mine, b, re, re2, ni); });
-          fp64::store_lanes(fold_to_double(ni), fp64::mask_of(lanes), s.fluid_density.data() + 8 * g + l0, n - 8 * g - l0);
+          for_each_slot_pair(s, g, l0, lanes, s.zw.data(), [&](const Slots& b) HWY_ATTR {
+            add_number_density(mine, b, re, re2, ni);
+          });
+          fp64::store_lanes(fold_to_double(ni), fp64::mask_of(lanes),
+                            s.fluid_density.data() + 8 * g + l0, n - 8 * g - l0);
         },
         [] {});
     s.fluid_density_ready = true;
@@ -35,7 +38,8 @@ void pressure_on(NlistHwyMixedState& s) {
 void inverse_distances_on(const float* dist2, float* out, int n) {
   const DF d;
   const int step = static_cast<int>(hn::Lanes(d));
-  for (int i = 0; i + step <= n; i += step) hn::StoreU(inverse_distance(hn::LoadU(d, dist2 + i)), d, out + i);
+  for (int i = 0; i + step <= n; i += step)
+    hn::StoreU(inverse_distance(hn::LoadU(d, dist2 + i)), d, out + i);
 }
 
 }  // namespace mps::nlist_hwy_mixed::HWY_NAMESPACE

@@ -12,18 +12,16 @@ struct NlistHwyMixedState : NlistHwyState {
   // (u, v) and (z, P). Coordinates relative to the domain's corner, rounded once from double as
   // the list build's are; P written by the pressure gradient from the double pressures.
   AlignedVector<float> xy, zw, uv, zp;
-  bool walls_packed = false;  // the walls' pairs, written once after their sort (they never move)
-  // What no longer mirrors the double state: positions (update2 moved the fluid), velocities
-  // (collision changed them), or the order (a re-sort when the fluid moved past the skin). The
-  // kernels that read them refresh them first, so any sequence of kernels sees the state it is given.
-  bool positions_stale = true, velocities_stale = true;
+  // What of xy, zw, uv no longer mirrors the double state (the walls' pairs are written once,
+  // after their sort: they never move), and the order they were written in (a re-sort when the
+  // fluid moved past the skin). The kernels that read them refresh them first.
+  FloatPairs pairs = FloatPairs::walls_unwritten;
   long packed_at_rebuild = -1;  // list_rebuilds when the pairs were written
 
   NlistHwyMixedState(const Params& p, const SolverOptions& o) : NlistHwyState(p, o) {}
   void load(const ParticleSet& s) {
     NlistHwyState::load(s);
-    walls_packed = false;
-    positions_stale = velocities_stale = true;
+    pairs = FloatPairs::walls_unwritten;
   }
 };
 

@@ -7,7 +7,7 @@ namespace mps::nlist_hwy_mixed {
 
 void update2(NlistHwyMixedState& s) {
   nlist_hwy::update2(s);
-  s.positions_stale = true;
+  s.pairs = positions_changed(s.pairs);
 }
 
 }  // namespace mps::nlist_hwy_mixed

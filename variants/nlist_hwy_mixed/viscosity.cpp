@@ -20,7 +20,8 @@ void viscosity_on(NlistHwyMixedState& s) {
     fp64::for_each_vector(fp64::group_bits(s, g, false), [&](int l0, unsigned lanes) HWY_ATTR {
       const DF d;
       const int k = 8 * g + l0;
-      const VF re = hn::Set(d, static_cast<float>(p.re)), re2 = hn::Set(d, static_cast<float>(p.re2));
+      const VF re = hn::Set(d, static_cast<float>(p.re)),
+               re2 = hn::Set(d, static_cast<float>(p.re2));
       const VF ui = own_first(s.uv.data(), k), vi = own_second(s.uv.data(), k);
       const VF wi = own_second(s.zw.data(), k);
       VF sx = hn::Zero(d), sy = sx, sz = sx;

@@ -15,12 +15,14 @@ void collision(SoaState& s) {
     for (int i = 0; i < n; ++i) {
       if (s.type[i] != kFluid) continue;
       const __m512d rlim2 = _mm512_set1_pd(p.rlim2), cm = _mm512_set1_pd(mass);
-      const __m512d ui = _mm512_set1_pd(s.u[i]), vi = _mm512_set1_pd(s.v[i]), wi = _mm512_set1_pd(s.w[i]);
+      const __m512d ui = _mm512_set1_pd(s.u[i]), vi = _mm512_set1_pd(s.v[i]),
+                    wi = _mm512_set1_pd(s.w[i]);
       __m512d dvx = _mm512_setzero_pd(), dvy = dvx, dvz = dvx;
-      for_each_block(s, i, s.x[i], s.y[i], s.z[i], [&](const Block& b) {
+      for_each_block(s, i, s.x[i], s.y[i], s.z[i], [&](const CandidateBatch& b) {
         const __mmask8 m = simd::below(b.live, b.dist2, rlim2);
         if (!m) return;
-        simd::collision_pair(m, b.dx, b.dy, b.dz, b.dist2, _mm512_sub_pd(ui, gather(b, m, s.u.data())),
+        simd::collision_pair(m, b.dx, b.dy, b.dz, b.dist2,
+                             _mm512_sub_pd(ui, gather(b, m, s.u.data())),
                              _mm512_sub_pd(vi, gather(b, m, s.v.data())),
                              _mm512_sub_pd(wi, gather(b, m, s.w.data())), cm, dvx, dvy, dvz);
       });

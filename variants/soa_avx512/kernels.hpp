@@ -1,13 +1,16 @@
-// soa_avx512: one function per kernel of the table (compiled with -mavx512f).
+// soa_avx512: the layout's own kernels (compiled with -mavx512f); the bucket build is the
+// shared cell list, the rest TableSolver's defaults.
 #pragma once
 
-#include "kernels/kernel_table.hpp"
 #include "variants/soa_avx512/state.hpp"
 
 namespace mps::soa_avx512 {
 
-#define MPS_DECLARE_KERNEL(id, ...) void id(SoaState& s);
-MPS_KERNELS(MPS_DECLARE_KERNEL)
-#undef MPS_DECLARE_KERNEL
+void viscosity(SoaState& s);
+void update1(SoaState& s);
+void collision(SoaState& s);
+void pressure(SoaState& s);
+void pressure_gradient(SoaState& s);
+void update2(SoaState& s);
 
 }  // namespace mps::soa_avx512

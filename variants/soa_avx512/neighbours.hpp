@@ -8,13 +8,15 @@
 namespace mps::soa_avx512 {
 namespace {
 
-struct Block {
-  __m256i idx;   // candidate particle ids
-  __mmask8 live; // lanes holding a candidate that is not i and not a ghost
+// One register of candidates (a list slot per lane, or neighbours of one particle) and their
+// separations from the target particles; the live lanes hold a candidate.
+struct CandidateBatch {
+  __m256i idx;    // candidate particle ids
+  __mmask8 live;  // lanes holding a candidate that is not i and not a ghost
   __m512d dx, dy, dz, dist2;
 };
 
-// f(const Block&) for every 8 candidates around (xi, yi, zi), in the textbook's order.
+// f(const CandidateBatch&) for every 8 candidates around (xi, yi, zi), in the textbook's order.
 template <class F>
 inline void for_each_block(const SoaState& s, int i, double xi, double yi, double zi, F&& f) {
   const Params& p = s.params;
@@ -34,12 +36,13 @@ inline void for_each_block(const SoaState& s, int i, double xi, double yi, doubl
       const int end = start[b + 3];
       for (int k = start[b]; k < end; k += 8) {
         const __mmask8 tail = simd::tail_mask(end - k);
-        Block blk;
+        CandidateBatch blk;
         blk.idx = _mm512_castsi512_si256(_mm512_maskz_loadu_epi32(tail, list + k));
         const __m512i types =
             _mm512_mask_i32gather_epi32(ghost, tail, _mm512_castsi256_si512(blk.idx), type, 4);
-        blk.live = simd::not_self(
-            static_cast<__mmask8>(_mm512_mask_cmpneq_epi32_mask(tail, types, ghost)), blk.idx, i) &
+        blk.live =
+            simd::not_self(static_cast<__mmask8>(_mm512_mask_cmpneq_epi32_mask(tail, types, ghost)),
+                           blk.idx, i) &
             s.lane_mask;
         const __m512d zero = _mm512_setzero_pd();
         blk.dx = _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, tail, blk.idx, x, 8), vx);
@@ -51,7 +54,7 @@ inline void for_each_block(const SoaState& s, int i, double xi, double yi, doubl
     }
 }
 
-inline __m512d gather(const Block& b, __mmask8 m, const double* a) {
+inline __m512d gather(const CandidateBatch& b, __mmask8 m, const double* a) {
   return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), m, b.idx, a, 8);
 }
 

@@ -13,7 +13,7 @@ void pressure_gradient(SoaState& s) {
     if (s.type[i] != kFluid) continue;
     const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
     __m512d lowest = _mm512_set1_pd(s.p[i]);
-    for_each_block(s, i, s.x[i], s.y[i], s.z[i], [&](const Block& b) {
+    for_each_block(s, i, s.x[i], s.y[i], s.z[i], [&](const CandidateBatch& b) {
       const __mmask8 m = simd::below(b.live, b.dist2, re2);
       // min(a, b) returns b when a is NaN: P_j first, so a NaN P_j is ignored as in the scalar
       // `if (P_j < Pmin)`.
@@ -21,7 +21,7 @@ void pressure_gradient(SoaState& s) {
     });
     const __m512d pmin = _mm512_set1_pd(_mm512_reduce_min_pd(lowest));
     __m512d sx = _mm512_setzero_pd(), sy = sx, sz = sx;
-    for_each_block(s, i, s.x[i], s.y[i], s.z[i], [&](const Block& b) {
+    for_each_block(s, i, s.x[i], s.y[i], s.z[i], [&](const CandidateBatch& b) {
       const __mmask8 m = simd::below(b.live, b.dist2, re2);
       if (!m) return;
       simd::pressure_gradient_pair(m, b.dx, b.dy, b.dz, b.dist2, re,

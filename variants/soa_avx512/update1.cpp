@@ -11,7 +11,8 @@ void update1(SoaState& s) {
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     if (s.type[i] != kFluid) continue;
-    s.u[i] += (s.ax[i] + g[0]) * dt, s.v[i] += (s.ay[i] + g[1]) * dt, s.w[i] += (s.az[i] + g[2]) * dt;
+    s.u[i] += (s.ax[i] + g[0]) * dt, s.v[i] += (s.ay[i] + g[1]) * dt,
+        s.w[i] += (s.az[i] + g[2]) * dt;
     s.x[i] += s.u[i] * dt, s.y[i] += s.v[i] * dt, s.z[i] += s.w[i] * dt;
     s.ax[i] = s.ay[i] = s.az[i] = 0.0;
     if (outside_domain(p, s.x[i], s.y[i], s.z[i])) {

@@ -11,9 +11,10 @@ void viscosity(SoaState& s) {
   for (int i = 0; i < n; ++i) {
     if (s.type[i] != kFluid) continue;
     const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
-    const __m512d ui = _mm512_set1_pd(s.u[i]), vi = _mm512_set1_pd(s.v[i]), wi = _mm512_set1_pd(s.w[i]);
+    const __m512d ui = _mm512_set1_pd(s.u[i]), vi = _mm512_set1_pd(s.v[i]),
+                  wi = _mm512_set1_pd(s.w[i]);
     __m512d sx = _mm512_setzero_pd(), sy = sx, sz = sx;
-    for_each_block(s, i, s.x[i], s.y[i], s.z[i], [&](const Block& b) {
+    for_each_block(s, i, s.x[i], s.y[i], s.z[i], [&](const CandidateBatch& b) {
       const __mmask8 m = simd::below(b.live, b.dist2, re2);
       if (!m) return;
       simd::viscosity_pair(m, b.dist2, re, _mm512_sub_pd(gather(b, m, s.u.data()), ui),

@@ -12,20 +12,22 @@ void collision_impl(SoaFloatState<M>& s) {
   using R = Real<M>;
   const Params& p = s.params;
   const int n = static_cast<int>(s.size());
-  const float mass = collision_mass(static_cast<float>(p.collision_coefficient), static_cast<float>(p.density),
-                                    static_cast<float>(p.density));
+  const float mass = collision_mass(static_cast<float>(p.collision_coefficient),
+                                    static_cast<float>(p.density), static_cast<float>(p.density));
 #pragma omp parallel
   {
 #pragma omp for schedule(runtime)
     for (int i = 0; i < n; ++i) {
       if (s.type[i] != kFluid) continue;
       const __m512 rlim2 = _mm512_set1_ps(static_cast<float>(p.rlim2)), cm = _mm512_set1_ps(mass);
-      const __m512 ui = _mm512_set1_ps(s.uf[i]), vi = _mm512_set1_ps(s.vf[i]), wi = _mm512_set1_ps(s.wf[i]);
+      const __m512 ui = _mm512_set1_ps(s.uf[i]), vi = _mm512_set1_ps(s.vf[i]),
+                   wi = _mm512_set1_ps(s.wf[i]);
       __m512 dvx = _mm512_setzero_ps(), dvy = dvx, dvz = dvx;
-      for_each_block(s, i, [&](const Block& b) {
+      for_each_block(s, i, [&](const CandidateBatch& b) {
         const __mmask16 m = simd16::below(b.live, b.dist2, rlim2);
         if (!m) return;
-        simd16::collision_pair(m, b.dx, b.dy, b.dz, b.dist2, _mm512_sub_ps(ui, gather(b, m, s.uf.data())),
+        simd16::collision_pair(m, b.dx, b.dy, b.dz, b.dist2,
+                               _mm512_sub_ps(ui, gather(b, m, s.uf.data())),
                                _mm512_sub_ps(vi, gather(b, m, s.vf.data())),
                                _mm512_sub_ps(wi, gather(b, m, s.wf.data())), cm, dvx, dvy, dvz);
       });

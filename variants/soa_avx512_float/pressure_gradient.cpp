@@ -16,16 +16,17 @@ void pressure_gradient_impl(SoaFloatState<M>& s) {
 #pragma omp parallel for schedule(runtime)
   for (int i = 0; i < n; ++i) {
     if (s.type[i] != kFluid) continue;
-    const __m512 re = _mm512_set1_ps(static_cast<float>(p.re)), re2 = _mm512_set1_ps(static_cast<float>(p.re2));
+    const __m512 re = _mm512_set1_ps(static_cast<float>(p.re)),
+                 re2 = _mm512_set1_ps(static_cast<float>(p.re2));
     __m512 lowest = _mm512_set1_ps(s.pf[i]);
-    for_each_block(s, i, [&](const Block& b) {
+    for_each_block(s, i, [&](const CandidateBatch& b) {
       const __mmask16 m = simd16::below(b.live, b.dist2, re2);
       // P_j first: min returns its second operand for a NaN P_j, which is then ignored.
       lowest = _mm512_mask_min_ps(lowest, m, gather(b, m, s.pf.data()), lowest);
     });
     const __m512 pmin = _mm512_set1_ps(_mm512_reduce_min_ps(lowest));
     __m512 sx = _mm512_setzero_ps(), sy = sx, sz = sx;
-    for_each_block(s, i, [&](const Block& b) {
+    for_each_block(s, i, [&](const CandidateBatch& b) {
       const __mmask16 m = simd16::below(b.live, b.dist2, re2);
       if (!m) return;
       simd16::pressure_gradient_pair(m, b.dx, b.dy, b.dz, b.dist2, re,

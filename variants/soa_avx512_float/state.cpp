@@ -11,11 +11,14 @@ void SoaFloatState<M>::load(const ParticleSet& s) {
   for (auto* a : {&x, &y, &z, &u, &v, &w, &ax, &ay, &az, &p}) a->assign(n, 0.0);
   for (auto* a : {&xf, &yf, &zf, &uf, &vf, &wf, &pf}) a->assign(n, 0.0f);
   // fp32 stores the state in float from the start: round everything once.
-  auto stored = [](double value) { return M == FloatMode::fp32 ? static_cast<double>(static_cast<float>(value)) : value; };
+  auto stored = [](double value) {
+    return M == FloatMode::fp32 ? static_cast<double>(static_cast<float>(value)) : value;
+  };
   for (std::size_t i = 0; i < n; ++i) {
     x[i] = stored(s.pos[3 * i]), y[i] = stored(s.pos[3 * i + 1]), z[i] = stored(s.pos[3 * i + 2]);
     u[i] = stored(s.vel[3 * i]), v[i] = stored(s.vel[3 * i + 1]), w[i] = stored(s.vel[3 * i + 2]);
-    ax[i] = stored(s.acc[3 * i]), ay[i] = stored(s.acc[3 * i + 1]), az[i] = stored(s.acc[3 * i + 2]);
+    ax[i] = stored(s.acc[3 * i]), ay[i] = stored(s.acc[3 * i + 1]),
+    az[i] = stored(s.acc[3 * i + 2]);
     p[i] = stored(s.prs[i]);
     pf[i] = static_cast<float>(p[i]);
     mirror(i);

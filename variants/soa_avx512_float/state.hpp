@@ -25,7 +25,8 @@ struct SoaFloatState {
   ParticleSet cache;
   unsigned short lane_mask;  // 0xFFFF; see variants/common/fault.hpp
 
-  SoaFloatState(const Params& prm, const SolverOptions&) : params(prm), lane_mask(simd_lane_mask16()) {}
+  SoaFloatState(const Params& prm, const SolverOptions&)
+      : params(prm), lane_mask(simd_lane_mask16()) {}
   void load(const ParticleSet& s);
   const ParticleSet& canonical();
   std::size_t size() const { return type.size(); }
@@ -34,9 +35,11 @@ struct SoaFloatState {
   std::vector<std::pair<std::string, double>> counters() const { return {}; }
   // After particle i's position or velocity changed: its mirrors.
   void mirror(std::size_t i) {
-    uf[i] = static_cast<float>(u[i]), vf[i] = static_cast<float>(v[i]), wf[i] = static_cast<float>(w[i]);
+    uf[i] = static_cast<float>(u[i]), vf[i] = static_cast<float>(v[i]),
+    wf[i] = static_cast<float>(w[i]);
     if constexpr (M == FloatMode::fp32)
-      xf[i] = static_cast<float>(x[i]), yf[i] = static_cast<float>(y[i]), zf[i] = static_cast<float>(z[i]);
+      xf[i] = static_cast<float>(x[i]), yf[i] = static_cast<float>(y[i]),
+      zf[i] = static_cast<float>(z[i]);
   }
 };
 

@@ -12,7 +12,8 @@ void update1_impl(SoaFloatState<M>& s) {
   using R = Real<M>;
   const Params& p = s.params;
   const R dt = static_cast<R>(p.dt);
-  const R g[3] = {static_cast<R>(p.gravity[0]), static_cast<R>(p.gravity[1]), static_cast<R>(p.gravity[2])};
+  const R g[3] = {static_cast<R>(p.gravity[0]), static_cast<R>(p.gravity[1]),
+                  static_cast<R>(p.gravity[2])};
   const int n = static_cast<int>(s.size());
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {

@@ -18,7 +18,8 @@ void update2_impl(SoaFloatState<M>& s) {
     const R a[3] = {static_cast<R>(s.ax[i]), static_cast<R>(s.ay[i]), static_cast<R>(s.az[i])};
     s.u[i] = static_cast<R>(s.u[i]) + a[0] * dt, s.v[i] = static_cast<R>(s.v[i]) + a[1] * dt,
     s.w[i] = static_cast<R>(s.w[i]) + a[2] * dt;
-    s.x[i] = static_cast<R>(s.x[i]) + a[0] * dt * dt, s.y[i] = static_cast<R>(s.y[i]) + a[1] * dt * dt,
+    s.x[i] = static_cast<R>(s.x[i]) + a[0] * dt * dt,
+    s.y[i] = static_cast<R>(s.y[i]) + a[1] * dt * dt,
     s.z[i] = static_cast<R>(s.z[i]) + a[2] * dt * dt;
     s.ax[i] = s.ay[i] = s.az[i] = 0.0;
     if (outside_domain(p, s.x[i], s.y[i], s.z[i])) leave(s, i);

@@ -15,10 +15,12 @@ void viscosity_impl(SoaFloatState<M>& s) {
 #pragma omp parallel for schedule(runtime)
   for (int i = 0; i < n; ++i) {
     if (s.type[i] != kFluid) continue;
-    const __m512 re = _mm512_set1_ps(static_cast<float>(p.re)), re2 = _mm512_set1_ps(static_cast<float>(p.re2));
-    const __m512 ui = _mm512_set1_ps(s.uf[i]), vi = _mm512_set1_ps(s.vf[i]), wi = _mm512_set1_ps(s.wf[i]);
+    const __m512 re = _mm512_set1_ps(static_cast<float>(p.re)),
+                 re2 = _mm512_set1_ps(static_cast<float>(p.re2));
+    const __m512 ui = _mm512_set1_ps(s.uf[i]), vi = _mm512_set1_ps(s.vf[i]),
+                 wi = _mm512_set1_ps(s.wf[i]);
     __m512 sx = _mm512_setzero_ps(), sy = sx, sz = sx;
-    for_each_block(s, i, [&](const Block& b) {
+    for_each_block(s, i, [&](const CandidateBatch& b) {
       const __mmask16 m = simd16::below(b.live, b.dist2, re2);
       if (!m) return;
       simd16::viscosity_pair(m, b.dist2, re, _mm512_sub_ps(gather(b, m, s.uf.data()), ui),

@@ -1,0 +1,85 @@
+// Phase rows (sort, list_build): their time is taken out of the calling kernel's row, nested
+// phases out of their parent's, and every variant's rows add up to the same work.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "harness/kernel_timer.hpp"
+#include "kernels/phase.hpp"
+#include "kernels/reference.hpp"
+#include "test_helpers.hpp"
+#include "variants/registry.hpp"
+
+namespace mps {
+namespace {
+
+using namespace std::chrono_literals;
+
+// A solver whose kernel does nothing itself but sleep inside two nested phases.
+class NestedPhases final : public Solver {
+ public:
+  void load(const ParticleSet&) override {}
+  const ParticleSet& canonical() override { return state_; }
+  void run(Kernel) override {
+    const Phase sort(Kernel::sort);
+    std::this_thread::sleep_for(30ms);
+    const Phase list(Kernel::list_build);
+    std::this_thread::sleep_for(30ms);
+  }
+  std::optional<Instability> check_stability() const override { return std::nullopt; }
+  std::size_t ghost_count() const override { return 0; }
+  std::unique_ptr<Solver> clone() const override { return std::make_unique<NestedPhases>(); }
+  void assign(const Solver&) override {}
+
+ private:
+  ParticleSet state_;
+};
+
+TEST(Phases, TimeMovesFromTheCallingKernelToEachPhase) {
+  NestedPhases solver;
+  KernelTimes times;
+  timed_run(solver, Kernel::update1, times);
+  EXPECT_EQ(times.calls[index(Kernel::update1)], 1);
+  EXPECT_EQ(times.calls[index(Kernel::sort)], 1);
+  EXPECT_EQ(times.calls[index(Kernel::list_build)], 1);
+  // Each phase at least its own sleep; the kernel none of them (its own work is nothing, so
+  // well under one sleep whatever the machine's load: counted whole it would be 60 ms).
+  EXPECT_GE(times.seconds[index(Kernel::sort)], 0.030);
+  EXPECT_GE(times.seconds[index(Kernel::list_build)], 0.030);
+  EXPECT_LT(times.seconds[index(Kernel::update1)], 0.025);
+  // The inner phase is not also counted in its parent: the parent's row is its own sleep, not
+  // both (60 ms).
+  EXPECT_LT(times.seconds[index(Kernel::sort)], 0.055);
+}
+
+TEST(Phases, NoListenerOutsideATimedCall) {
+  NestedPhases solver;
+  solver.run(Kernel::update1);  // untimed: the phases find no listener and do nothing
+  EXPECT_EQ(phase_listener(), nullptr);
+  KernelTimes times;
+  timed_run(solver, Kernel::update1, times);
+  EXPECT_EQ(phase_listener(), nullptr);  // restored after the call
+}
+
+// A few steps of a particle cloud: the list variants sort and build lists in rows of their
+// own; a variant without lists leaves both phase rows at zero calls.
+TEST(Phases, ListVariantsTimeSortAndListBuildInTheirOwnRows) {
+  const reference::Cloud cloud = reference::make_cloud({.jitter = 0.2, .speed = 1.0, .seed = 5});
+  for (const auto& v : variants()) {
+    if (!v.availability().available) continue;
+    auto solver = v.make(cloud.params, {});
+    solver->load(cloud.state);
+    KernelTimes times;
+    for (int step = 0; step < 3; ++step)
+      for (Kernel k : kStepKernels) timed_run(*solver, k, times);
+    const bool lists = std::string_view(v.info.layout).find("list") != std::string_view::npos;
+    SCOPED_TRACE(std::string(v.info.name));
+    for (const auto& k : kKernels)
+      if (k.phase) EXPECT_EQ(times.calls[index(k.id)] > 0, lists) << k.name;
+    for (Kernel k : kStepKernels) EXPECT_EQ(times.calls[index(k)], 3);
+  }
+}
+
+}  // namespace
+}  // namespace mps
