@@ -69,9 +69,10 @@ test: build venv
 
 # Every variant's final-state checksum against the committed table (tests/checksums.tsv), so a
 # restructuring moves no bit: the 100-step rows of every configuration this CPU runs, then the
-# 2,000-step dam break of the list variants at their best target (about 4 minutes on 2 cores).
-# BITS_STEPS=2000 checks every 2,000-step row instead (about 40 minutes: aos_serial and aos_omp
-# take 5 minutes a run); the AVX-512 rows are checked only on a CPU with AVX-512.
+# 2,000-step dam break of the list variants at their best target (about 2 minutes on 2 cores;
+# runs of t threads go cores / t at a time). BITS_STEPS=2000 checks every 2,000-step row instead
+# (about 25 minutes: aos_serial and aos_omp take 5 minutes a run); the AVX-512 rows are
+# checked only on a CPU with AVX-512.
 BITS_STEPS ?= 100
 test-bits: build
 	tests/bit_identity.py --mps $(BUILD)/mps --steps $(BITS_STEPS)

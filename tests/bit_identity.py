@@ -24,6 +24,7 @@ import os
 import subprocess
 import sys
 import tempfile
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 TABLE = Path(__file__).with_name("checksums.tsv")
@@ -76,8 +77,25 @@ def configurations(mps: str, variants: set[str] | None,
     return runnable, skipped
 
 
+def run_checksums(mps: str, scene: str, steps: int, runnable: list[tuple],
+                  highway: set[str]) -> dict[tuple, str]:
+    """Each configuration's checksum. Runs of t threads go side by side, as many as the cores
+    hold (cores // t), unbound (a final state does not depend on where its threads ran), so a
+    table of short runs takes less wall time."""
+    cores = os.cpu_count() or 1
+    out: dict[tuple, str] = {}
+    for threads in sorted({n for _, _, n in runnable}):
+        mine = [c for c in runnable if c[2] == threads]
+        side_by_side = max(1, cores // threads)
+        with ThreadPoolExecutor(max_workers=side_by_side) as pool:
+            done = pool.map(lambda c: run_checksum(mps, scene, steps, c[0], c[1], c[2],
+                                                   c[0] in highway, side_by_side > 1), mine)
+            out.update(zip(mine, done))
+    return out
+
+
 def run_checksum(mps: str, scene: str, steps: int, variant: str, target: str, threads: int,
-                 highway: bool) -> str:
+                 highway: bool, unbound: bool = False) -> str:
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "run.json"
         cmd = [mps, "run", "--scene", scene, "--steps", str(steps), "--variant", variant,
@@ -85,6 +103,8 @@ def run_checksum(mps: str, scene: str, steps: int, variant: str, target: str, th
         if highway:
             cmd += ["--isa", target]
         env = dict(os.environ, MPS_NO_PROGRESS="1")
+        if unbound:  # several runs at once: each bound to the first core would share it
+            env.update(OMP_PROC_BIND="false", OMP_PLACES="cores")
         done = subprocess.run(cmd, capture_output=True, text=True, env=env)
         if done.returncode != 0:
             sys.stderr.write(done.stdout + done.stderr)
@@ -115,11 +135,11 @@ def main() -> int:
                                         capture_output=True, text=True).stdout)
     highway = {v["name"] for v in listing["variants"] if v.get("targets")}
     failures, recorded = 0, 0
+    checksums = run_checksums(args.mps, args.scene, args.steps, runnable, highway)
     for variant, target, threads in runnable:
         key = (args.scene, args.steps, variant, target, threads)
         label = f"{variant}@{target} threads {threads}, {args.steps} steps"
-        got = run_checksum(args.mps, args.scene, args.steps, variant, target, threads,
-                           variant in highway)
+        got = checksums[(variant, target, threads)]
         if key in rows:
             want = rows[key][0]
             status = "ok" if got == want else "DIFFERS"
