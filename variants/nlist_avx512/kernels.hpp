@@ -8,9 +8,15 @@
 
 namespace mps::nlist_avx512 {
 
-#define MPS_DECLARE_KERNEL(id, ...) void id(NlistState& s);
-MPS_KERNELS(MPS_DECLARE_KERNEL)
-#undef MPS_DECLARE_KERNEL
+// The kernels of the table it has its own code for (variant.cpp; TableSolver the rest).
+void bucket(NlistState& s);
+void relocate(NlistState& s);
+void viscosity(NlistState& s);
+void update1(NlistState& s);
+void collision(NlistState& s);
+void pressure(NlistState& s);
+void pressure_gradient(NlistState& s);
+void update2(NlistState& s);
 
 // The stable counting sort of the bucket kernel, and the full list build of relocate, at the
 // positions the particles have now (update1 runs both after moving them). With move_fluid the

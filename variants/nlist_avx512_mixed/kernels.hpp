@@ -6,9 +6,14 @@
 
 namespace mps::nlist_avx512_mixed {
 
-#define MPS_DECLARE_KERNEL(id, ...) void id(NlistMixedState& s);
-MPS_KERNELS(MPS_DECLARE_KERNEL)
-#undef MPS_DECLARE_KERNEL
+// The kernels of the table it has its own code for (variant.cpp; TableSolver the rest).
+void bucket(NlistMixedState& s);
+void viscosity(NlistMixedState& s);
+void update1(NlistMixedState& s);
+void collision(NlistMixedState& s);
+void pressure(NlistMixedState& s);
+void pressure_gradient(NlistMixedState& s);
+void update2(NlistMixedState& s);
 
 // Writes the float pairs (x, y), (z, w), (u, v) of the non-ghosts from the double state (the
 // walls' once, after their sort), so zp's z needs rewriting (bucket.cpp).
