@@ -18,8 +18,8 @@ all: build
 setup: deps venv
 
 # Installs only what is missing; a no-op (well under a second) once everything is there.
-deps:
-	@missing=""; for p in $(APT_PACKAGES); do \
+# $(call install_missing,PACKAGES): a recipe line that apt-get installs those not installed.
+install_missing = @missing=""; for p in $(1); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
 	done; \
 	if [ -n "$$missing" ]; then \
@@ -27,6 +27,8 @@ deps:
 	  $(SUDO) apt-get update -q && \
 	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -q --no-install-recommends $$missing; \
 	fi
+deps:
+	$(call install_missing,$(APT_PACKAGES))
 
 # For test-arm64 only: Debian's aarch64 cross compiler, qemu-user and the :arm64 multiarch
 # libraries the build links and the emulated programs load (the header-only ones are the
@@ -35,15 +37,8 @@ ARM64_APT_PACKAGES := g++-aarch64-linux-gnu qemu-user libhwy-dev:arm64 libgtest-
   libbenchmark-dev:arm64 libgomp1:arm64
 deps-arm64: deps
 	@if ! dpkg --print-foreign-architectures | grep -qx arm64; then \
-	  echo "make: adding the arm64 architecture to dpkg"; $(SUDO) dpkg --add-architecture arm64; fi; \
-	missing=""; for p in $(ARM64_APT_PACKAGES); do \
-	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
-	done; \
-	if [ -n "$$missing" ]; then \
-	  echo "make: installing Debian packages:$$missing"; \
-	  $(SUDO) apt-get update -q && \
-	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -q --no-install-recommends $$missing; \
-	fi
+	  echo "make: adding the arm64 architecture to dpkg"; $(SUDO) dpkg --add-architecture arm64; fi
+	$(call install_missing,$(ARM64_APT_PACKAGES))
 
 venv: $(VENV)/.installed
 

@@ -6,12 +6,14 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "harness/choice.hpp"
 #include "harness/cost_model.hpp"
 #include "harness/kernel_timer.hpp"
+#include "harness/plan.hpp"
 #include "harness/safe_io.hpp"
 #include "harness/simulation.hpp"
 #include "kernels/particles.hpp"
@@ -108,19 +110,45 @@ std::optional<Kernel> caller_of_phase(const SolverChoice& choice, Kernel phase) 
   return found[key] = caller;
 }
 
-// Times `k` (a kernel, or a phase inside `call`) with manual time: a kernel's iteration time
-// leaves out the phases inside its call, a phase's is its own, as in a full run's rows.
-void run_kernel(benchmark::State& st, SolverChoice choice, Kernel k, Kernel call) {
+// A solver on the frozen state brought to where `call` runs in a step: the kernels before it,
+// untimed.
+std::unique_ptr<Solver> solver_before(const SolverChoice& choice, Kernel call) {
   const Frozen& f = frozen();
   auto solver = choice.variant->make(f.params, choice.options());
   solver->load(f.state);
-  // Bring the state to where the kernel runs in a step: the kernels before it, untimed.
   for (Kernel before : kStepKernels) {
     if (before == call) break;
     solver->run(before);
   }
   if (call == Kernel::pressure_output)
     for (Kernel rest : kStepKernels) solver->run(rest);
+  return solver;
+}
+
+// Whether kernel k of `choice`, called as the benchmark calls it, does next to nothing of its
+// own: under 1 us a call, or under 2 % of the call beside the phases timed in rows of their own
+// (kernels/phase.hpp). Such a row has no work to benchmark: its manual time would be about
+// zero, and Google Benchmark would iterate ever longer to fill the minimum time.
+bool folded_into_phases(const SolverChoice& choice, Kernel k) {
+  const std::unique_ptr<Solver> solver = solver_before(choice, k);
+  const auto snapshot = solver->clone();
+  KernelTimes times;
+  for (int call = 0; call < 3; ++call) {
+    if (drifts(k)) solver->assign(*snapshot);
+    timed_run(*solver, k, times);
+  }
+  double phases = 0.0;
+  for (const auto& info : kKernels)
+    if (info.phase) phases += times.seconds[index(info.id)];
+  const double own = times.seconds[index(k)];
+  return own < 3e-6 || (phases > 0.0 && own < 0.02 * (own + phases));
+}
+
+// Times `k` (a kernel, or a phase inside `call`) with manual time: a kernel's iteration time
+// leaves out the phases inside its call, a phase's is its own, as in a full run's rows.
+void run_kernel(benchmark::State& st, SolverChoice choice, Kernel k, Kernel call) {
+  const Frozen& f = frozen();
+  const std::unique_ptr<Solver> solver = solver_before(choice, call);
   const auto work = count_work(solver->canonical(), f.params)[index(k)];
   const auto snapshot = solver->clone();
   for (auto _ : st) {
@@ -148,24 +176,31 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   std::vector<int> threads = {1};
   if (physical_cores() > 1) threads.push_back(physical_cores());
+  // Tunings steer only the neighbour loops; the other kernels run with the default.
+  const Plan every_tuning = make_plan({.variants = {},
+                                       .tunings = {},
+                                       .threads = threads,
+                                       .isas = {},
+                                       .every_tuning_by_default = true});
+  const Plan default_tuning =
+      make_plan({.variants = {}, .tunings = {}, .threads = threads, .isas = {}});
   for (const auto& k : kKernels) {
-    for (const auto& v : variants()) {
-      if (!v.availability().available) continue;
-      // Tunings steer only the neighbour loops; the others run with the default.
-      std::vector<Tuning> tunings = tunings_of(v);
-      if (!neighbour_kernel(k.id)) tunings = {default_tuning_of(v.info)};
-      for (const Tuning& t : tunings)
-        for (int n : threads) {
-          if (!v.info.tunable && n > 1) continue;
-          const SolverChoice c = resolve_choice(std::string(v.info.name), t.name(), n);
-          std::optional<Kernel> call = k.id;
-          if (k.phase) call = caller_of_phase(c, k.id);
-          if (!call) continue;  // this variant does no such work
-          const std::string name = std::string(k.name) + "/" + c.label();
-          benchmark::RegisterBenchmark(name.c_str(), run_kernel, c, k.id, *call)
-              ->UseManualTime()
-              ->Unit(benchmark::kMillisecond);
-        }
+    const Plan& plan = neighbour_kernel(k.id) ? every_tuning : default_tuning;
+    for (const SolverChoice& c : plan.configurations) {
+      std::optional<Kernel> call = k.id;
+      if (k.phase) call = caller_of_phase(c, k.id);
+      if (!call) continue;  // this variant does no such work
+      if (!k.phase && folded_into_phases(c, k.id)) {
+        std::fprintf(stderr,
+                     "mps_kernels: %s/%s not benchmarked: no work of its own there (see "
+                     "its note in mps list)\n",
+                     std::string(k.name).c_str(), c.label().c_str());
+        continue;
+      }
+      const std::string name = std::string(k.name) + "/" + c.label();
+      benchmark::RegisterBenchmark(name.c_str(), run_kernel, c, k.id, *call)
+          ->UseManualTime()
+          ->Unit(benchmark::kMillisecond);
     }
   }
   markers_init();

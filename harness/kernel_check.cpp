@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace mps {
 
@@ -22,28 +23,23 @@ double max_relative(const std::vector<double>& got, const std::vector<double>& w
 
 using ReferenceKernel = void (*)(ParticleSet&, const Params&);
 
+// The brute-force reference of each kernel that has one (pressure_output is pressure's
+// equation; the bucket build, relocation and the phases change no physics, and are checked
+// through the kernels that walk what they make).
+constexpr std::pair<Kernel, ReferenceKernel> kReferences[] = {
+    {Kernel::viscosity, reference::viscosity},
+    {Kernel::update1, reference::update1},
+    {Kernel::collision, reference::collision},
+    {Kernel::pressure, reference::pressure},
+    {Kernel::pressure_output, reference::pressure},
+    {Kernel::pressure_gradient, reference::pressure_gradient},
+    {Kernel::update2, reference::update2},
+};
+
 ReferenceKernel reference_of(Kernel k) {
-  switch (k) {
-    case Kernel::viscosity:
-      return reference::viscosity;
-    case Kernel::update1:
-      return reference::update1;
-    case Kernel::collision:
-      return reference::collision;
-    case Kernel::pressure:
-    case Kernel::pressure_output:
-      return reference::pressure;
-    case Kernel::pressure_gradient:
-      return reference::pressure_gradient;
-    case Kernel::update2:
-      return reference::update2;
-    case Kernel::bucket:
-    case Kernel::relocate:
-    case Kernel::sort:
-    case Kernel::list_build:
-      return nullptr;
-  }
-  return nullptr;
+  for (const auto& [kernel, reference] : kReferences)
+    if (kernel == k) return reference;
+  throw std::logic_error("kernel_check: no brute-force reference for " + std::string(name(k)));
 }
 
 // acc_defined: false while acc holds collision's staged velocities (the textbook's scratch

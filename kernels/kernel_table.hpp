@@ -82,6 +82,13 @@ inline constexpr std::array kKernels = {
 
 inline constexpr std::size_t kKernelCount = kKernels.size();
 
+// Declares void NAME(State& s) for every kernel of the table (MPS_KERNELS(MPS_DECLARE_KERNEL)),
+// State being an alias in the namespace it is used in: a variant's kernels.hpp declares its
+// kernels from the one table instead of a list of its own. Its kernel files define those it
+// has code for, and its kernel table (variant.cpp) names them; the rest are TableSolver's
+// defaults, declared but never referenced.
+#define MPS_DECLARE_KERNEL(id, ...) void id(State& s);
+
 constexpr const KernelInfo& info(Kernel k) {
   return kKernels[static_cast<std::size_t>(k)];
 }

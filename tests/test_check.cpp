@@ -29,24 +29,20 @@ TEST(Check, EveryAvailableVariantAgreesAtOneAndTwoThreads) {
   const ParticleSet ref = run_steps(reference, c.params, c.initial, 20);
   int compared = 0;
   std::set<std::string> ran{"aos_serial"};
-  for (const test::Runnable& r : test::runnable_variants()) {
-    const VariantEntry& v = *r.v;
-    ran.insert(r.name());
-    for (int threads : {1, 2}) {
-      if (!v.info.tunable && threads > 1) continue;
-      for (const char* tuning : {"static", "dynamic,1", "guided"}) {
-        const SolverChoice choice =
-            resolve_choice(std::string(v.info.name), v.info.tunable ? tuning : "", threads, r.isa);
-        const StateDifference d =
-            compare_states(ref, run_steps(choice, c.params, c.initial, 20), c.params.l0);
-        EXPECT_TRUE(within(d, CheckTolerances::for_steps(20, v.info.precision)))
-            << choice.label() << ": pos " << d.position_l0 << " vel " << d.velocity << " prs "
-            << d.pressure;
-        ++compared;
-        if (!v.info.tunable) break;
-      }
+  test::each_runnable_at_one_and_two_threads(ran, [&](const test::Runnable& r, int threads) {
+    const VariantInfo& v = r.v->info;
+    for (const char* tuning : {"static", "dynamic,1", "guided"}) {
+      const SolverChoice choice =
+          resolve_choice(std::string(v.name), v.tunable ? tuning : "", threads, r.isa);
+      const StateDifference d =
+          compare_states(ref, run_steps(choice, c.params, c.initial, 20), c.params.l0);
+      EXPECT_TRUE(within(d, CheckTolerances::for_steps(20, v.precision)))
+          << choice.label() << ": pos " << d.position_l0 << " vel " << d.velocity << " prs "
+          << d.pressure;
+      ++compared;
+      if (!v.tunable) break;
     }
-  }
+  });
   EXPECT_GE(compared, 3);
   test::skip_unless_compared(ran);
 }

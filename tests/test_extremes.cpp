@@ -51,25 +51,20 @@ void expect_all_variants_agree(const Case& c, long steps, const char* what) {
   ASSERT_TRUE(all_finite(ref)) << what << ": aos_serial";
   int compared = 0;
   std::set<std::string> ran{"aos_serial"};
-  for (const test::Runnable& r : test::runnable_variants()) {
-    const VariantEntry& v = *r.v;
-    ran.insert(r.name());
-    for (int threads : {1, 2}) {
-      if (!v.info.tunable && threads > 1) continue;
-      for (int capacity : {0, 8}) {
-        const SolverChoice choice = resolve_choice(
-            std::string(v.info.name), v.info.tunable ? "dynamic,1" : "", threads, r.isa);
-        const ParticleSet got = run_steps(choice, c.params, c.state, steps, capacity);
-        EXPECT_TRUE(all_finite(got)) << what << ": " << choice.label();
-        const StateDifference d = compare_states(ref, got, c.params.l0);
-        EXPECT_TRUE(within(d, CheckTolerances::for_steps(steps, v.info.precision)))
-            << what << ": " << choice.label() << " capacity " << capacity << ": pos "
-            << d.position_l0 << " vel " << d.velocity << " prs " << d.pressure << " ghosts equal "
-            << d.ghosts_equal;
-        ++compared;
-      }
+  test::each_runnable_at_one_and_two_threads(ran, [&](const test::Runnable& r, int threads) {
+    const VariantInfo& v = r.v->info;
+    for (int capacity : {0, 8}) {
+      const SolverChoice choice =
+          resolve_choice(std::string(v.name), v.tunable ? "dynamic,1" : "", threads, r.isa);
+      const ParticleSet got = run_steps(choice, c.params, c.state, steps, capacity);
+      EXPECT_TRUE(all_finite(got)) << what << ": " << choice.label();
+      const StateDifference d = compare_states(ref, got, c.params.l0);
+      EXPECT_TRUE(within(d, CheckTolerances::for_steps(steps, v.precision)))
+          << what << ": " << choice.label() << " capacity " << capacity << ": pos " << d.position_l0
+          << " vel " << d.velocity << " prs " << d.pressure << " ghosts equal " << d.ghosts_equal;
+      ++compared;
     }
-  }
+  });
   EXPECT_GE(compared, 2) << what;
   test::skip_unless_compared(ran, what);
 }

@@ -67,4 +67,15 @@ inline void skip_unless_compared(const std::set<std::string>& ran, const char* w
                  << " implementation ran on this CPU; nothing was compared";
 }
 
+// f(runnable, threads) for every runnable variant at 1 and 2 threads (a serial one at 1 only),
+// each name recorded in `ran` for skip_unless_compared.
+template <class F>
+void each_runnable_at_one_and_two_threads(std::set<std::string>& ran, F f) {
+  for (const Runnable& r : runnable_variants()) {
+    ran.insert(r.name());
+    for (int threads : {1, 2})
+      if (r.v->info.tunable || threads == 1) f(r, threads);
+  }
+}
+
 }  // namespace mps::test

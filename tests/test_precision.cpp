@@ -40,23 +40,29 @@ void print(const std::string& what, const StateDifference& d) {
               what.c_str(), d.position_l0, d.velocity, d.pressure, d.ghosts_equal ? "yes" : "no");
 }
 
+// Mixed precision within its tolerance with the tank at the origin and at 1,000 m, and not
+// merely within the bound: as close far away as at the origin.
+void expect_mixed_as_close_far_away(const std::string& layout, long steps, const Differences& near,
+                                    const Differences& far) {
+  std::printf("%s, against fp64 after %ld steps of dambreak_41352:\n", layout.c_str(), steps);
+  print("mixed at the origin", near.mixed);
+  print("mixed at 1,000 m", far.mixed);
+  const CheckTolerances tol = CheckTolerances::for_steps(steps, "mixed");
+  EXPECT_TRUE(within(near.mixed, tol)) << layout;
+  EXPECT_TRUE(within(far.mixed, tol)) << layout;
+  EXPECT_LT(far.mixed.position_l0, 2 * near.mixed.position_l0) << layout;
+  EXPECT_LT(far.mixed.velocity, 2 * near.mixed.velocity) << layout;
+  EXPECT_LT(far.mixed.pressure, 2 * near.mixed.pressure) << layout;
+}
+
 TEST(Precision, MixedDoesNotDependOnWhereTheTankSits) {
   if (!test::availability_of("aosoa_avx512_mixed").available) GTEST_SKIP() << "no AVX-512";
   const long steps = 40;
   for (const std::string layout : {"aosoa_avx512", "soa_avx512"}) {
     const Differences near = at_origin(layout, 0.0, steps), far = at_origin(layout, 1000.0, steps);
-    std::printf("%s, against fp64 after %ld steps of dambreak_41352:\n", layout.c_str(), steps);
-    print("mixed at the origin", near.mixed);
-    print("mixed at 1,000 m", far.mixed);
+    expect_mixed_as_close_far_away(layout, steps, near, far);
     print("fp32 at the origin", near.fp32);
     print("fp32 at 1,000 m", far.fp32);
-    const CheckTolerances tol = CheckTolerances::for_steps(steps, "mixed");
-    EXPECT_TRUE(within(near.mixed, tol)) << layout;
-    EXPECT_TRUE(within(far.mixed, tol)) << layout;
-    // Not merely within the bound: as close at 1,000 m as at the origin.
-    EXPECT_LT(far.mixed.position_l0, 2 * near.mixed.position_l0) << layout;
-    EXPECT_LT(far.mixed.velocity, 2 * near.mixed.velocity) << layout;
-    EXPECT_LT(far.mixed.pressure, 2 * near.mixed.pressure) << layout;
     // fp32 passes at the origin, and at 1,000 m (float spacing 6e-5 m = 3e-3 l0) it does not.
     EXPECT_TRUE(within(near.fp32, CheckTolerances::for_steps(steps, "fp32"))) << layout;
     EXPECT_FALSE(within(far.fp32, CheckTolerances::for_steps(steps, "fp32"))) << layout;
@@ -71,15 +77,7 @@ TEST(Precision, NlistMixedDoesNotDependOnWhereTheTankSits) {
     if (const Availability a = test::availability_of(layout + "_mixed"); !a.available)
       GTEST_SKIP() << layout << "_mixed: " << a.reason;
     const Differences near = at_origin(layout, 0.0, steps), far = at_origin(layout, 1000.0, steps);
-    std::printf("%s, against fp64 after %ld steps of dambreak_41352:\n", layout.c_str(), steps);
-    print("mixed at the origin", near.mixed);
-    print("mixed at 1,000 m", far.mixed);
-    const CheckTolerances tol = CheckTolerances::for_steps(steps, "mixed");
-    EXPECT_TRUE(within(near.mixed, tol)) << layout;
-    EXPECT_TRUE(within(far.mixed, tol)) << layout;
-    EXPECT_LT(far.mixed.position_l0, 2 * near.mixed.position_l0) << layout;
-    EXPECT_LT(far.mixed.velocity, 2 * near.mixed.velocity) << layout;
-    EXPECT_LT(far.mixed.pressure, 2 * near.mixed.pressure) << layout;
+    expect_mixed_as_close_far_away(layout, steps, near, far);
   }
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <utility>
 
 #include "harness/check.hpp"
 #include "kernels/reference.hpp"
@@ -71,35 +72,22 @@ void expect_mirrored(const AosoaState& s, const char* after) {
   }
 }
 
+// aosoa_avx512's step kernels, called on its state directly (pressure_output is not a step
+// kernel; the phases are timed inside others).
+constexpr std::pair<Kernel, void (*)(AosoaState&)> kAosoaKernels[] = {
+    {Kernel::bucket, count_into_buckets<AosoaState>},
+    {Kernel::relocate, relocate_into_blocks<AosoaState>},
+    {Kernel::viscosity, aosoa_avx512::viscosity},
+    {Kernel::update1, aosoa_avx512::update1},
+    {Kernel::collision, aosoa_avx512::collision},
+    {Kernel::pressure, aosoa_avx512::pressure},
+    {Kernel::pressure_gradient, aosoa_avx512::pressure_gradient},
+    {Kernel::update2, aosoa_avx512::update2},
+};
+
 void run_kernel(AosoaState& s, Kernel k) {
-  switch (k) {
-    case Kernel::bucket:
-      count_into_buckets(s);
-      break;
-    case Kernel::relocate:
-      relocate_into_blocks(s);
-      break;
-    case Kernel::viscosity:
-      aosoa_avx512::viscosity(s);
-      break;
-    case Kernel::update1:
-      aosoa_avx512::update1(s);
-      break;
-    case Kernel::collision:
-      aosoa_avx512::collision(s);
-      break;
-    case Kernel::pressure:
-      aosoa_avx512::pressure(s);
-      break;
-    case Kernel::pressure_gradient:
-      aosoa_avx512::pressure_gradient(s);
-      break;
-    case Kernel::update2:
-      aosoa_avx512::update2(s);
-      break;
-    default:
-      break;  // pressure_output is not a step kernel; the phases are timed inside others
-  }
+  for (const auto& [kernel, function] : kAosoaKernels)
+    if (kernel == k) function(s);
 }
 
 TEST(Relocation, SlotsMirrorEveryKernelIncludingNewGhosts) {

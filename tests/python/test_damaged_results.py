@@ -113,6 +113,13 @@ def runs_not_utf8(d):
     return "runs.jsonl", 6, "not UTF-8 text (byte 0xff"
 
 
+def _cut_short(d, name, text, parts):
+    """The file cut to its first 1/parts, as a full disk leaves it."""
+    cut = text[:len(text) // parts]
+    (d / name).write_text(cut)
+    return name, len(cut.splitlines()), "not JSON (cut short?)"
+
+
 def _context_text(d):
     """context.json pretty-printed one key a line, so that line numbers mean something."""
     text = json.dumps(json.loads((d / "context.json").read_text()), indent=1)
@@ -128,10 +135,7 @@ def context_not_json(d):
 
 
 def context_truncated(d):
-    text = _context_text(d)
-    cut = text[:len(text) // 2]
-    (d / "context.json").write_text(cut)
-    return "context.json", len(cut.splitlines()), "not JSON (cut short?)"
+    return _cut_short(d, "context.json", _context_text(d), 2)
 
 
 def context_not_object(d):
@@ -179,10 +183,7 @@ def context_catalogue_without_kernels(d):
 
 
 def kernels_not_json(d):
-    text = (d / "kernels.json").read_text()
-    cut = text[:len(text) // 3]
-    (d / "kernels.json").write_text(cut)
-    return "kernels.json", len(cut.splitlines()), "not JSON (cut short?)"
+    return _cut_short(d, "kernels.json", (d / "kernels.json").read_text(), 3)
 
 
 def kernels_not_object(d):

@@ -14,11 +14,7 @@ from analysis.schema import check_directory  # noqa: E402
 
 def test_dt_sweep_records_front_errors_and_stops_when_unstable(run_mps, tmp_path):
     out = tmp_path / "sweep"
-    r = run_mps("sweep", "--scene", "textbook_19136", "--factors", "1,8,16", "--threads", "2", "--until-front",
-                "--out", out)
-    assert r.returncode == 0, r.stdout + r.stderr
-    assert check_directory(out) == []
-    recs = [json.loads(line) for line in (out / "runs.jsonl").read_text().splitlines()]
+    recs = _sweep(run_mps, out, "--factors", "1,8,16")
     assert [rec["sweep"]["factor"] for rec in recs] == [1.0, 8.0]  # 16 is never run
     first, second = recs
     assert first["status"] == "ok" and first["sweep"]["dt"] == 0.0005
@@ -65,6 +61,14 @@ def _records(out):
     return [json.loads(line) for line in (out / "runs.jsonl").read_text().splitlines()]
 
 
+def _sweep(run_mps, out, *args):
+    """A sweep of textbook_19136 at 2 threads until the front is measured: its valid records."""
+    r = run_mps("sweep", "--scene", "textbook_19136", "--threads", "2", "--until-front", "--out", out, *args)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert check_directory(out) == []
+    return _records(out)
+
+
 def _report(out):
     a = subprocess.run([sys.executable, "-m", "analysis", "report", str(out)], cwd=ROOT, capture_output=True, text=True)
     assert a.returncode == 0, a.stderr
@@ -73,11 +77,7 @@ def _report(out):
 
 def test_terms_sweep_measures_each_option_against_the_full_model(run_mps, tmp_path):
     out = tmp_path / "terms"
-    r = run_mps("sweep", "--kind", "terms", "--scene", "textbook_19136", "--threads", "2", "--until-front",
-                "--out", out)
-    assert r.returncode == 0, r.stdout + r.stderr
-    assert check_directory(out) == []
-    recs = {rec["sweep"]["label"]: rec for rec in _records(out)}
+    recs = {rec["sweep"]["label"]: rec for rec in _sweep(run_mps, out, "--kind", "terms")}
     full, no_visc, dry = recs["full model"], recs["viscosity off"], recs["dry walls skipped"]
     assert full["sweep"]["reference"] and not dry["sweep"]["reference"]
     assert no_visc["kernel_seconds"]["viscosity"] == 0 and full["kernel_seconds"]["viscosity"] > 0

@@ -6,15 +6,12 @@
 namespace mps::aos_omp {
 
 void collision(AosState& s) {
-  const int n = static_cast<int>(s.p.size());
 #pragma omp parallel
   {
-#pragma omp for schedule(runtime)
-    for (int i = 0; i < n; ++i)
-      if (s.p.type[i] == kFluid) aos::collision_of(s, i);
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i)
-      if (s.p.type[i] == kFluid) aos::collision_commit(s, i);
+    aos::each_shared(s, aos::Over::fluid, aos::Split::tuned,
+                     [&](int i) { aos::collision_of(s, i); });
+    aos::each_shared(s, aos::Over::fluid, aos::Split::even,
+                     [&](int i) { aos::collision_commit(s, i); });
   }
 }
 

@@ -5,10 +5,8 @@
 namespace mps::aos_omp {
 
 void update2(AosState& s) {
-  const int n = static_cast<int>(s.p.size());
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i)
-    if (s.p.type[i] == kFluid) aos::update2_of(s, i);
+#pragma omp parallel
+  aos::each_shared(s, aos::Over::fluid, aos::Split::even, [&](int i) { aos::update2_of(s, i); });
 }
 
 }  // namespace mps::aos_omp

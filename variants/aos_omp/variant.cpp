@@ -29,9 +29,7 @@ std::vector<VariantEntry> aos_omp_entries() {
             "The paper's loop-parallel-only method: the textbook AoS code under omp parallel for.",
             true};
   e.info.speed_rank = 5;
-  e.make = [](const Params& p, const SolverOptions& o) {
-    return make_table_solver<AosState>(p, o, true, kFunctions);
-  };
+  e.make = &table_factory<AosState, kFunctions, true>;
   e.availability = [] { return Availability{}; };
   e.sharing[index(Kernel::bucket)] = "serial, as in the textbook: a serial fraction";
   e.sharing[index(Kernel::relocate)] = "none: the AoS layout walks the linked lists directly";

@@ -5,10 +5,8 @@
 namespace mps::aos_omp {
 
 void viscosity(AosState& s) {
-  const int n = static_cast<int>(s.p.size());
-#pragma omp parallel for schedule(runtime)
-  for (int i = 0; i < n; ++i)
-    if (s.p.type[i] == kFluid) aos::viscosity_of(s, i);
+#pragma omp parallel
+  aos::each_shared(s, aos::Over::fluid, aos::Split::tuned, [&](int i) { aos::viscosity_of(s, i); });
 }
 
 }  // namespace mps::aos_omp

@@ -5,11 +5,8 @@
 namespace mps::aos_serial {
 
 void collision(AosState& s) {
-  const int n = static_cast<int>(s.p.size());
-  for (int i = 0; i < n; ++i)
-    if (s.p.type[i] == kFluid) aos::collision_of(s, i);
-  for (int i = 0; i < n; ++i)
-    if (s.p.type[i] == kFluid) aos::collision_commit(s, i);
+  aos::each(s, aos::Over::fluid, [&](int i) { aos::collision_of(s, i); });
+  aos::each(s, aos::Over::fluid, [&](int i) { aos::collision_commit(s, i); });
 }
 
 }  // namespace mps::aos_serial

@@ -2,15 +2,13 @@
 // rest TableSolver's defaults).
 #pragma once
 
+#include "kernels/kernel_table.hpp"
 #include "variants/common/aos_state.hpp"
 
 namespace mps::aos_serial {
 
-void viscosity(AosState& s);
-void update1(AosState& s);
-void collision(AosState& s);
-void pressure(AosState& s);
-void pressure_gradient(AosState& s);
-void update2(AosState& s);
+// The table's kernels (variant.cpp's kernel table names those it has code for).
+using State = AosState;
+MPS_KERNELS(MPS_DECLARE_KERNEL)
 
 }  // namespace mps::aos_serial

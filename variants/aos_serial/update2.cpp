@@ -5,9 +5,7 @@
 namespace mps::aos_serial {
 
 void update2(AosState& s) {
-  const int n = static_cast<int>(s.p.size());
-  for (int i = 0; i < n; ++i)
-    if (s.p.type[i] == kFluid) aos::update2_of(s, i);
+  aos::each(s, aos::Over::fluid, [&](int i) { aos::update2_of(s, i); });
 }
 
 }  // namespace mps::aos_serial

@@ -29,9 +29,7 @@ std::vector<VariantEntry> aos_serial_entries() {
             "Reference: the textbook's EMPS code as it is, AoS, linked-list buckets, one thread.",
             false};
   e.info.speed_rank = 6;
-  e.make = [](const Params& p, const SolverOptions& o) {
-    return make_table_solver<AosState>(p, o, false, kFunctions);
-  };
+  e.make = &table_factory<AosState, kFunctions, false>;
   e.availability = [] { return Availability{}; };
   e.sharing[index(Kernel::relocate)] = "none: the AoS layout walks the linked lists directly";
   describe_defaults(e, kFunctions);

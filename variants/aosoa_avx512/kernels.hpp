@@ -3,15 +3,13 @@
 // TableSolver's default.
 #pragma once
 
+#include "kernels/kernel_table.hpp"
 #include "variants/aosoa_avx512/state.hpp"
 
 namespace mps::aosoa_avx512 {
 
-void viscosity(AosoaState& s);
-void update1(AosoaState& s);
-void collision(AosoaState& s);
-void pressure(AosoaState& s);
-void pressure_gradient(AosoaState& s);
-void update2(AosoaState& s);
+// The table's kernels (variant.cpp's kernel table names those it has code for).
+using State = AosoaState;
+MPS_KERNELS(MPS_DECLARE_KERNEL)
 
 }  // namespace mps::aosoa_avx512

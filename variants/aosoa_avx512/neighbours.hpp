@@ -52,16 +52,5 @@ inline void for_each_block(const AosoaState& s, int i, double xi, double yi, dou
       }
 }
 
-// Mirror particle i's position and velocity (and a departure) into its slot.
-inline void mirror(AosoaState& s, int i) {
-  const long g = s.slot_of[i];
-  const std::size_t off = AosoaState::block_offset(g);
-  for (int k = 0; k < 3; ++k) {
-    s.block_pos[off + 8 * k] = s.p.pos[3 * i + k];
-    s.block_vel[off + 8 * k] = s.p.vel[3 * i + k];
-  }
-  if (s.p.type[i] == kGhost) s.slot_index[g] = AosoaState::kLeft;
-}
-
 }  // namespace
 }  // namespace mps::aosoa_avx512

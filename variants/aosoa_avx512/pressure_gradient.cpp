@@ -2,17 +2,15 @@
 // pressures loaded 8 at a time from the slots.
 #include "variants/aosoa_avx512/kernels.hpp"
 #include "variants/aosoa_avx512/neighbours.hpp"
+#include "variants/common/aosoa_kernels.hpp"
 
 namespace mps::aosoa_avx512 {
 
 void pressure_gradient(AosoaState& s) {
   const Params& p = s.params;
-  const int n = static_cast<int>(s.size());
   const double inv_density = 1.0 / p.density;
   const double* prs = s.block_prs.data();
-#pragma omp parallel for schedule(runtime)
-  for (int i = 0; i < n; ++i) {
-    if (s.p.type[i] != kFluid) continue;
+  for_each_fluid_particle(s, [&](int i) {
     const double* xi = &s.p.pos[3 * i];
     const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
     __m512d lowest = _mm512_set1_pd(s.p.prs[i]);
@@ -34,7 +32,7 @@ void pressure_gradient(AosoaState& s) {
     a[0] = _mm512_reduce_add_pd(sx) * inv_density * p.A3;
     a[1] = _mm512_reduce_add_pd(sy) * inv_density * p.A3;
     a[2] = _mm512_reduce_add_pd(sz) * inv_density * p.A3;
-  }
+  });
 }
 
 }  // namespace mps::aosoa_avx512

@@ -31,9 +31,7 @@ std::vector<VariantEntry> aosoa_avx512_entries() {
             "The paper's method: each bucket relocated into AoSoA blocks of 8, AVX-512F loads.",
             true};
   e.info.speed_rank = 3;
-  e.make = [](const Params& p, const SolverOptions& o) {
-    return make_table_solver<AosoaState>(p, o, true, kFunctions);
-  };
+  e.make = &table_factory<AosoaState, kFunctions, true>;
   e.availability = avx512f_availability;
   describe_aosoa_sharing(e);
   describe_defaults(e, kFunctions);

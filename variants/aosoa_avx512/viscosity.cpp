@@ -1,16 +1,14 @@
 // aosoa_avx512 viscosity (VscTrm): 8 relocated candidates per aligned AVX-512 load.
 #include "variants/aosoa_avx512/kernels.hpp"
 #include "variants/aosoa_avx512/neighbours.hpp"
+#include "variants/common/aosoa_kernels.hpp"
 
 namespace mps::aosoa_avx512 {
 
 void viscosity(AosoaState& s) {
   const Params& p = s.params;
-  const int n = static_cast<int>(s.size());
   const double* vel = s.block_vel.data();
-#pragma omp parallel for schedule(runtime)
-  for (int i = 0; i < n; ++i) {
-    if (s.p.type[i] != kFluid) continue;
+  for_each_fluid_particle(s, [&](int i) {
     const double* xi = &s.p.pos[3 * i];
     const double* ui = &s.p.vel[3 * i];
     const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
@@ -27,7 +25,7 @@ void viscosity(AosoaState& s) {
     a[0] = _mm512_reduce_add_pd(sx) * p.A1;
     a[1] = _mm512_reduce_add_pd(sy) * p.A1;
     a[2] = _mm512_reduce_add_pd(sz) * p.A1;
-  }
+  });
 }
 
 }  // namespace mps::aosoa_avx512

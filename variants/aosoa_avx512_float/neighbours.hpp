@@ -62,18 +62,5 @@ inline void for_each_block(const AosoaFloatState<M>& s, int i, const double* xi,
   }
 }
 
-// Mirror particle i's position and velocity (and a departure) into its slot.
-template <FloatMode M>
-inline void mirror(AosoaFloatState<M>& s, int i) {
-  const long g = s.slot_of[i];
-  const int b = s.particle_bucket[i];
-  const std::size_t off = AosoaFloatState<M>::block_offset(g);
-  for (int k = 0; k < 3; ++k) {
-    s.block_pos[off + 16 * k] = s.block_coordinate(s.p.pos[3 * i + k], b, k);
-    s.block_vel[off + 16 * k] = static_cast<float>(s.p.vel[3 * i + k]);
-  }
-  if (s.p.type[i] == kGhost) s.slot_index[g] = AosoaFloatState<M>::kLeft;
-}
-
 }  // namespace
 }  // namespace mps::aosoa_avx512_float

@@ -2,6 +2,7 @@
 // gradient sum, 16 float lanes, pressures loaded 16 at a time from the slots.
 #include "variants/aosoa_avx512_float/kernels.hpp"
 #include "variants/aosoa_avx512_float/neighbours.hpp"
+#include "variants/common/aosoa_kernels.hpp"
 
 namespace mps::aosoa_avx512_float {
 
@@ -11,12 +12,9 @@ template <FloatMode M>
 void pressure_gradient_impl(AosoaFloatState<M>& s) {
   using R = Real<M>;
   const Params& p = s.params;
-  const int n = static_cast<int>(s.size());
   const R inv_density = static_cast<R>(1.0 / p.density), A3 = static_cast<R>(p.A3);
   const float* prs = s.block_prs.data();
-#pragma omp parallel for schedule(runtime)
-  for (int i = 0; i < n; ++i) {
-    if (s.p.type[i] != kFluid) continue;
+  for_each_fluid_particle(s, [&](int i) {
     const double* xi = &s.p.pos[3 * i];
     const __m512 re = _mm512_set1_ps(static_cast<float>(p.re)),
                  re2 = _mm512_set1_ps(static_cast<float>(p.re2));
@@ -38,7 +36,7 @@ void pressure_gradient_impl(AosoaFloatState<M>& s) {
     a[0] = static_cast<R>(_mm512_reduce_add_ps(sx)) * inv_density * A3;
     a[1] = static_cast<R>(_mm512_reduce_add_ps(sy)) * inv_density * A3;
     a[2] = static_cast<R>(_mm512_reduce_add_ps(sz)) * inv_density * A3;
-  }
+  });
 }
 
 }  // namespace

@@ -1,26 +1,15 @@
 // aosoa_avx512_float state set-up (baseline code: runs before availability is known).
 #include "variants/aosoa_avx512_float/state.hpp"
 
-#include <algorithm>
-
 #include "variants/common/aosoa_blocks.hpp"
 
 namespace mps {
 
 template <FloatMode M>
 AosoaFloatState<M>::AosoaFloatState(const Params& prm, const SolverOptions& o)
-    : params(prm), lane_mask(simd_lane_mask16()), requested_capacity_(o.bucket_capacity) {}
-
-template <FloatMode M>
-void AosoaFloatState<M>::allocate(int new_capacity) {
-  capacity = (std::max(new_capacity, 1) + kLanes - 1) / kLanes * kLanes;
-  const std::size_t slots = static_cast<std::size_t>(params.buckets) * capacity;
-  block_pos.assign(3 * slots, 0.0f);
-  block_vel.assign(3 * slots, 0.0f);
-  block_prs.assign(slots, 0.0f);
-  slot_index.assign(slots, kEmpty);
-  used.assign(params.buckets, 0);
-}
+    : AosoaSlots<float, 16>(prm),
+      lane_mask(simd_lane_mask16()),
+      requested_capacity_(o.bucket_capacity) {}
 
 template <FloatMode M>
 void AosoaFloatState<M>::load(const ParticleSet& s) {

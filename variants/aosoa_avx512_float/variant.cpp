@@ -25,9 +25,7 @@ VariantEntry float_entry(std::string_view name, std::string_view precision,
                          std::string_view description) {
   VariantEntry e{};
   e.info = {name, "AoSoA", "OpenMP", "AVX-512F", precision, description, true};
-  e.make = [](const Params& p, const SolverOptions& o) {
-    return make_table_solver<AosoaFloatState<M>>(p, o, true, kFunctions<M>);
-  };
+  e.make = &table_factory<AosoaFloatState<M>, kFunctions<M>, true>;
   e.availability = avx512f_availability;
   describe_aosoa_sharing(e);
   describe_defaults(e, kFunctions<M>);

@@ -1,6 +1,7 @@
 // aosoa_avx512_float viscosity (VscTrm): 16 relocated candidates per aligned float load.
 #include "variants/aosoa_avx512_float/kernels.hpp"
 #include "variants/aosoa_avx512_float/neighbours.hpp"
+#include "variants/common/aosoa_kernels.hpp"
 
 namespace mps::aosoa_avx512_float {
 
@@ -10,11 +11,8 @@ template <FloatMode M>
 void viscosity_impl(AosoaFloatState<M>& s) {
   using R = Real<M>;
   const Params& p = s.params;
-  const int n = static_cast<int>(s.size());
   const float* vel = s.block_vel.data();
-#pragma omp parallel for schedule(runtime)
-  for (int i = 0; i < n; ++i) {
-    if (s.p.type[i] != kFluid) continue;
+  for_each_fluid_particle(s, [&](int i) {
     const double* xi = &s.p.pos[3 * i];
     const double* ui = &s.p.vel[3 * i];
     const __m512 re = _mm512_set1_ps(static_cast<float>(p.re)),
@@ -35,7 +33,7 @@ void viscosity_impl(AosoaFloatState<M>& s) {
     a[0] = static_cast<R>(_mm512_reduce_add_ps(sx)) * A1;
     a[1] = static_cast<R>(_mm512_reduce_add_ps(sy)) * A1;
     a[2] = static_cast<R>(_mm512_reduce_add_ps(sz)) * A1;
-  }
+  });
 }
 
 }  // namespace

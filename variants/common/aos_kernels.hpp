@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "kernels/dry_walls.hpp"
 #include "variants/common/aos_state.hpp"
 
 namespace mps::aos {
@@ -149,5 +150,54 @@ inline void update2_of(AosState& s, int i) {
   for (int k = 0; k < 3; ++k) acc[3 * i + k] = 0.0;
   make_ghost_if_outside(s, i);
 }
+
+// Pressure of non-ghost i, or 0 on a wall particle the fluid is far from (dry_walls.hpp).
+inline void pressure_unless_dry(AosState& s, const std::vector<unsigned char>& wet, int i) {
+  const double* x = s.p.pos.data();
+  if (dry_wall(s.params, wet, s.p.type[i], x[3 * i], x[3 * i + 1], x[3 * i + 2]))
+    s.p.prs[i] = 0.0;
+  else
+    pressure_of(s, i);
+}
+
+inline std::vector<unsigned char> wet_buckets(const AosState& s) {
+  const double* x = s.p.pos.data();
+  return wet_buckets_if_skipping(s.params, static_cast<int>(s.p.size()), s.p.type.data(), x, x + 1,
+                                 x + 2, 3);
+}
+
+// The loops around the per-particle functions, so that aos_serial and aos_omp differ in the
+// loop only: f(i) for every fluid particle or every non-ghost one, in order (each), or split
+// over the threads of an OpenMP parallel region (each_shared): by the tuned schedule
+// (schedule(runtime)) or evenly (kernels with the same work a particle).
+enum class Over { fluid, non_ghost };
+enum class Split { tuned, even };
+
+inline bool selected(Over over, int type) {
+  return over == Over::fluid ? type == kFluid : type != kGhost;
+}
+
+template <class F>
+inline void each(AosState& s, Over over, F f) {
+  const int n = static_cast<int>(s.p.size());
+  for (int i = 0; i < n; ++i)
+    if (selected(over, s.p.type[i])) f(i);
+}
+
+#ifdef _OPENMP  // aos_serial is built without OpenMP
+template <class F>
+inline void each_shared(AosState& s, Over over, Split split, F f) {
+  const int n = static_cast<int>(s.p.size());
+  if (split == Split::tuned) {
+#pragma omp for schedule(runtime)
+    for (int i = 0; i < n; ++i)
+      if (selected(over, s.p.type[i])) f(i);
+  } else {
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i)
+      if (selected(over, s.p.type[i])) f(i);
+  }
+}
+#endif
 
 }  // namespace mps::aos

@@ -108,7 +108,6 @@ inline void describe_aosoa_sharing(VariantEntry& e) {
   e.sharing[index(Kernel::relocate)] = "serial, as the paper's Figure 3";
   e.sharing[index(Kernel::update1)] = "plain per-particle loop, mirrored into the slots";
   e.sharing[index(Kernel::update2)] = "plain per-particle loop, mirrored into the slots";
-  e.sharing[index(Kernel::pressure_output)] = "same code as pressure";
 }
 
 }  // namespace

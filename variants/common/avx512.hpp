@@ -74,6 +74,19 @@ inline void pressure_gradient_pair(__mmask8 m, __m512d dx, __m512d dy, __m512d d
   sz = add_product(sz, m, dz, w);
 }
 
+// Number density (MkPrs) at one particle: the sum of w over the candidates closer than re, in
+// the batches (live lanes, dist2) that walk(add) hands to add.
+template <class Walk>
+inline double number_density(double re, double re2, Walk&& walk) {
+  const __m512d vre = _mm512_set1_pd(re), vre2 = _mm512_set1_pd(re2);
+  __m512d ni = _mm512_setzero_pd();
+  walk([&](const auto& b) {
+    const __mmask8 m = below(b.live, b.dist2, vre2);
+    ni = _mm512_mask_add_pd(ni, m, ni, weight(m, b.dist2, vre));
+  });
+  return _mm512_reduce_add_pd(ni);
+}
+
 // 1/r from r^2: the 14-bit estimate (vrsqrt14pd) refined by two Newton steps
 // y <- y (3/2 - (r^2/2) y y), each doubling the correct bits (14 -> 28 -> 52, then rounding):
 // within 4 ulp of 1/sqrt (tests/test_nlist.cpp), for a fraction of a square root and a division.

@@ -67,6 +67,19 @@ inline void pressure_gradient_pair(__mmask16 m, __m512 dx, __m512 dy, __m512 dz,
   sz = add_product(sz, m, dz, w);
 }
 
+// Number density (MkPrs) at one particle: the sum of w over the candidates closer than re, in
+// the batches (live lanes, dist2) that walk(add) hands to add.
+template <class Walk>
+inline float number_density(float re, float re2, Walk&& walk) {
+  const __m512 vre = _mm512_set1_ps(re), vre2 = _mm512_set1_ps(re2);
+  __m512 ni = _mm512_setzero_ps();
+  walk([&](const auto& b) {
+    const __mmask16 m = below(b.live, b.dist2, vre2);
+    ni = _mm512_mask_add_ps(ni, m, ni, weight(m, b.dist2, vre));
+  });
+  return _mm512_reduce_add_ps(ni);
+}
+
 // 1/r from r^2: the 14-bit estimate (vrsqrt14ps) refined by one Newton step
 // y <- y (3/2 - (r^2/2) y y), 14 -> 28 correct bits, then float rounding: within 4 ulp of
 // 1/sqrt (tests/test_nlist.cpp), no square root or division.

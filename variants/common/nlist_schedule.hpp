@@ -1,7 +1,8 @@
-// The list variants' loops over groups of 8 particles: by the tuning's OpenMP schedule, or by
-// the affinity schedule (each thread the same share of the groups in every kernel of a step,
-// taken in chunks, the others' last chunks stolen). Plain C++ with internal linkage, so each
-// translation unit, whatever its instruction set, has its own copy.
+// The list variants' groups of 8 particles: which lanes a kernel works for, and the loops over
+// the groups by the tuning's OpenMP schedule, or by the affinity schedule (each thread the same
+// share of the groups in every kernel of a step, taken in chunks, the others' last chunks
+// stolen). Plain C++ with internal linkage, so each translation unit, whatever its instruction
+// set, has its own copy.
 #pragma once
 
 #include <omp.h>
@@ -19,6 +20,14 @@ namespace {
 // The first group holding fluid: the walls are sorted first (none before the first sort).
 inline int first_fluid_group(const NlistState& s) {
   return s.walls() / 8;
+}
+
+// The lanes of `bits` (lane l: particle 8g + l) whose pressure is computed: all but the dry
+// walls (kernels/dry_walls.hpp).
+inline unsigned without_dry_walls(const NlistState& s, int g, unsigned bits) {
+  for (int l = 0; l < 8; ++l)
+    if (((bits >> l) & 1) && s.dry[8 * g + l]) bits &= ~(1u << l);
+  return bits;
 }
 
 // Whether the affinity schedule partitions this region's loops: the tuning asks for it and the
@@ -104,6 +113,15 @@ inline void for_groups(NlistState& s, int lo, int hi, Body&& body) {
   }
 #pragma omp for schedule(runtime) nowait
   for (int g = lo; g < hi; ++g) body(g);
+}
+
+// Inside a parallel region, once every group has read the old velocities: collision's new
+// velocities, staged in a[], into u, v, w over this thread's part of the fluid.
+inline void commit_staged_velocities(NlistState& s) {
+  const auto [lo, hi] =
+      my_part(s, s.walls(), s.live, 8, omp_get_thread_num(), omp_get_num_threads());
+  for (int k = lo; k < hi; ++k)
+    if (s.type[k] == kFluid) s.u[k] = s.ax[k], s.v[k] = s.ay[k], s.w[k] = s.az[k];
 }
 
 }  // namespace

@@ -130,4 +130,10 @@ std::unique_ptr<Solver> make_table_solver(const Params& p, SolverOptions o, bool
   return std::make_unique<TableSolver<State>>(p, o, f);
 }
 
+// A variant's factory over its kernel table F, for VariantEntry::make.
+template <class State, const KernelFunctions<State>& F, bool Tunable>
+std::unique_ptr<Solver> table_factory(const Params& p, const SolverOptions& o) {
+  return make_table_solver<State>(p, o, Tunable, F);
+}
+
 }  // namespace mps

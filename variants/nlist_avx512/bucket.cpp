@@ -13,41 +13,15 @@
 #include <cmath>
 
 #include "kernels/phase.hpp"
+#include "variants/common/nlist_sort.hpp"
 #include "variants/nlist_avx512/kernels.hpp"
 #include "variants/nlist_avx512/list_walk.hpp"
 #include "variants/nlist_avx512/moves.hpp"
 
 namespace mps::nlist_avx512 {
 
-namespace {
-
-template <class Array>
-void permute_into(const Array& from, Array& to, const std::vector<int>& order, int lo, int hi) {
-  for (int j = lo; j < hi; ++j) to[j] = from[order[j]];
-}
-
-template <class Array>
-void copy_back(const Array& from, Array& to, int lo, int hi) {
-  std::copy(from.begin() + lo, from.begin() + hi, to.begin() + lo);
-}
-
-// A coordinate copied back, and with it the list build's: relative to the domain's corner in
-// float (ghosts at +inf), and the position the lists will date from (relocate.cpp).
-void copy_back_coordinate(const AlignedVector<double>& from, AlignedVector<double>& to,
-                          AlignedVector<float>& as_float, AlignedVector<double>& at_build,
-                          double corner, int lo, int hi) {
-  for (int j = lo; j < hi; ++j) {
-    to[j] = at_build[j] = from[j];
-    as_float[j] = static_cast<float>(from[j] - corner);
-  }
-}
-
-}  // namespace
-
 void bucket(NlistState& s) {
-  s.fluid_density_ready = false;
-  // Else only update2's a dt^2 moved them since update1 sorted.
-  if (!s.phase.set_up_by_update1()) sort_by_bucket(s);
+  nlist_sort::sort_unless_set_up(s, [&] { sort_by_bucket(s); });
 }
 
 void sort_by_bucket(NlistState& s, bool move_fluid) {
@@ -55,13 +29,8 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
   s.fluid_density_ready = false;  // by sorted index
   const Params& p = s.params;
   const int n = static_cast<int>(s.size());
-  // The range to sort, [first, n), and its keys, [key0, 2B]: walls' buckets, fluid's, ghosts.
-  const int first = s.phase.walls_sorted() ? s.walls() : 0;
-  const int key0 = s.phase.walls_sorted() ? p.buckets : 0;
-  const int keys = 2 * p.buckets + 1 - key0;  // counted from key0
-  s.key.resize(n);
-  s.order.resize(n);
-  s.sorted_key.resize(n);
+  const nlist_sort::SortRange range = nlist_sort::sort_range(s);
+  const int first = range.first, key0 = range.key0, keys = range.keys;
   // count[t * keys + key]: thread t's particles in a key, then its offsets (one flat array: a
   // vector of vectors would instantiate weak library code in this AVX-512 object).
   std::vector<int> count;
@@ -69,17 +38,7 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
   // Accelerations are all +0 at a step's start (update2 clears them): then they need no moving.
   std::vector<unsigned char> accelerations;
   bool move_accelerations = true;
-  // Scratch copies of the arrays to permute, copied back over the sorted range.
-  AlignedVector<double>* doubles[] = {&s.x, &s.y,  &s.z,  &s.u,  &s.v,
-                                      &s.w, &s.ax, &s.ay, &s.az, &s.p};
-  constexpr int kDoubles = 10;
-  const auto is_acceleration = [](int a) { return a >= 6 && a <= 8; };
-  s.sort_doubles.resize(kDoubles);
-  for (int a = 0; a < kDoubles; ++a) s.sort_doubles[a].resize(n);
-  s.sort_type.resize(n), s.sort_id.resize(n);
-  AlignedVector<float>* as_float[] = {&s.xf, &s.yf, &s.zf};
-  AlignedVector<double>* at_build[] = {&s.x0, &s.y0, &s.z0};
-  for (int a = 0; a < 3; ++a) as_float[a]->resize(n), at_build[a]->resize(n);
+  nlist_sort::size_scratch(s, n);
 #pragma omp parallel
   {
     const int threads = omp_get_num_threads(), t = omp_get_thread_num();
@@ -166,16 +125,8 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
 #pragma omp barrier
     int offset = first;
     for (int q = 0; q < t; ++q) offset += block_total[q + 1];
-    for (int v = key_lo; v < key_hi; ++v) {
-      const int b = key_at(v);
-      start[b] = offset;
-      for (int q = 0; q < threads; ++q) {
-        int& c_ref = count[static_cast<std::size_t>(q) * keys + b];
-        const int c = c_ref;
-        c_ref = offset;
-        offset += c;
-      }
-    }
+    for (int v = key_lo; v < key_hi; ++v)
+      offset = nlist_sort::place_key(count, start, keys, threads, key_at(v), offset);
     if (t == threads - 1) start[keys] = n;
 #pragma omp barrier
     for (int k = lo; k < hi; ++k) s.order[mine[s.key[k]]++] = k;
@@ -186,31 +137,11 @@ void sort_by_bucket(NlistState& s, bool move_fluid) {
     for (int b = std::max(high + 1, low); b < keys - 1; ++b) start[b] = start[keys - 1];
 #pragma omp barrier
     // Every array in sorted order, each thread a contiguous range of destinations.
-    for (int a = 0; a < kDoubles; ++a)
-      if (move_accelerations || !is_acceleration(a))
-        permute_into(*doubles[a], s.sort_doubles[a], s.order, lo, hi);
-    permute_into(s.type, s.sort_type, s.order, lo, hi);
-    for (int j = lo; j < hi; ++j) {
-      const int i = s.id[s.order[j]];
-      s.sort_id[j] = i;
-      s.where[i] = j;
-      s.sorted_key[j] = s.key[s.order[j]] + key0;
-    }
+    nlist_sort::permute_to_scratch(s, move_accelerations, key0, lo, hi);
 #pragma omp barrier
-    for (int a = 0; a < 3; ++a)
-      copy_back_coordinate(s.sort_doubles[a], *doubles[a], *as_float[a], *at_build[a],
-                           p.domain_min[a], lo, hi);
-    for (int a = 3; a < kDoubles; ++a)
-      if (move_accelerations || !is_acceleration(a))
-        copy_back(s.sort_doubles[a], *doubles[a], lo, hi);
-    copy_back(s.sort_type, s.type, lo, hi);
-    copy_back(s.sort_id, s.id, lo, hi);
+    nlist_sort::copy_back_from_scratch(s, move_accelerations, lo, hi);
   }
-  std::copy(start.begin(), start.end() - 1, s.bucket_start.begin() + key0);
-  s.live = start[keys - 1];
-  // Every particle's list coordinates now hold: the walls' were written by the first sort (or
-  // build), which covered them, and walls never move.
-  s.phase.sorted();
+  nlist_sort::finish_sort(s, start, key0, keys);
 }
 
 }  // namespace mps::nlist_avx512

@@ -12,6 +12,7 @@
 #include <limits>
 
 #include "variants/common/avx512.hpp"
+#include "variants/common/nlist_sort.hpp"
 #include "variants/nlist_avx512/state.hpp"
 
 namespace mps::nlist_avx512 {
@@ -22,18 +23,7 @@ constexpr std::size_t kOverrun = 16;  // each compress stores a whole register
 // Float coordinates relative to the domain's corner (ghosts at +inf); for a full build also
 // the positions the lists date from. The walls' once their places are fixed (they never move).
 inline void refresh_float_coordinates(NlistState& s, bool full_build) {
-  const Params& p = s.params;
-  const int n = static_cast<int>(s.size());
-  s.xf.resize(n), s.yf.resize(n), s.zf.resize(n);
-  if (full_build) s.x0.resize(n), s.y0.resize(n), s.z0.resize(n);
-  const int first = s.phase.walls_prepared() ? s.walls() : 0;
-#pragma omp parallel for schedule(static)
-  for (int k = first; k < n; ++k) {
-    s.xf[k] = static_cast<float>(s.x[k] - p.domain_min[0]);
-    s.yf[k] = static_cast<float>(s.y[k] - p.domain_min[1]);
-    s.zf[k] = static_cast<float>(s.z[k] - p.domain_min[2]);
-    if (full_build) s.x0[k] = s.x[k], s.y0[k] = s.y[k], s.z0[k] = s.z[k];
-  }
+  nlist_sort::write_list_coordinates(s, s.phase.walls_prepared() ? s.walls() : 0, full_build);
 }
 
 // The list radius in float (NlistState::float_list_radius2), in every lane.

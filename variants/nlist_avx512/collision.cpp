@@ -13,7 +13,6 @@ namespace mps::nlist_avx512 {
 void collision(NlistState& s) {
   ensure_list(s);
   const Params& p = s.params;
-  const int n = s.live;
   const double mass = collision_mass(p.collision_coefficient, p.density, p.density);
   const __m512d rlim2 = _mm512_set1_pd(p.rlim2), cm = _mm512_set1_pd(mass);
   const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
@@ -41,12 +40,7 @@ void collision(NlistState& s) {
         _mm512_mask_storeu_pd(s.az.data() + k0, fluid, _mm512_sub_pd(wi, dvz));
         _mm512_mask_storeu_pd(s.fluid_density.data() + k0, fluid, ni);
       },
-      [&] {  // the staged velocities committed once every group has read the old ones
-        const auto [lo, hi] =
-            my_part(s, s.walls(), n, 8, omp_get_thread_num(), omp_get_num_threads());
-        for (int k = lo; k < hi; ++k)
-          if (s.type[k] == kFluid) s.u[k] = s.ax[k], s.v[k] = s.ay[k], s.w[k] = s.az[k];
-      });
+      [&] { commit_staged_velocities(s); });  // once every group has read the old velocities
   s.fluid_density_ready = true;
 }
 

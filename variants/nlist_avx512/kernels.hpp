@@ -8,15 +8,9 @@
 
 namespace mps::nlist_avx512 {
 
-// The kernels of the table it has its own code for (variant.cpp; TableSolver the rest).
-void bucket(NlistState& s);
-void relocate(NlistState& s);
-void viscosity(NlistState& s);
-void update1(NlistState& s);
-void collision(NlistState& s);
-void pressure(NlistState& s);
-void pressure_gradient(NlistState& s);
-void update2(NlistState& s);
+// The table's kernels (variant.cpp's kernel table names those it has code for).
+using State = NlistState;
+MPS_KERNELS(MPS_DECLARE_KERNEL)
 
 // The stable counting sort of the bucket kernel, and the full list build of relocate, at the
 // positions the particles have now (update1 runs both after moving them). With move_fluid the

@@ -41,20 +41,56 @@ inline __mmask8 group_targets(const NlistState& s, int g, bool all) {
   return static_cast<__mmask8>(m);
 }
 
-// The lanes of `present` whose pressure is computed: all but the dry walls (see dry_walls.hpp).
-inline __mmask8 without_dry_walls(const NlistState& s, int g, __mmask8 present) {
-  __mmask8 wet = present;
-  for (int lane = 0; lane < 8; ++lane)
-    if (((present >> lane) & 1) && s.dry[8 * g + lane]) wet &= static_cast<__mmask8>(~(1u << lane));
-  return wet;
-}
-
 using nlist_schedule::claim_chunks;
+using nlist_schedule::commit_staged_velocities;
 using nlist_schedule::first_fluid_group;
 using nlist_schedule::for_groups;
 using nlist_schedule::my_part;
 using nlist_schedule::prepare_claims;
 using nlist_schedule::shares_apply;
+using nlist_schedule::without_dry_walls;  // as bits: an __mmask8 of them
+
+// Inside a parallel region (prepare_claims first): body(g, fluid lanes) for each group holding
+// fluid, by for_groups; no barrier after.
+template <class Body>
+inline void for_fluid_groups(NlistState& s, Body&& body) {
+  const int groups = (s.live + 7) / 8;
+  for_groups(s, first_fluid_group(s), groups, [&](int g) {
+    const __mmask8 fluid = group_targets(s, g, false);
+    if (fluid) body(g, fluid);
+  });
+}
+
+// The fluid's groups in a parallel region of their own: body(g, fluid lanes) for each group
+// holding fluid.
+template <class Body>
+inline void walk_fluid_groups(NlistState& s, Body&& body) {
+  prepare_claims(s, omp_get_max_threads());
+#pragma omp parallel
+  for_fluid_groups(s, body);
+}
+
+// As walk_fluid_groups, then after() on every thread once every group is done (it may hold
+// work-shared loops).
+template <class Body, class After>
+inline void walk_fluid_groups(NlistState& s, Body&& body, After&& after) {
+  prepare_claims(s, omp_get_max_threads());
+#pragma omp parallel
+  {
+    for_fluid_groups(s, body);
+#pragma omp barrier
+    after();
+  }
+}
+
+// pressure_of lane by lane on the number densities ni: (n - n0) A2 rho on the lanes of `wet`
+// where n > n0, else 0 (and 0 for dry walls).
+inline __m512d group_pressure(const Params& p, __mmask8 wet, __m512d ni) {
+  const __m512d n0 = _mm512_set1_pd(p.n0);
+  const __mmask8 compressed = _mm512_mask_cmp_pd_mask(wet, ni, n0, _CMP_GT_OQ);
+  return _mm512_maskz_mul_pd(compressed, _mm512_mul_pd(_mm512_sub_pd(ni, n0), _mm512_set1_pd(p.A2)),
+                             _mm512_set1_pd(p.density));
+}
 
 // Walks the padded lists of group g, one slot (8 lanes, 8 particles) at a time: the lanes in
 // `targets` whose slot holds a neighbour (not the padding) are live; coordinates gathered.

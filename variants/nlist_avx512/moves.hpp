@@ -1,6 +1,6 @@
 // nlist_avx512's particle moves lane by lane: update1's move (UpPcl1), the domain test, the
-// bucket of each lane, leaving the domain as a ghost, the distance moved since the lists.
-// AVX-512 translation units only.
+// bucket of each lane; leaving the domain as a ghost (nlist_moves.hpp). AVX-512 translation
+// units only.
 #pragma once
 
 #include <omp.h>
@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "variants/common/avx512.hpp"
+#include "variants/common/nlist_moves.hpp"
 #include "variants/common/nlist_schedule.hpp"
 #include "variants/nlist_avx512/state.hpp"
 
@@ -43,20 +44,7 @@ inline __m256i bucket_of_lanes(const Params& p, __m512d x, __m512d y, __m512d z)
       coord(x, 0));
 }
 
-// On leaving the domain: a ghost at rest, its position kept in left_at, its coordinates far
-// away for the neighbour loops.
-inline void leave(NlistState& s, int k) {
-  s.type[k] = kGhost;
-  s.left_at[s.id[k]] = {s.x[k], s.y[k], s.z[k]};
-  s.x[k] = s.y[k] = s.z[k] = NlistState::kFarAway;
-  s.p[k] = s.u[k] = s.v[k] = s.w[k] = 0.0;
-}
-
-// How far fluid particle k is from where its list was built.
-inline double moved_since_list(const NlistState& s, int k) {
-  const double dx = s.x[k] - s.x0[k], dy = s.y[k] - s.y0[k], dz = s.z[k] - s.z0[k];
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
-}
+using nlist_moves::leave;
 
 // update1's move (UpPcl1) of the `fluid` lanes of the 8 particles from k: u += (a + g) dt;
 // x += u dt; a = 0, the reference's operations (kernels/reference.cpp) lane by lane in the same

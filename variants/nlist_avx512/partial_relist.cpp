@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "kernels/phase.hpp"
+#include "variants/common/nlist_moves.hpp"
 #include "variants/nlist_avx512/candidates.hpp"
 #include "variants/nlist_avx512/kernels.hpp"
 #include "variants/nlist_avx512/moves.hpp"
@@ -83,19 +84,8 @@ void ensure_list(NlistState& s) {
     return;
   }
   const int live = s.live;
-  double worst = 0.0;
-  if (s.phase.moves_measured()) {
-    worst = s.worst_move;  // update2 measured the fluid's moves as it made them
-  } else {
-    s.moved_by.resize(live);
-#pragma omp parallel for schedule(static) reduction(max : worst)
-    for (int k = 0; k < live; ++k) {
-      // Walls do not move; ghosts are far away on purpose and have no list.
-      const double d = s.type[k] == kFluid ? moved_since_list(s, k) : 0.0;
-      s.moved_by[k] = d;
-      worst = std::max(worst, d);
-    }
-  }
+  // update2 measured the fluid's moves as it made them, unless it has not run since the build.
+  const double worst = s.phase.moves_measured() ? s.worst_move : nlist_moves::largest_move(s);
   // A pair (i, j) missing from i's list was at least re + skin apart at the build; it can be
   // inside re now only if d_i + d_j > skin, so only when d_i + max d > skin. Every list is
   // complete while 2 max d < skin; past that, the lists with d_i + max d >= skin are rebuilt

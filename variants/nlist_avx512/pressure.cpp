@@ -38,13 +38,7 @@ void pressure(NlistState& s) {
     const __mmask8 present = group_targets(s, g, true);
     const __mmask8 wet = without_dry_walls(s, g, present);
     const __m512d ni = _mm512_maskz_loadu_pd(wet, s.fluid_density.data() + 8 * g);
-    // pressure_of lane by lane: (n - n0) A2 rho where n > n0, else 0 (and 0 for dry walls).
-    const __m512d n0 = _mm512_set1_pd(p.n0);
-    const __mmask8 compressed = _mm512_mask_cmp_pd_mask(wet, ni, n0, _CMP_GT_OQ);
-    const __m512d prs =
-        _mm512_maskz_mul_pd(compressed, _mm512_mul_pd(_mm512_sub_pd(ni, n0), _mm512_set1_pd(p.A2)),
-                            _mm512_set1_pd(p.density));
-    _mm512_mask_storeu_pd(s.p.data() + 8 * g, present, prs);
+    _mm512_mask_storeu_pd(s.p.data() + 8 * g, present, group_pressure(p, wet, ni));
   }
 }
 

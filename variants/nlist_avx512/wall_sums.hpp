@@ -5,18 +5,23 @@
 
 #include <omp.h>
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
-#include <utility>
+#include <cstddef>
 
 #include "variants/common/avx512.hpp"
 #include "variants/common/nlist_schedule.hpp"
+#include "variants/common/nlist_wall_sums.hpp"
 #include "variants/nlist_avx512/list_walk.hpp"
 #include "variants/nlist_avx512/state.hpp"
 
 namespace mps::nlist_avx512 {
 namespace {
+
+// WallSums' rounding of a scaled weight.
+struct RoundScaled {
+  long long operator()(const double* scaled) const {
+    return _mm_cvtsd_si64(_mm_load_sd(scaled));  // rounds to nearest
+  }
+};
 
 // The walls' fluid densities from the fluid's walk (NlistState::walls_from_fluid_walk), added
 // as integers in units of 2^-48 (each weight rounded once, by at most 2^-49 = 1.8e-15, about
@@ -26,39 +31,12 @@ namespace {
 // only appends (wall, weight) to a small buffer with compress stores; the buffer is added to
 // the sums when full and after the walk, away from the gathers (scattered adds among them cost
 // several times more). The sums stay zero between walks: each thread notes the span of walls
-// it touched, and the finish reads and clears only that.
-struct WallSums {
-  static constexpr int kCapacity = 512;
-  long long* sum;
-  int walls;  // NlistState::walls(), kept here: the walk's stores may alias the state
-  int first = std::numeric_limits<int>::max(), last = -1;  // the walls touched
-  int count = 0;
-  alignas(64) int wall[kCapacity + 16];
-  alignas(64) double scaled[kCapacity + 8];
-
-  void flush() {
-    for (int i = 0; i < count; ++i) {
-      const int k = wall[i];
-      sum[k] += _mm_cvtsd_si64(_mm_load_sd(scaled + i));  // rounds to nearest
-      first = std::min(first, k), last = std::max(last, k);
-    }
-    count = 0;
-  }
-};
-constexpr double kWallSumScale = 0x1p48;
-
-// Room for `threads` threads' arrays (before the parallel region; new room is zero).
-inline void size_wall_sums(NlistState& s, int threads) {
-  const std::size_t need = static_cast<std::size_t>(threads) * s.walls();
-  if (s.wall_sum.size() < need) s.wall_sum.resize(need, 0);
-  s.wall_sum_span.resize(2 * threads);
-}
-
-// Points a thread's WallSums at its array (inside the parallel region).
-inline void attach_wall_sums(NlistState& s, int thread, WallSums& mine) {
-  mine.sum = s.wall_sum.data() + thread * static_cast<std::size_t>(s.walls());
-  mine.walls = s.walls();
-}
+// it touched, and the finish reads and clears only that. (The buffer's room: a compress store
+// writes 16 indices.)
+using WallSums = nlist_wall_sums::WallSums<16, RoundScaled>;
+using nlist_wall_sums::attach_wall_sums;
+using nlist_wall_sums::kWallSumScale;
+using nlist_wall_sums::size_wall_sums;
 
 // Appends the in-range weights w of slot b whose neighbour is a wall.
 inline void add_to_walls(WallSums& mine, const CandidateBatch& b, __mmask8 in_range, __m512d w) {
@@ -88,13 +66,7 @@ inline void add_number_density(WallSums& mine, const CandidateBatch& b, __m512d 
 // the threads summed, and the sums cleared (call inside the parallel region after the walk:
 // every thread, with its WallSums).
 inline void finish_wall_densities(NlistState& s, WallSums& mine, int thread, int threads) {
-  mine.flush();
-  s.wall_sum_span[2 * thread] = mine.first, s.wall_sum_span[2 * thread + 1] = mine.last;
-#pragma omp barrier
-  int first = std::numeric_limits<int>::max(), last = -1;
-  for (int t = 0; t < threads; ++t)
-    first = std::min(first, s.wall_sum_span[2 * t]),
-    last = std::max(last, s.wall_sum_span[2 * t + 1]);
+  const auto [first, last] = nlist_wall_sums::flush_wall_sums(s, mine, thread, threads);
   const std::size_t stride = static_cast<std::size_t>(s.walls());
   const int walls = s.walls();
   // Walls no fluid reached: their wall-wall part alone.
@@ -138,7 +110,6 @@ inline void finish_wall_densities(NlistState& s, WallSums& mine, int thread, int
 // may hold work-shared loops) and the walls' whole densities.
 template <class Body, class After>
 inline void walk_fluid_summing_walls(NlistState& s, Body&& body, After&& after) {
-  const int groups = (s.live + 7) / 8;
   s.fluid_density.resize(s.size());
   size_wall_sums(s, omp_get_max_threads());
   prepare_claims(s, omp_get_max_threads());
@@ -147,10 +118,7 @@ inline void walk_fluid_summing_walls(NlistState& s, Body&& body, After&& after) 
     const int threads = omp_get_num_threads(), thread = omp_get_thread_num();
     WallSums mine;
     attach_wall_sums(s, thread, mine);
-    for_groups(s, first_fluid_group(s), groups, [&](int g) {
-      const __mmask8 fluid = group_targets(s, g, false);
-      if (fluid) body(g, fluid, mine);
-    });
+    for_fluid_groups(s, [&](int g, __mmask8 fluid) { body(g, fluid, mine); });
 #pragma omp barrier
     after();
     finish_wall_densities(s, mine, thread, threads);

@@ -6,14 +6,9 @@
 
 namespace mps::nlist_avx512_mixed {
 
-// The kernels of the table it has its own code for (variant.cpp; TableSolver the rest).
-void bucket(NlistMixedState& s);
-void viscosity(NlistMixedState& s);
-void update1(NlistMixedState& s);
-void collision(NlistMixedState& s);
-void pressure(NlistMixedState& s);
-void pressure_gradient(NlistMixedState& s);
-void update2(NlistMixedState& s);
+// The table's kernels (variant.cpp's kernel table names those it has code for).
+using State = NlistMixedState;
+MPS_KERNELS(MPS_DECLARE_KERNEL)
 
 // Writes the float pairs (x, y), (z, w), (u, v) of the non-ghosts from the double state (the
 // walls' once, after their sort), so zp's z needs rewriting (bucket.cpp).

@@ -13,11 +13,12 @@
 namespace mps::nlist_avx512_mixed {
 namespace {
 
-using nlist_avx512::first_fluid_group;
+using nlist_avx512::commit_staged_velocities;
 using nlist_avx512::for_groups;
+using nlist_avx512::group_pressure;
 using nlist_avx512::group_targets;
-using nlist_avx512::my_part;
 using nlist_avx512::prepare_claims;
+using nlist_avx512::walk_fluid_groups;
 using nlist_avx512::without_dry_walls;
 
 // The first and second floats of 16 pairs.

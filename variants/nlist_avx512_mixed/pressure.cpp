@@ -39,12 +39,7 @@ void pressure(NlistMixedState& s) {
             _mm512_mask_i32gather_pd(_mm512_setzero_pd(), wet, ids, s.wall_density.data(), 8),
             fold_to_double(sum)),
         fluid, s.fluid_density.data() + 8 * g);
-    // pressure_of lane by lane: (n - n0) A2 rho where n > n0, else 0 (and 0 for dry walls).
-    const __m512d n0 = _mm512_set1_pd(p.n0);
-    const __mmask8 compressed = _mm512_mask_cmp_pd_mask(wet, ni, n0, _CMP_GT_OQ);
-    const __m512d prs =
-        _mm512_maskz_mul_pd(compressed, _mm512_mul_pd(_mm512_sub_pd(ni, n0), _mm512_set1_pd(p.A2)),
-                            _mm512_set1_pd(p.density));
+    const __m512d prs = group_pressure(p, wet, ni);
     _mm512_mask_storeu_pd(s.p.data() + 8 * g, present, prs);
     store_z_pressure(s, g, prs);
   });

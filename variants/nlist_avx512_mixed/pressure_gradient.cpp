@@ -20,13 +20,8 @@ void pressure_gradient(NlistMixedState& s) {
     s.zp_stale = false;
   }
   const Params& p = s.params;
-  const int groups = (s.live + 7) / 8;
   const double inv_density = 1.0 / p.density;
-  prepare_claims(s, omp_get_max_threads());
-#pragma omp parallel
-  for_groups(s, first_fluid_group(s), groups, [&](int g) {
-    const __mmask8 fluid = group_targets(s, g, false);
-    if (!fluid) return;
+  walk_fluid_groups(s, [&](int g, __mmask8 fluid) {
     const int k0 = 8 * g;
     const __m512 re = _mm512_set1_ps(static_cast<float>(p.re)),
                  re2 = _mm512_set1_ps(static_cast<float>(p.re2));

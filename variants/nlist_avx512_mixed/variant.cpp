@@ -34,9 +34,7 @@ std::vector<VariantEntry> nlist_avx512_mixed_entries() {
   e.info.affinity = true;
   e.info.speed_rank = 1;
   e.info.default_tuning = Tuning{Schedule::affinity, 0};
-  e.make = [](const Params& p, const SolverOptions& o) -> std::unique_ptr<Solver> {
-    return make_table_solver<NlistMixedState>(p, o, true, kFunctions);
-  };
+  e.make = &table_factory<NlistMixedState, kFunctions, true>;
   e.availability = avx512f_availability;
   e.sharing[index(Kernel::bucket)] = "in sort: only at the first step (a run sorts in update1)";
   e.sharing[index(Kernel::relocate)] =

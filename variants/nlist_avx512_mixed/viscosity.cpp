@@ -10,12 +10,7 @@ namespace mps::nlist_avx512_mixed {
 void viscosity(NlistMixedState& s) {
   ensure_pairs(s, true);
   const Params& p = s.params;
-  const int groups = (s.live + 7) / 8;
-  prepare_claims(s, omp_get_max_threads());
-#pragma omp parallel
-  for_groups(s, first_fluid_group(s), groups, [&](int g) {
-    const __mmask8 fluid = group_targets(s, g, false);
-    if (!fluid) return;
+  walk_fluid_groups(s, [&](int g, __mmask8 fluid) {
     const int k0 = 8 * g;
     const __m512 re = _mm512_set1_ps(static_cast<float>(p.re)),
                  re2 = _mm512_set1_ps(static_cast<float>(p.re2));

@@ -5,11 +5,13 @@
 // the ghosts after them are sorted. Per-thread counts over contiguous ranges (under the affinity
 // schedule each thread's share), a scan over (key, thread), the scatter, then every array
 // permuted in parallel, the list build's float and reference coordinates written alongside.
-// The first pass makes update1's move (Highway lanes); the rest moves memory (plain loops).
+// The first pass makes update1's move (Highway lanes); the rest moves memory (plain loops,
+// variants/common/nlist_sort.hpp).
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "variants/nlist_hwy/bucket.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 
+#include "variants/common/nlist_sort.hpp"
 #include "variants/nlist_hwy/lanes-inl.h"
 #include "variants/nlist_hwy/moves-inl.h"
 
@@ -21,20 +23,11 @@ void sort_by_bucket_on(NlistHwyState& s, bool move_fluid) {
   s.fluid_density_ready = false;  // by sorted index
   const Params& p = s.params;
   const int n = static_cast<int>(s.size());
-  const int first = s.phase.walls_sorted() ? s.walls() : 0;
-  const int key0 = s.phase.walls_sorted() ? p.buckets : 0;  // the range's keys: [key0, 2B]
-  const int keys = 2 * p.buckets + 1 - key0;                // counted from key0
+  const nlist_sort::SortRange range = nlist_sort::sort_range(s);
+  const int first = range.first, key0 = range.key0, keys = range.keys;
   const int threads = omp_get_max_threads();
-  s.key.resize(n), s.order.resize(n), s.sorted_key.resize(n);
+  nlist_sort::size_scratch(s, n);
   std::vector<int> count(static_cast<std::size_t>(threads) * keys, 0), start(keys + 1, 0);
-  AlignedVector<double>* doubles[] = {&s.x, &s.y,  &s.z,  &s.u,  &s.v,
-                                      &s.w, &s.ax, &s.ay, &s.az, &s.p};
-  s.sort_doubles.resize(10);
-  for (auto& a : s.sort_doubles) a.resize(n);
-  s.sort_type.resize(n), s.sort_id.resize(n);
-  AlignedVector<float>* as_float[] = {&s.xf, &s.yf, &s.zf};
-  AlignedVector<double>* at_build[] = {&s.x0, &s.y0, &s.z0};
-  for (int a = 0; a < 3; ++a) as_float[a]->resize(n), at_build[a]->resize(n);
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num();
@@ -63,46 +56,17 @@ void sort_by_bucket_on(NlistHwyState& s, bool move_fluid) {
     {
       // Key-major over (key, thread): each thread's particles of a key after the earlier threads'.
       int offset = first;
-      for (int b = 0; b < keys; ++b) {
-        start[b] = offset;
-        for (int q = 0; q < threads; ++q) {
-          int& c = count[static_cast<std::size_t>(q) * keys + b];
-          const int here = c;
-          c = offset;
-          offset += here;
-        }
-      }
+      for (int b = 0; b < keys; ++b)
+        offset = nlist_sort::place_key(count, start, keys, threads, b, offset);
       start[keys] = n;
     }
     for (int k = lo; k < hi; ++k) s.order[mine[s.key[k]]++] = k;
 #pragma omp barrier
-    for (int a = 0; a < 10; ++a)
-      for (int j = lo; j < hi; ++j) s.sort_doubles[a][j] = (*doubles[a])[s.order[j]];
-    for (int j = lo; j < hi; ++j) {
-      const int from = s.order[j];
-      s.sort_type[j] = s.type[from];
-      s.sort_id[j] = s.id[from];
-      s.where[s.id[from]] = j;
-      s.sorted_key[j] = s.key[from] + key0;
-    }
+    nlist_sort::permute_to_scratch(s, true, key0, lo, hi);
 #pragma omp barrier
-    for (int a = 0; a < 10; ++a) {
-      double* const to = doubles[a]->data();
-      const double* const from = s.sort_doubles[a].data();
-      for (int j = lo; j < hi; ++j) to[j] = from[j];
-    }
-    for (int a = 0; a < 3; ++a) {
-      const double* const from = s.sort_doubles[a].data();
-      double* const listed = at_build[a]->data();
-      float* const relative = as_float[a]->data();
-      for (int j = lo; j < hi; ++j)
-        listed[j] = from[j], relative[j] = static_cast<float>(from[j] - p.domain_min[a]);
-    }
-    for (int j = lo; j < hi; ++j) s.type[j] = s.sort_type[j], s.id[j] = s.sort_id[j];
+    nlist_sort::copy_back_from_scratch(s, true, lo, hi);
   }
-  std::copy(start.begin(), start.end() - 1, s.bucket_start.begin() + key0);
-  s.live = start[keys - 1];
-  s.phase.sorted();  // the float and reference coordinates of every particle written
+  nlist_sort::finish_sort(s, start, key0, keys);
 }
 
 }  // namespace mps::nlist_hwy::HWY_NAMESPACE
@@ -120,9 +84,7 @@ void sort_by_bucket(NlistHwyState& s, bool move_fluid) {
 }
 
 void bucket(NlistHwyState& s) {
-  s.fluid_density_ready = false;
-  // Else only update2's a dt^2 moved them since update1 sorted.
-  if (!s.phase.set_up_by_update1()) sort_by_bucket(s, false);
+  nlist_sort::sort_unless_set_up(s, [&] { sort_by_bucket(s, false); });
 }
 
 }  // namespace mps::nlist_hwy

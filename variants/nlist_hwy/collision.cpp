@@ -31,30 +31,20 @@ void collision_on(NlistHwyState& s) {
         V ni = hn::Zero(d), rx = ni, ry = ni, rz = ni;
         for_each_slot(s, g, l0, lanes, [&](const Slot& b) HWY_ATTR {
           add_number_density(mine, b, re, re2, ni);
-          M m = hn::And(b.live, hn::Lt(b.dist2, rlim2));
+          const M m = hn::And(b.live, hn::Lt(b.dist2, rlim2));
           if (hn::AllFalse(d, m)) return;
-          // collision_pair lane by lane, du = u_i - u_j: approaching (f > 0) pairs add
-          // d f (collision_mass / r^2) to what is removed.
           const V du = hn::Sub(ui, gather(b, m, s.u.data())),
                   dv = hn::Sub(vi, gather(b, m, s.v.data())),
                   dw = hn::Sub(wi, gather(b, m, s.w.data()));
-          V f = hn::Add(hn::Add(hn::Mul(du, b.dx), hn::Mul(dv, b.dy)), hn::Mul(dw, b.dz));
-          m = hn::And(m, hn::Gt(f, hn::Zero(d)));
-          f = hn::Mul(f, hn::Div(cm, b.dist2));
-          rx = add_where(m, rx, hn::Mul(b.dx, f));
-          ry = add_where(m, ry, hn::Mul(b.dy, f));
-          rz = add_where(m, rz, hn::Mul(b.dz, f));
+          add_collision_pair(m, b.dx, b.dy, b.dz, b.dist2, du, dv, dw, cm, rx, ry, rz);
         });
         store_lanes(hn::Sub(ui, rx), fluid, s.ax.data() + k, n - k);
         store_lanes(hn::Sub(vi, ry), fluid, s.ay.data() + k, n - k);
         store_lanes(hn::Sub(wi, rz), fluid, s.az.data() + k, n - k);
         store_lanes(ni, fluid, s.fluid_density.data() + k, n - k);
       },
-      [&] {  // the staged velocities committed once every group has read the old ones
-        const auto [lo, hi] = nlist_schedule::my_part(s, s.walls(), s.live, 8, omp_get_thread_num(),
-                                                      omp_get_num_threads());
-        for (int k = lo; k < hi; ++k)
-          if (s.type[k] == kFluid) s.u[k] = s.ax[k], s.v[k] = s.ay[k], s.w[k] = s.az[k];
+      [&] {  // once every group has read the old velocities
+        nlist_schedule::commit_staged_velocities(s);
       });
   s.fluid_density_ready = true;
 }

@@ -7,15 +7,9 @@
 
 namespace mps::nlist_hwy {
 
-// The kernels of the table it has its own code for (variant.cpp; TableSolver the rest).
-void bucket(NlistHwyState& s);
-void relocate(NlistHwyState& s);
-void viscosity(NlistHwyState& s);
-void update1(NlistHwyState& s);
-void collision(NlistHwyState& s);
-void pressure(NlistHwyState& s);
-void pressure_gradient(NlistHwyState& s);
-void update2(NlistHwyState& s);
+// The table's kernels (variant.cpp's kernel table names those it has code for).
+using State = NlistHwyState;
+MPS_KERNELS(MPS_DECLARE_KERNEL)
 
 // The stable counting sort by (kind, bucket); with move_fluid its first pass makes update1's
 // move first. build_lists: the padded lists where the particles are now (right after a sort).

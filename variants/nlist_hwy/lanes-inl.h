@@ -66,15 +66,33 @@ HWY_INLINE M mask_of(unsigned bits) {
   return hn::LoadMaskBits(d, byte);
 }
 
+// The lane arithmetic below serves any vector type: double lanes here, nlist_hwy_mixed's float
+// lanes (float_lanes-inl.h).
+
 // sum + x on the lanes of m, sum elsewhere (as the AVX-512 masked add: no +0 added).
-HWY_INLINE V add_where(M m, V sum, V x) {
+template <class Vec, class Mask>
+HWY_INLINE Vec add_where(Mask m, Vec sum, Vec x) {
   return hn::IfThenElse(m, hn::Add(sum, x), sum);
 }
 
 // separation2 of pair_interactions.hpp lane by lane: (dx dx + dy dy) + dz dz, floored (NaN stays).
-HWY_INLINE V separation2(V dx, V dy, V dz, V floor2) {
-  const V d2 = hn::Add(hn::Add(hn::Mul(dx, dx), hn::Mul(dy, dy)), hn::Mul(dz, dz));
+template <class Vec>
+HWY_INLINE Vec separation2(Vec dx, Vec dy, Vec dz, Vec floor2) {
+  const Vec d2 = hn::Add(hn::Add(hn::Mul(dx, dx), hn::Mul(dy, dy)), hn::Mul(dz, dz));
   return hn::IfThenElse(hn::Lt(d2, floor2), floor2, d2);
+}
+
+// collision_pair of pair_interactions.hpp lane by lane on the lanes of m, du = u_i - u_j:
+// approaching (f > 0) pairs add d f (collision_mass / r^2) to (rx, ry, rz), what is removed.
+template <class Vec, class Mask>
+HWY_INLINE void add_collision_pair(Mask m, Vec dx, Vec dy, Vec dz, Vec dist2, Vec du, Vec dv,
+                                   Vec dw, Vec cm, Vec& rx, Vec& ry, Vec& rz) {
+  Vec f = hn::Add(hn::Add(hn::Mul(du, dx), hn::Mul(dv, dy)), hn::Mul(dw, dz));
+  m = hn::And(m, hn::Gt(f, hn::Zero(hn::DFromV<Vec>())));
+  f = hn::Mul(f, hn::Div(cm, dist2));
+  rx = add_where(m, rx, hn::Mul(dx, f));
+  ry = add_where(m, ry, hn::Mul(dy, f));
+  rz = add_where(m, rz, hn::Mul(dz, f));
 }
 
 // 1 / r. On AVX-512 as nlist_avx512: the 14-bit estimate (vrsqrt14pd; Highway 1.0.3 has no
@@ -152,12 +170,7 @@ inline unsigned group_bits(const NlistState& s, int g, bool all) {
   return bits;
 }
 
-// The lanes of `bits` whose pressure is computed: all but the dry walls (dry_walls.hpp).
-inline unsigned without_dry_walls(const NlistState& s, int g, unsigned bits) {
-  for (int l = 0; l < 8; ++l)
-    if (((bits >> l) & 1) && s.dry[8 * g + l]) bits &= ~(1u << l);
-  return bits;
-}
+using nlist_schedule::without_dry_walls;  // the lanes whose pressure is computed
 
 // body(l0, lanes) for each vector of the group's 8 lanes holding some of `bits`.
 template <class Body>
@@ -167,6 +180,26 @@ HWY_INLINE void for_each_vector(unsigned bits, Body&& body) {
     const unsigned lanes = (bits >> l0) & ((1u << n) - 1);
     if (lanes) body(l0, lanes);
   }
+}
+
+// Inside a parallel region (nlist_schedule::prepare_claims first): body(g, l0, lanes) for each
+// vector of a group's lanes holding fluid, by nlist_schedule::for_groups; no barrier after.
+template <class Body>
+HWY_INLINE void for_fluid_vectors(NlistState& s, Body&& body) {
+  const int groups = (s.live + 7) / 8;
+  nlist_schedule::for_groups(s, nlist_schedule::first_fluid_group(s), groups, [&](int g) HWY_ATTR {
+    for_each_vector(group_bits(s, g, false),
+                    [&](int l0, unsigned lanes) HWY_ATTR { body(g, l0, lanes); });
+  });
+}
+
+// The fluid's vectors in a parallel region of their own: body(g, l0, lanes) for each vector of
+// a group's lanes holding fluid.
+template <class Body>
+HWY_INLINE void walk_fluid_vectors(NlistState& s, Body&& body) {
+  nlist_schedule::prepare_claims(s, omp_get_max_threads());
+#pragma omp parallel
+  for_fluid_vectors(s, body);
 }
 
 // Walks the padded lists of lanes l0 .. l0 + N - 1 of group g, one slot at a time: the lanes in

@@ -10,6 +10,7 @@
 #include "kernels/dry_walls.hpp"
 #include "kernels/pair_interactions.hpp"
 #include "kernels/particles.hpp"
+#include "variants/common/nlist_sort.hpp"
 
 namespace mps::nlist_hwy {
 
@@ -103,16 +104,7 @@ std::vector<unsigned char> prepare_build(NlistState& s) {
     sum_wall_density(s);
     s.phase.walls_prepared_now();
   }
-  if (!s.phase.coordinates_fresh()) {
-    s.xf.resize(n), s.yf.resize(n), s.zf.resize(n), s.x0.resize(n), s.y0.resize(n), s.z0.resize(n);
-#pragma omp parallel for schedule(static)
-    for (int k = 0; k < n; ++k) {
-      s.xf[k] = static_cast<float>(s.x[k] - p.domain_min[0]);
-      s.yf[k] = static_cast<float>(s.y[k] - p.domain_min[1]);
-      s.zf[k] = static_cast<float>(s.z[k] - p.domain_min[2]);
-      s.x0[k] = s.x[k], s.y0[k] = s.y[k], s.z0[k] = s.z[k];
-    }
-  }
+  if (!s.phase.coordinates_fresh()) nlist_sort::write_list_coordinates(s, 0, true);
   return wet_buckets_if_skipping(p, s.live, s.type.data(), s.x.data(), s.y.data(), s.z.data(), 1);
 }
 
@@ -151,23 +143,6 @@ void finish_build(NlistState& s, const std::vector<std::size_t>& room_before) {
   s.ell_used = 8 * room_before.back();
   s.phase.lists_built();
   ++s.list_builds;
-}
-
-double largest_move(NlistState& s) {
-  const int live = s.live;
-  s.moved_by.resize(live);
-  double worst = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : worst)
-  for (int k = 0; k < live; ++k) {
-    double d = 0.0;  // walls do not move; ghosts are far away on purpose and have no list
-    if (s.type[k] == kFluid) {
-      const double dx = s.x[k] - s.x0[k], dy = s.y[k] - s.y0[k], dz = s.z[k] - s.z0[k];
-      d = std::sqrt(dx * dx + dy * dy + dz * dz);
-    }
-    s.moved_by[k] = d;
-    worst = std::max(worst, d);
-  }
-  return worst;
 }
 
 }  // namespace mps::nlist_hwy

@@ -44,7 +44,5 @@ std::vector<unsigned char> prepare_build(NlistState& s);
 // affinity schedule's shares (equal rooms); returns the rooms before each group.
 std::vector<std::size_t> size_lists(NlistState& s, int threads);
 void finish_build(NlistState& s, const std::vector<std::size_t>& room_before);
-// The largest distance a fluid particle has moved since the lists were built (moved_by too).
-double largest_move(NlistState& s);
 
 }  // namespace mps::nlist_hwy

@@ -11,20 +11,14 @@
 #include <cmath>
 
 #include "kernels/particles.hpp"
+#include "variants/common/nlist_moves.hpp"
 #include "variants/nlist_hwy/lanes-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace mps::nlist_hwy::HWY_NAMESPACE {
 namespace {
 
-// On leaving the domain: a ghost at rest, its position kept in left_at, its coordinates far
-// away for the neighbour loops.
-inline void leave(NlistState& s, int k) {
-  s.type[k] = kGhost;
-  s.left_at[s.id[k]] = {s.x[k], s.y[k], s.z[k]};
-  s.x[k] = s.y[k] = s.z[k] = NlistState::kFarAway;
-  s.p[k] = s.u[k] = s.v[k] = s.w[k] = 0.0;
-}
+using nlist_moves::leave;  // a ghost at rest, far away
 
 // outside_domain lane by lane, negated: inside where every bound holds (a NaN is outside).
 // (Vectors one by one, not in arrays: SVE vectors are sizeless.)

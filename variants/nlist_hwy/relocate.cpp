@@ -3,6 +3,7 @@
 // update2's moves are checked against the skin: a list that can have missed a pair (a
 // particle moved skin / 2) makes a new sort and build.
 #include "kernels/phase.hpp"
+#include "variants/common/nlist_moves.hpp"
 #include "variants/nlist_hwy/kernels.hpp"
 #include "variants/nlist_hwy/list_build.hpp"
 
@@ -17,7 +18,7 @@ void relocate(NlistHwyState& s) {
 void ensure_list(NlistHwyState& s) {
   if (!s.phase.lists_moved()) return;
   const Phase phase(Kernel::list_build);  // the move check is the lists' upkeep
-  const double worst = s.phase.moves_measured() ? s.worst_move : largest_move(s);
+  const double worst = s.phase.moves_measured() ? s.worst_move : nlist_moves::largest_move(s);
   // A pair missing from i's list was at least re + skin apart at the build; it can be inside re
   // now only if d_i + d_j > skin: every list is complete while 2 max d < skin.
   if (2.0 * worst < s.skin) return s.phase.lists_checked();

@@ -12,35 +12,18 @@
 #define MPS_NLIST_HWY_WALL_SUMS_INL_H_
 #endif
 
-#include <cmath>
-#include <limits>
+#include <cstddef>
 
+#include "variants/common/nlist_wall_sums.hpp"
 #include "variants/nlist_hwy/lanes-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace mps::nlist_hwy::HWY_NAMESPACE {
 namespace {
 
-constexpr double kWallSumScale = 0x1p48;
+using nlist_wall_sums::kWallSumScale;
 
-struct WallSums {
-  static constexpr int kCapacity = 512;
-  long long* sum;
-  int walls;  // NlistState::walls(), kept here: the walk's stores may alias the state
-  int first = std::numeric_limits<int>::max(), last = -1;  // the walls touched
-  int count = 0;
-  int wall[kCapacity + 8];
-  double scaled[kCapacity + 8];
-
-  void flush() {
-    for (int i = 0; i < count; ++i) {
-      const int k = wall[i];
-      sum[k] += std::llrint(scaled[i]);  // to nearest, as the default rounding mode
-      first = std::min(first, k), last = std::max(last, k);
-    }
-    count = 0;
-  }
-};
+using WallSums = nlist_wall_sums::WallSums<8, nlist_wall_sums::RoundScaledByLlrint>;
 
 // Appends the in-range weights w of slot b whose neighbour is a wall.
 HWY_INLINE void add_to_walls(WallSums& mine, const Slot& b, M in_range, V w) {
@@ -83,13 +66,7 @@ HWY_INLINE void add_number_density(WallSums& mine, const Slot& b, V re, V re2, V
 // the threads summed, and the sums cleared (inside the parallel region after the walk: every
 // thread, with its WallSums).
 inline void finish_wall_densities(NlistState& s, WallSums& mine, int thread, int threads) {
-  mine.flush();
-  s.wall_sum_span[2 * thread] = mine.first, s.wall_sum_span[2 * thread + 1] = mine.last;
-#pragma omp barrier
-  int first = std::numeric_limits<int>::max(), last = -1;
-  for (int t = 0; t < threads; ++t)
-    first = std::min(first, s.wall_sum_span[2 * t]),
-    last = std::max(last, s.wall_sum_span[2 * t + 1]);
+  const auto [first, last] = nlist_wall_sums::flush_wall_sums(s, mine, thread, threads);
   const std::size_t stride = static_cast<std::size_t>(s.walls());
   const int walls = s.walls();
 #pragma omp for schedule(static)
@@ -113,23 +90,16 @@ inline void finish_wall_densities(NlistState& s, WallSums& mine, int thread, int
 // may hold work-shared loops) and the walls' whole densities.
 template <class Body, class After>
 HWY_INLINE void walk_fluid_summing_walls(NlistState& s, Body&& body, After&& after) {
-  const int groups = (s.live + 7) / 8, threads = omp_get_max_threads();
+  const int threads = omp_get_max_threads();
   s.fluid_density.resize(s.size());
-  if (s.wall_sum.size() < static_cast<std::size_t>(threads) * s.walls())
-    s.wall_sum.resize(static_cast<std::size_t>(threads) * s.walls(), 0);
-  s.wall_sum_span.resize(2 * threads);
+  nlist_wall_sums::size_wall_sums(s, threads);
   nlist_schedule::prepare_claims(s, threads);
 #pragma omp parallel num_threads(threads)
   {
     const int thread = omp_get_thread_num();
     WallSums mine;
-    mine.sum = s.wall_sum.data() + thread * static_cast<std::size_t>(s.walls());
-    mine.walls = s.walls();
-    nlist_schedule::for_groups(
-        s, nlist_schedule::first_fluid_group(s), groups, [&](int g) HWY_ATTR {
-          for_each_vector(group_bits(s, g, false),
-                          [&](int l0, unsigned lanes) HWY_ATTR { body(g, l0, lanes, mine); });
-        });
+    nlist_wall_sums::attach_wall_sums(s, thread, mine);
+    for_fluid_vectors(s, [&](int g, int l0, unsigned lanes) HWY_ATTR { body(g, l0, lanes, mine); });
 #pragma omp barrier
     after();
     finish_wall_densities(s, mine, thread, threads);

@@ -31,19 +31,12 @@ void collision_on(NlistHwyMixedState& s) {
         VF ni = hn::Zero(d), rx = ni, ry = ni, rz = ni;
         for_each_slot_pair(s, g, l0, lanes, s.zw.data(), [&](const Slots& b) HWY_ATTR {
           add_number_density(mine, b, re, re2, ni);
-          MF m = hn::And(b.live, hn::Lt(b.dist2, rlim2));
+          const MF m = hn::And(b.live, hn::Lt(b.dist2, rlim2));
           if (hn::AllFalse(d, m)) return;
-          // collision_pair lane by lane, du = u_i - u_j: approaching (f > 0) pairs add
-          // d f (collision_mass / r^2) to what is removed.
           VF uj, vj;
           gather_pairs(b, m, s.uv.data(), uj, vj);
           const VF du = hn::Sub(ui, uj), dv = hn::Sub(vi, vj), dw = hn::Sub(wi, b.second);
-          VF f = hn::Add(hn::Add(hn::Mul(du, b.dx), hn::Mul(dv, b.dy)), hn::Mul(dw, b.dz));
-          m = hn::And(m, hn::Gt(f, hn::Zero(d)));
-          f = hn::Mul(f, hn::Div(cm, b.dist2));
-          rx = add_where(m, rx, hn::Mul(b.dx, f));
-          ry = add_where(m, ry, hn::Mul(b.dy, f));
-          rz = add_where(m, rz, hn::Mul(b.dz, f));
+          add_collision_pair(m, b.dx, b.dy, b.dz, b.dist2, du, dv, dw, cm, rx, ry, rz);
         });
         const M fluid = fp64::mask_of(lanes);
         const auto stage = [&](double* a, const double* u, VF r) HWY_ATTR {
@@ -54,11 +47,8 @@ void collision_on(NlistHwyMixedState& s) {
             stage(s.az.data(), s.w.data(), rz);
         fp64::store_lanes(fold_to_double(ni), fluid, s.fluid_density.data() + k, n - k);
       },
-      [&] {  // the staged velocities committed once every group has read the old ones
-        const auto [lo, hi] = nlist_schedule::my_part(s, s.walls(), s.live, 8, omp_get_thread_num(),
-                                                      omp_get_num_threads());
-        for (int k = lo; k < hi; ++k)
-          if (s.type[k] == kFluid) s.u[k] = s.ax[k], s.v[k] = s.ay[k], s.w[k] = s.az[k];
+      [&] {  // once every group has read the old velocities
+        nlist_schedule::commit_staged_velocities(s);
       });
   s.fluid_density_ready = true;
   s.pairs = velocities_changed(s.pairs);

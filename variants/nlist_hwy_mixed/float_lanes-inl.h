@@ -47,15 +47,10 @@ HWY_INLINE MF float_mask_of(unsigned bits) {
   return hn::LoadMaskBits(DF(), bytes);
 }
 
-HWY_INLINE VF add_where(MF m, VF sum, VF x) {
-  return hn::IfThenElse(m, hn::Add(sum, x), sum);
-}
-
-// separation2 in float, lane by lane: (dx dx + dy dy) + dz dz, floored (NaN stays).
-HWY_INLINE VF separation2(VF dx, VF dy, VF dz, VF floor2) {
-  const VF d2 = hn::Add(hn::Add(hn::Mul(dx, dx), hn::Mul(dy, dy)), hn::Mul(dz, dz));
-  return hn::IfThenElse(hn::Lt(d2, floor2), floor2, d2);
-}
+// nlist_hwy's lane arithmetic, on float lanes.
+using fp64::add_collision_pair;
+using fp64::add_where;
+using fp64::separation2;
 
 // 1 / r in float. On AVX-512 as nlist_avx512_mixed: the 14-bit estimate (vrsqrt14ps) and one
 // Newton step, within 4 ulp (the estimates below AVX-512 have 8 to 12 bits: one step is not

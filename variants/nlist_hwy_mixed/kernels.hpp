@@ -8,14 +8,9 @@
 
 namespace mps::nlist_hwy_mixed {
 
-// The kernels of the table it has its own code for (variant.cpp; TableSolver the rest).
-void bucket(NlistHwyMixedState& s);
-void viscosity(NlistHwyMixedState& s);
-void update1(NlistHwyMixedState& s);
-void collision(NlistHwyMixedState& s);
-void pressure(NlistHwyMixedState& s);
-void pressure_gradient(NlistHwyMixedState& s);
-void update2(NlistHwyMixedState& s);
+// The table's kernels (variant.cpp's kernel table names those it has code for).
+using State = NlistHwyMixedState;
+MPS_KERNELS(MPS_DECLARE_KERNEL)
 
 // Writes the float pairs (x, y), (z, w), (u, v) of the non-ghosts from the double state (the
 // walls' once, after their sort).

@@ -34,9 +34,7 @@ std::vector<VariantEntry> nlist_hwy_mixed_entries() {
   e.info.affinity = true;
   e.info.speed_rank = 2;
   e.info.default_tuning = Tuning{Schedule::affinity, 0};
-  e.make = [](const Params& p, const SolverOptions& o) -> std::unique_ptr<Solver> {
-    return make_table_solver<NlistHwyMixedState>(p, o, true, kFunctions);
-  };
+  e.make = &table_factory<NlistHwyMixedState, kFunctions, true>;
   set_hwy_availability(e);
   e.sharing[index(Kernel::bucket)] = "in sort: only at the first step (a run sorts in update1)";
   e.sharing[index(Kernel::relocate)] =

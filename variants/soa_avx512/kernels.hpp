@@ -2,15 +2,13 @@
 // shared cell list, the rest TableSolver's defaults.
 #pragma once
 
+#include "kernels/kernel_table.hpp"
 #include "variants/soa_avx512/state.hpp"
 
 namespace mps::soa_avx512 {
 
-void viscosity(SoaState& s);
-void update1(SoaState& s);
-void collision(SoaState& s);
-void pressure(SoaState& s);
-void pressure_gradient(SoaState& s);
-void update2(SoaState& s);
+// The table's kernels (variant.cpp's kernel table names those it has code for).
+using State = SoaState;
+MPS_KERNELS(MPS_DECLARE_KERNEL)
 
 }  // namespace mps::soa_avx512

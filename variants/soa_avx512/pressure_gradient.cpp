@@ -1,4 +1,5 @@
 // soa_avx512 pressure gradient (PrsGrdTrm): masked minimum, then the repulsive gradient sum.
+#include "variants/common/soa_kernels.hpp"
 #include "variants/soa_avx512/kernels.hpp"
 #include "variants/soa_avx512/neighbours.hpp"
 
@@ -6,11 +7,8 @@ namespace mps::soa_avx512 {
 
 void pressure_gradient(SoaState& s) {
   const Params& p = s.params;
-  const int n = static_cast<int>(s.size());
   const double inv_density = 1.0 / p.density;
-#pragma omp parallel for schedule(runtime)
-  for (int i = 0; i < n; ++i) {
-    if (s.type[i] != kFluid) continue;
+  for_each_soa_fluid_particle(s, [&](int i) {
     const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
     __m512d lowest = _mm512_set1_pd(s.p[i]);
     for_each_block(s, i, s.x[i], s.y[i], s.z[i], [&](const CandidateBatch& b) {
@@ -30,7 +28,7 @@ void pressure_gradient(SoaState& s) {
     s.ax[i] = _mm512_reduce_add_pd(sx) * inv_density * p.A3;
     s.ay[i] = _mm512_reduce_add_pd(sy) * inv_density * p.A3;
     s.az[i] = _mm512_reduce_add_pd(sz) * inv_density * p.A3;
-  }
+  });
 }
 
 }  // namespace mps::soa_avx512

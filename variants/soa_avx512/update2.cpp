@@ -1,23 +1,15 @@
 // soa_avx512 correction (UpPcl2): u += a dt; x += a dt^2; a = 0; out-of-domain check.
+#include "variants/common/soa_kernels.hpp"
 #include "variants/soa_avx512/kernels.hpp"
 
 namespace mps::soa_avx512 {
 
 void update2(SoaState& s) {
-  const Params& p = s.params;
-  const double dt = p.dt;
-  const int n = static_cast<int>(s.size());
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
-    if (s.type[i] != kFluid) continue;
+  const double dt = s.params.dt;
+  update_soa_fluid_particles(s, [&](int i) {
     s.u[i] += s.ax[i] * dt, s.v[i] += s.ay[i] * dt, s.w[i] += s.az[i] * dt;
     s.x[i] += s.ax[i] * dt * dt, s.y[i] += s.ay[i] * dt * dt, s.z[i] += s.az[i] * dt * dt;
-    s.ax[i] = s.ay[i] = s.az[i] = 0.0;
-    if (outside_domain(p, s.x[i], s.y[i], s.z[i])) {
-      s.type[i] = kGhost;
-      s.p[i] = s.u[i] = s.v[i] = s.w[i] = 0.0;
-    }
-  }
+  });
 }
 
 }  // namespace mps::soa_avx512

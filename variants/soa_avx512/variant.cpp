@@ -29,9 +29,7 @@ std::vector<VariantEntry> soa_avx512_entries() {
             "Structure of arrays and a counting-sort cell list, neighbour loops on 8 double lanes.",
             true};
   e.info.speed_rank = 4;
-  e.make = [](const Params& p, const SolverOptions& o) {
-    return make_table_solver<SoaState>(p, o, true, kFunctions);
-  };
+  e.make = &table_factory<SoaState, kFunctions, true>;
   e.availability = avx512f_availability;
   e.sharing[index(Kernel::bucket)] = "serial counting sort";
   e.sharing[index(Kernel::relocate)] = "none: the SoA layout gathers through the cell list";

@@ -1,4 +1,5 @@
 // soa_avx512 viscosity (VscTrm): 8 gathered candidates per AVX-512 step, masked.
+#include "variants/common/soa_kernels.hpp"
 #include "variants/soa_avx512/kernels.hpp"
 #include "variants/soa_avx512/neighbours.hpp"
 
@@ -6,10 +7,7 @@ namespace mps::soa_avx512 {
 
 void viscosity(SoaState& s) {
   const Params& p = s.params;
-  const int n = static_cast<int>(s.size());
-#pragma omp parallel for schedule(runtime)
-  for (int i = 0; i < n; ++i) {
-    if (s.type[i] != kFluid) continue;
+  for_each_soa_fluid_particle(s, [&](int i) {
     const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
     const __m512d ui = _mm512_set1_pd(s.u[i]), vi = _mm512_set1_pd(s.v[i]),
                   wi = _mm512_set1_pd(s.w[i]);
@@ -24,7 +22,7 @@ void viscosity(SoaState& s) {
     s.ax[i] = _mm512_reduce_add_pd(sx) * p.A1;
     s.ay[i] = _mm512_reduce_add_pd(sy) * p.A1;
     s.az[i] = _mm512_reduce_add_pd(sz) * p.A1;
-  }
+  });
 }
 
 }  // namespace mps::soa_avx512

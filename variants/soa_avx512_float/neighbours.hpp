@@ -81,13 +81,5 @@ inline void for_each_block(const SoaFloatState<M>& s, int i, F&& f) {
     }
 }
 
-// On leaving the domain (either update): a ghost at rest.
-template <FloatMode M>
-inline void leave(SoaFloatState<M>& s, int i) {
-  s.type[i] = kGhost;
-  s.p[i] = s.u[i] = s.v[i] = s.w[i] = 0.0;
-  s.pf[i] = 0.0f;
-}
-
 }  // namespace
 }  // namespace mps::soa_avx512_float

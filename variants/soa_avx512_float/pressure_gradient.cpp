@@ -1,5 +1,6 @@
 // soa_avx512_float pressure gradient (PrsGrdTrm): masked minimum, then the repulsive gradient
 // sum, 16 gathered candidates a step in float.
+#include "variants/common/soa_kernels.hpp"
 #include "variants/soa_avx512_float/kernels.hpp"
 #include "variants/soa_avx512_float/neighbours.hpp"
 
@@ -11,11 +12,8 @@ template <FloatMode M>
 void pressure_gradient_impl(SoaFloatState<M>& s) {
   using R = Real<M>;
   const Params& p = s.params;
-  const int n = static_cast<int>(s.size());
   const R inv_density = static_cast<R>(1.0 / p.density), A3 = static_cast<R>(p.A3);
-#pragma omp parallel for schedule(runtime)
-  for (int i = 0; i < n; ++i) {
-    if (s.type[i] != kFluid) continue;
+  for_each_soa_fluid_particle(s, [&](int i) {
     const __m512 re = _mm512_set1_ps(static_cast<float>(p.re)),
                  re2 = _mm512_set1_ps(static_cast<float>(p.re2));
     __m512 lowest = _mm512_set1_ps(s.pf[i]);
@@ -35,7 +33,7 @@ void pressure_gradient_impl(SoaFloatState<M>& s) {
     s.ax[i] = static_cast<R>(_mm512_reduce_add_ps(sx)) * inv_density * A3;
     s.ay[i] = static_cast<R>(_mm512_reduce_add_ps(sy)) * inv_density * A3;
     s.az[i] = static_cast<R>(_mm512_reduce_add_ps(sz)) * inv_density * A3;
-  }
+  });
 }
 
 }  // namespace

@@ -1,8 +1,6 @@
 // soa_avx512_float state conversions (baseline code: runs before availability is known).
 #include "variants/soa_avx512_float/state.hpp"
 
-#include <algorithm>
-
 namespace mps {
 
 template <FloatMode M>
@@ -27,25 +25,6 @@ void SoaFloatState<M>::load(const ParticleSet& s) {
   bucket_start.assign(params.buckets + 1, 0);
   bucket_particles.assign(n, -1);
   bucket_fill.assign(params.buckets, 0);
-}
-
-template <FloatMode M>
-const ParticleSet& SoaFloatState<M>::canonical() {
-  const std::size_t n = size();
-  cache.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    cache.pos[3 * i] = x[i], cache.pos[3 * i + 1] = y[i], cache.pos[3 * i + 2] = z[i];
-    cache.vel[3 * i] = u[i], cache.vel[3 * i + 1] = v[i], cache.vel[3 * i + 2] = w[i];
-    cache.acc[3 * i] = ax[i], cache.acc[3 * i + 1] = ay[i], cache.acc[3 * i + 2] = az[i];
-    cache.prs[i] = p[i];
-  }
-  cache.type = type;
-  return cache;
-}
-
-template <FloatMode M>
-std::size_t SoaFloatState<M>::ghost_count() const {
-  return static_cast<std::size_t>(std::count(type.begin(), type.end(), kGhost));
 }
 
 template struct SoaFloatState<FloatMode::fp32>;

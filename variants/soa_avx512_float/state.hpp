@@ -11,28 +11,24 @@
 #include "variants/common/aligned.hpp"
 #include "variants/common/fault.hpp"
 #include "variants/common/float_mode.hpp"
+#include "variants/common/soa_state.hpp"
 #include "variants/common/table_solver.hpp"
 
 namespace mps {
 
 template <FloatMode M>
-struct SoaFloatState {
-  Params params;
-  std::vector<double> x, y, z, u, v, w, ax, ay, az, p;  // in fp32 every value is a float
-  AlignedVector<float> xf, yf, zf, uf, vf, wf, pf;      // the gathered mirrors (xf.. fp32 only)
-  std::vector<int> type;
-  std::vector<int> bucket_start, bucket_particles, bucket_fill;  // as soa_avx512's cell list
-  ParticleSet cache;
-  unsigned short lane_mask;  // 0xFFFF; see variants/common/fault.hpp
+struct SoaFloatState : SoaArrays {  // in fp32 every value of the double arrays is a float
+  AlignedVector<float> xf, yf, zf, uf, vf, wf, pf;  // the gathered mirrors (xf.. fp32 only)
+  unsigned short lane_mask;                         // 0xFFFF; see variants/common/fault.hpp
 
   SoaFloatState(const Params& prm, const SolverOptions&)
-      : params(prm), lane_mask(simd_lane_mask16()) {}
+      : SoaArrays(prm), lane_mask(simd_lane_mask16()) {}
   void load(const ParticleSet& s);
-  const ParticleSet& canonical();
-  std::size_t size() const { return type.size(); }
-  std::size_t ghost_count() const;
-  ParticleView view(std::size_t i) const { return {type[i], x[i], y[i], z[i], u[i], v[i], w[i]}; }
-  std::vector<std::pair<std::string, double>> counters() const { return {}; }
+  // Particle i's pressure and its mirror.
+  void store_pressure(std::size_t i, double value) {
+    p[i] = value;
+    pf[i] = static_cast<float>(p[i]);
+  }
   // After particle i's position or velocity changed: its mirrors.
   void mirror(std::size_t i) {
     uf[i] = static_cast<float>(u[i]), vf[i] = static_cast<float>(v[i]),

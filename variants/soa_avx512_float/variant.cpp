@@ -24,9 +24,7 @@ VariantEntry float_entry(std::string_view name, std::string_view precision,
                          std::string_view description) {
   VariantEntry e{};
   e.info = {name, "SoA", "OpenMP", "AVX-512F", precision, description, true};
-  e.make = [](const Params& p, const SolverOptions& o) {
-    return make_table_solver<SoaFloatState<M>>(p, o, true, kFunctions<M>);
-  };
+  e.make = &table_factory<SoaFloatState<M>, kFunctions<M>, true>;
   e.availability = avx512f_availability;
   e.sharing[index(Kernel::bucket)] = "serial counting sort";
   e.sharing[index(Kernel::relocate)] = "none: the SoA layout gathers through the cell list";

@@ -1,4 +1,5 @@
 // soa_avx512_float viscosity (VscTrm): 16 gathered candidates per AVX-512 step, in float.
+#include "variants/common/soa_kernels.hpp"
 #include "variants/soa_avx512_float/kernels.hpp"
 #include "variants/soa_avx512_float/neighbours.hpp"
 
@@ -10,11 +11,8 @@ template <FloatMode M>
 void viscosity_impl(SoaFloatState<M>& s) {
   using R = Real<M>;
   const Params& p = s.params;
-  const int n = static_cast<int>(s.size());
   const R A1 = static_cast<R>(p.A1);
-#pragma omp parallel for schedule(runtime)
-  for (int i = 0; i < n; ++i) {
-    if (s.type[i] != kFluid) continue;
+  for_each_soa_fluid_particle(s, [&](int i) {
     const __m512 re = _mm512_set1_ps(static_cast<float>(p.re)),
                  re2 = _mm512_set1_ps(static_cast<float>(p.re2));
     const __m512 ui = _mm512_set1_ps(s.uf[i]), vi = _mm512_set1_ps(s.vf[i]),
@@ -30,7 +28,7 @@ void viscosity_impl(SoaFloatState<M>& s) {
     s.ax[i] = static_cast<R>(_mm512_reduce_add_ps(sx)) * A1;
     s.ay[i] = static_cast<R>(_mm512_reduce_add_ps(sy)) * A1;
     s.az[i] = static_cast<R>(_mm512_reduce_add_ps(sz)) * A1;
-  }
+  });
 }
 
 }  // namespace
