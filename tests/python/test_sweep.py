@@ -14,7 +14,7 @@ from analysis.schema import check_directory  # noqa: E402
 
 def test_dt_sweep_records_front_errors_and_stops_when_unstable(run_mps, tmp_path):
     out = tmp_path / "sweep"
-    recs = _sweep(run_mps, out, "--factors", "1,8,16")
+    recs, stdout = _sweep(run_mps, out, "--factors", "1,8,16")
     assert [rec["sweep"]["factor"] for rec in recs] == [1.0, 8.0]  # 16 is never run
     first, second = recs
     assert first["status"] == "ok" and first["sweep"]["dt"] == 0.0005
@@ -24,7 +24,7 @@ def test_dt_sweep_records_front_errors_and_stops_when_unstable(run_mps, tmp_path
     assert second["status"] == "unstable" and 1 <= second["unstable_step"] <= 20
     assert "exceeds the sound speed" in second["message"] or "left the domain" in second["message"]
     assert second["steps"] < first["steps"]  # the same simulated time in fewer, longer steps
-    assert "stopped:" in r.stdout
+    assert "stopped:" in stdout
     # the analysis draws the Pareto view and the stability map and tabulates every run
     a = subprocess.run([sys.executable, "-m", "analysis", "report", str(out)], cwd=ROOT, capture_output=True, text=True)
     assert a.returncode == 0, a.stderr
@@ -62,11 +62,12 @@ def _records(out):
 
 
 def _sweep(run_mps, out, *args):
-    """A sweep of textbook_19136 at 2 threads until the front is measured: its valid records."""
+    """A sweep of textbook_19136 at 2 threads until the front is measured: its valid records and
+    what it printed."""
     r = run_mps("sweep", "--scene", "textbook_19136", "--threads", "2", "--until-front", "--out", out, *args)
     assert r.returncode == 0, r.stdout + r.stderr
     assert check_directory(out) == []
-    return _records(out)
+    return _records(out), r.stdout
 
 
 def _report(out):
@@ -77,7 +78,7 @@ def _report(out):
 
 def test_terms_sweep_measures_each_option_against_the_full_model(run_mps, tmp_path):
     out = tmp_path / "terms"
-    recs = {rec["sweep"]["label"]: rec for rec in _sweep(run_mps, out, "--kind", "terms")}
+    recs = {rec["sweep"]["label"]: rec for rec in _sweep(run_mps, out, "--kind", "terms")[0]}
     full, no_visc, dry = recs["full model"], recs["viscosity off"], recs["dry walls skipped"]
     assert full["sweep"]["reference"] and not dry["sweep"]["reference"]
     assert no_visc["kernel_seconds"]["viscosity"] == 0 and full["kernel_seconds"]["viscosity"] > 0
