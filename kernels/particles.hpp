@@ -55,10 +55,20 @@ inline int bucket_coord(double x, double min, double inv_edge) {
   return static_cast<int>((x - min) * inv_edge) + 1;
 }
 
+// The bucket coordinates of a point; its bucket is z nbxy + y nbx + x.
+struct BucketCoords {
+  int x, y, z;
+};
+
+inline BucketCoords bucket_coords(const Params& p, double x, double y, double z) {
+  return {bucket_coord(x, p.domain_min[0], p.bucket_edge_inv),
+          bucket_coord(y, p.domain_min[1], p.bucket_edge_inv),
+          bucket_coord(z, p.domain_min[2], p.bucket_edge_inv)};
+}
+
 inline int bucket_of(const Params& p, double x, double y, double z) {
-  return bucket_coord(z, p.domain_min[2], p.bucket_edge_inv) * p.nbxy +
-         bucket_coord(y, p.domain_min[1], p.bucket_edge_inv) * p.nbx +
-         bucket_coord(x, p.domain_min[0], p.bucket_edge_inv);
+  const BucketCoords c = bucket_coords(p, x, y, z);
+  return c.z * p.nbxy + c.y * p.nbx + c.x;
 }
 
 // Order-independent summary of a state in id order: FNV-1a over the raw bits of type,

@@ -4,26 +4,18 @@
 #pragma once
 
 #include "variants/aosoa_avx512/state.hpp"
+#include "variants/common/aosoa_candidates.hpp"
 #include "variants/common/avx512.hpp"
 
 namespace mps::aosoa_avx512 {
 namespace {
 
-// One register of candidates (a list slot per lane, or neighbours of one particle) and their
-// separations from the target particles; the live lanes hold a candidate.
-struct CandidateBatch {
-  std::size_t group;  // offset of the group's x in block_pos / block_vel
-  long slot;          // global slot of lane 0 (block_prs, slot_index)
-  __mmask8 live;      // lanes holding a particle that is not i and still in the domain
-  __m512d dx, dy, dz, dist2;
-};
+using CandidateBatch = AosoaCandidates<__m512d, __mmask8>;
 
 template <class F>
 inline void for_each_block(const AosoaState& s, int i, double xi, double yi, double zi, F&& f) {
   const Params& p = s.params;
-  const int ix = bucket_coord(xi, p.domain_min[0], p.bucket_edge_inv);
-  const int iy = bucket_coord(yi, p.domain_min[1], p.bucket_edge_inv);
-  const int iz = bucket_coord(zi, p.domain_min[2], p.bucket_edge_inv);
+  const auto [ix, iy, iz] = bucket_coords(p, xi, yi, zi);
   const double* pos = s.block_pos.data();
   const int* index = s.slot_index.data();
   const int* used = s.used.data();

@@ -37,9 +37,7 @@ struct AosState {
 template <class F>
 inline void for_each_candidate(const AosState& s, double x, double y, double z, F&& f) {
   const Params& p = s.params;
-  const int ix = bucket_coord(x, p.domain_min[0], p.bucket_edge_inv);
-  const int iy = bucket_coord(y, p.domain_min[1], p.bucket_edge_inv);
-  const int iz = bucket_coord(z, p.domain_min[2], p.bucket_edge_inv);
+  const auto [ix, iy, iz] = bucket_coords(p, x, y, z);
   const int* first = s.bucket_first.data();
   const int* next = s.next.data();
   for (int jz = iz - 1; jz <= iz + 1; ++jz)

@@ -31,6 +31,9 @@ namespace {
   inline V maskz_div(Mask m, V a, V b) {                                           \
     return _mm512_maskz_div_##sfx(m, a, b);                                        \
   }                                                                                \
+  inline V mask_min(V src, Mask m, V a, V b) {                                     \
+    return _mm512_mask_min_##sfx(src, m, a, b);                                    \
+  }                                                                                \
   inline V maskz_sqrt(Mask m, V a) {                                               \
     return _mm512_maskz_sqrt_##sfx(m, a);                                          \
   }                                                                                \
@@ -129,6 +132,27 @@ inline Real number_density(Real re, Real re2, Walk&& walk) {
   return reduce_add(ni);
 }
 
+// 1/r from r^2: the 14-bit estimate (vrsqrt14pd) refined by two Newton steps
+// y <- y (3/2 - (r^2/2) y y), each doubling the correct bits (14 -> 28 -> 52, then rounding):
+// within 4 ulp of 1/sqrt (tests/test_nlist.cpp), for a fraction of a square root and a division.
+inline __m512d inverse_distance(__m512d dist2) {
+  const __m512d half = _mm512_mul_pd(dist2, _mm512_set1_pd(0.5)),
+                three_halves = _mm512_set1_pd(1.5);
+  __m512d y = _mm512_rsqrt14_pd(dist2);
+  y = _mm512_mul_pd(y, _mm512_fnmadd_pd(_mm512_mul_pd(half, y), y, three_halves));
+  y = _mm512_mul_pd(y, _mm512_fnmadd_pd(_mm512_mul_pd(half, y), y, three_halves));
+  return y;
+}
+
+// 1/r from r^2: the 14-bit estimate (vrsqrt14ps) refined by one Newton step
+// y <- y (3/2 - (r^2/2) y y), 14 -> 28 correct bits, then float rounding: within 4 ulp of
+// 1/sqrt (tests/test_nlist.cpp), no square root or division.
+inline __m512 inverse_distance(__m512 dist2) {
+  const __m512 half = _mm512_mul_ps(dist2, _mm512_set1_ps(0.5f));
+  const __m512 y = _mm512_rsqrt14_ps(dist2);
+  return _mm512_mul_ps(y, _mm512_fnmadd_ps(_mm512_mul_ps(half, y), y, _mm512_set1_ps(1.5f)));
+}
+
 // The from-1/r forms of kernels/pair_interactions.hpp, lane by lane.
 template <class V, class Mask>
 inline V weight_from_inverse(Mask m, V inv_dist, V re) {
@@ -142,6 +166,20 @@ inline void viscosity_pair_from_inverse(Mask m, V inv_dist, V re, V du, V dv, V 
   sx = add_product(sx, m, du, w);
   sy = add_product(sy, m, dv, w);
   sz = add_product(sz, m, dw, w);
+}
+
+// The pressure gradient's shared part at one list slot (kernels/pair_interactions.hpp,
+// pressure_gradient_terms_from_inverse): Pmin over the in-range lanes, P_j first so that a NaN
+// P_j is ignored as in the scalar `if (P_j < Pmin)` (min returns its second operand on a NaN);
+// q = w / r^2 from 1/r; sum d q into b. Returns d q in qx, qy, qz for the P-weighted sum.
+template <class V, class Mask>
+inline void gradient_slot(Mask m, V dx, V dy, V dz, V dist2, V re, V pj, V& lowest, V& bx, V& by,
+                          V& bz, V& qx, V& qy, V& qz) {
+  lowest = mask_min(lowest, m, pj, lowest);
+  const V inv = inverse_distance(dist2);
+  const V q = mul(weight_from_inverse(m, inv, re), mul(inv, inv));
+  qx = mul(dx, q), qy = mul(dy, q), qz = mul(dz, q);
+  bx = mask_add(bx, m, bx, qx), by = mask_add(by, m, by, qy), bz = mask_add(bz, m, bz, qz);
 }
 
 }  // namespace

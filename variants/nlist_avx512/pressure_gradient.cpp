@@ -19,16 +19,8 @@ void pressure_gradient(NlistState& s) {
     for_each_slot(s, g, fluid, [&](const CandidateBatch& b) {
       const __mmask8 m = simd::below(b.live, b.dist2, re2);
       const __m512d pj = gather(b, m, s.p.data());
-      // min(a, b) returns b when a is NaN: P_j first, so a NaN P_j is ignored as in the
-      // scalar `if (P_j < Pmin)`.
-      lowest = _mm512_mask_min_pd(lowest, m, pj, lowest);
-      const __m512d inv = simd::inverse_distance(b.dist2);
-      const __m512d q =
-          _mm512_mul_pd(simd::weight_from_inverse(m, inv, re), _mm512_mul_pd(inv, inv));
-      const __m512d qx = _mm512_mul_pd(b.dx, q), qy = _mm512_mul_pd(b.dy, q),
-                    qz = _mm512_mul_pd(b.dz, q);
-      bx = _mm512_mask_add_pd(bx, m, bx, qx), by = _mm512_mask_add_pd(by, m, by, qy),
-      bz = _mm512_mask_add_pd(bz, m, bz, qz);
+      __m512d qx, qy, qz;
+      simd::gradient_slot(m, b.dx, b.dy, b.dz, b.dist2, re, pj, lowest, bx, by, bz, qx, qy, qz);
       ax = simd::add_product(ax, m, qx, pj), ay = simd::add_product(ay, m, qy, pj),
       az = simd::add_product(az, m, qz, pj);
     });

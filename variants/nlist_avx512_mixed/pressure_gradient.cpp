@@ -31,16 +31,8 @@ void pressure_gradient(NlistMixedState& s) {
     for_each_slot_pair(s, g, fluid, s.zp.data(), [&](const CandidateBatch& b) {
       const __mmask16 m = simd16::below(b.live, b.dist2, re2);
       const __m512 pj = b.second;
-      // min(a, b) returns b when a is NaN: P_j first, so a NaN P_j is ignored as in the
-      // scalar `if (P_j < Pmin)`.
-      lowest = _mm512_mask_min_ps(lowest, m, pj, lowest);
-      const __m512 inv = simd16::inverse_distance(b.dist2);
-      const __m512 q =
-          _mm512_mul_ps(simd16::weight_from_inverse(m, inv, re), _mm512_mul_ps(inv, inv));
-      const __m512 qx = _mm512_mul_ps(b.dx, q), qy = _mm512_mul_ps(b.dy, q),
-                   qz = _mm512_mul_ps(b.dz, q);
-      bx = _mm512_mask_add_ps(bx, m, bx, qx), by = _mm512_mask_add_ps(by, m, by, qy),
-      bz = _mm512_mask_add_ps(bz, m, bz, qz);
+      __m512 qx, qy, qz;
+      simd16::gradient_slot(m, b.dx, b.dy, b.dz, b.dist2, re, pj, lowest, bx, by, bz, qx, qy, qz);
       const __m512 dp = _mm512_sub_ps(pj, pi);
       ax = simd16::add_product(ax, m, qx, dp), ay = simd16::add_product(ay, m, qy, dp),
       az = simd16::add_product(az, m, qz, dp);

@@ -5,8 +5,11 @@
 
 #include <hwy/highway.h>
 
-#define MPS_HWY_DISPATCHED(State, kernel)           \
+// In namespace ns (the one whose HWY_NAMESPACE holds kernel_on): the export table and kernel.
+#define MPS_HWY_DISPATCHED(ns, State, kernel)       \
+  namespace ns {                                    \
   HWY_EXPORT(kernel##_on);                          \
   void kernel(State& s) {                           \
     HWY_DISPATCH_TABLE(kernel##_on)[s.dispatch](s); \
+  }                                                 \
   }

@@ -50,7 +50,5 @@ HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 #include "variants/nlist_hwy/dispatch.hpp"
-namespace mps::nlist_hwy {
-MPS_HWY_DISPATCHED(NlistHwyState, pressure_gradient)
-}  // namespace mps::nlist_hwy
+MPS_HWY_DISPATCHED(mps::nlist_hwy, NlistHwyState, pressure_gradient)
 #endif

@@ -39,7 +39,5 @@ HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 #include "variants/nlist_hwy/dispatch.hpp"
-namespace mps::nlist_hwy {
-MPS_HWY_DISPATCHED(NlistHwyState, update2)
-}  // namespace mps::nlist_hwy
+MPS_HWY_DISPATCHED(mps::nlist_hwy, NlistHwyState, update2)
 #endif

@@ -59,7 +59,5 @@ HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 #include "variants/nlist_hwy/dispatch.hpp"
-namespace mps::nlist_hwy_mixed {
-MPS_HWY_DISPATCHED(NlistHwyMixedState, collision)
-}  // namespace mps::nlist_hwy_mixed
+MPS_HWY_DISPATCHED(mps::nlist_hwy_mixed, NlistHwyMixedState, collision)
 #endif

@@ -47,8 +47,8 @@ HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 #include "variants/nlist_hwy/dispatch.hpp"
+MPS_HWY_DISPATCHED(mps::nlist_hwy_mixed, NlistHwyMixedState, pressure)
 namespace mps::nlist_hwy_mixed {
-MPS_HWY_DISPATCHED(NlistHwyMixedState, pressure)
 HWY_EXPORT(inverse_distances_on);
 void inverse_distances(std::size_t dispatch, const float* dist2, float* out, int n) {
   HWY_DISPATCH_TABLE(inverse_distances_on)[dispatch](dist2, out, n);

@@ -20,9 +20,7 @@ struct CandidateBatch {
 template <class F>
 inline void for_each_block(const SoaState& s, int i, double xi, double yi, double zi, F&& f) {
   const Params& p = s.params;
-  const int ix = bucket_coord(xi, p.domain_min[0], p.bucket_edge_inv);
-  const int iy = bucket_coord(yi, p.domain_min[1], p.bucket_edge_inv);
-  const int iz = bucket_coord(zi, p.domain_min[2], p.bucket_edge_inv);
+  const auto [ix, iy, iz] = bucket_coords(p, xi, yi, zi);
   const int* start = s.bucket_start.data();
   const int* list = s.bucket_particles.data();
   const double *x = s.x.data(), *y = s.y.data(), *z = s.z.data();

@@ -40,9 +40,7 @@ inline __m512 relative(__m512i idx, __mmask16 tail, const double* a, __m512d ai)
 template <FloatMode M, class F>
 inline void for_each_block(const SoaFloatState<M>& s, int i, F&& f) {
   const Params& p = s.params;
-  const int ix = bucket_coord(s.x[i], p.domain_min[0], p.bucket_edge_inv);
-  const int iy = bucket_coord(s.y[i], p.domain_min[1], p.bucket_edge_inv);
-  const int iz = bucket_coord(s.z[i], p.domain_min[2], p.bucket_edge_inv);
+  const auto [ix, iy, iz] = bucket_coords(p, s.x[i], s.y[i], s.z[i]);
   const int* start = s.bucket_start.data();
   const int* list = s.bucket_particles.data();
   const __m512 floor2 = _mm512_set1_ps(static_cast<float>(p.min_dist2));
