@@ -23,6 +23,11 @@ def table(headers: list[str], rows: list[list]) -> str:
     return "\n".join(lines)
 
 
+def section(title: str, prose: str, headers: list[str], rows: list[list]) -> str:
+    """A report section: heading, a paragraph that says how to read it, then its table."""
+    return f"## {title}\n\n{prose}\n\n" + table(headers, rows)
+
+
 def context_section(results: Results) -> str:
     c = results.context
     cpu, build, git, omp = c.get("cpu", {}), c.get("build", {}), c.get("git", {}), c.get("openmp", {})
@@ -214,13 +219,14 @@ def throughput_section(results: Results, summary: pd.DataFrame) -> str:
         gflops = r.rate * per_pair[r.kernel] / 1e9 if r.kernel in per_pair else float("nan")
         rows.append([r.kernel, r.variant, r.tuning, r.threads, f"{r.rate:.3e}", _fmt(per_pair.get(r.kernel), ".1f"),
                      _fmt(gflops, ".2f"), _fmt(100 * gflops * 1e9 / peak if peak else None, ".1f", " %")])
-    return ("## Pair throughput per core (full runs, medians)\n\nIn-range pair interactions per second "
-            "per core; modelled flops per in-range pair (candidate tests included) from the kernel "
-            "benchmarks' cost model; the fraction is of the measured peak per core. The pairs are the "
-            "physics' (the textbook's passes): a variant that sums fixed pairs once is credited with "
-            "them (nlist_avx512's counter wall_wall_pairs_summed_once says how many).\n\n"
-            + table(["kernel", "variant", "tuning", "threads", "pairs/s/core", "flops/pair", "GFLOP/s/core",
-                     "of peak"], rows))
+    return section("Pair throughput per core (full runs, medians)",
+                   "In-range pair interactions per second per core; modelled flops per in-range pair "
+                   "(candidate tests included) from the kernel benchmarks' cost model; the fraction is of "
+                   "the measured peak per core. The pairs are the physics' (the textbook's passes): a "
+                   "variant that sums fixed pairs once is credited with them (nlist_avx512's counter "
+                   "wall_wall_pairs_summed_once says how many).",
+                   ["kernel", "variant", "tuning", "threads", "pairs/s/core", "flops/pair", "GFLOP/s/core",
+                    "of peak"], rows)
 
 
 def roofline_section(results: Results) -> str:
@@ -230,15 +236,15 @@ def roofline_section(results: Results) -> str:
     rows = [[r.kernel, r.variant, r.tuning, r.threads, f"{r.intensity:.3f}", f"{r.gflops_per_core:.2f}",
              _fmt(r.attainable_gflops, ".2f"), _fmt(100 * r.fraction if r.fraction == r.fraction else None, ".1f", " %")]
             for r in roof.itertuples()]
-    return ("## Roofline (kernel benchmarks, best tuning)\n\nThe cost model's flops and bytes per call "
-            "(the textbook's work: 27-bucket candidates, in-range pairs, no cache reuse assumed) over the "
-            "measured time, per core; attainable = min(peak, bandwidth x intensity) with the measured "
-            "ceilings per core. Above 100 % a variant does less than the textbook's work (nlist_avx512: "
-            "no candidate tests in its neighbour kernels, one walk for the pressure gradient, walls' "
-            "wall-wall pairs summed once, cached data reused): the model counts the physics' work, not "
-            "the instructions run.\n\n"
-            + table(["kernel", "variant", "tuning", "threads", "flops/byte", "GFLOP/s/core", "attainable",
-                     "of attainable"], rows))
+    return section("Roofline (kernel benchmarks, best tuning)",
+                   "The cost model's flops and bytes per call (the textbook's work: 27-bucket candidates, "
+                   "in-range pairs, no cache reuse assumed) over the measured time, per core; attainable = "
+                   "min(peak, bandwidth x intensity) with the measured ceilings per core. Above 100 % a "
+                   "variant does less than the textbook's work (nlist_avx512: no candidate tests in its "
+                   "neighbour kernels, one walk for the pressure gradient, walls' wall-wall pairs summed "
+                   "once, cached data reused): the model counts the physics' work, not the instructions run.",
+                   ["kernel", "variant", "tuning", "threads", "flops/byte", "GFLOP/s/core", "attainable",
+                    "of attainable"], rows)
 
 
 def sweep_section(results: Results) -> str:
