@@ -2,7 +2,7 @@
 // precision (float in fp32, so positions are stored in float), mirrored into each slot.
 #include "variants/aosoa_avx512_float/kernels.hpp"
 #include "variants/common/aosoa_kernels.hpp"
-#include "variants/common/avx512_float_updates.hpp"
+#include "variants/common/update_arithmetic.hpp"
 
 namespace mps::aosoa_avx512_float {
 

@@ -16,6 +16,9 @@ namespace {
   inline V add(V a, V b) {                                                         \
     return _mm512_add_##sfx(a, b);                                                 \
   }                                                                                \
+  inline V sub(V a, V b) {                                                         \
+    return _mm512_sub_##sfx(a, b);                                                 \
+  }                                                                                \
   inline V mul(V a, V b) {                                                         \
     return _mm512_mul_##sfx(a, b);                                                 \
   }                                                                                \
@@ -45,6 +48,9 @@ namespace {
   }                                                                                \
   inline V splat(Real x) {                                                         \
     return _mm512_set1_##sfx(x);                                                   \
+  }                                                                                \
+  inline Real reduce_min(V a) {                                                    \
+    return _mm512_reduce_min_##sfx(a);                                             \
   }                                                                                \
   inline Real reduce_add(V a) {                                                    \
     return _mm512_reduce_add_##sfx(a);                                             \

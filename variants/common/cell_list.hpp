@@ -1,4 +1,4 @@
-// The SoA layouts' cell list (soa_avx512, soa_avx512_float): a counting sort of particle ids by
+// The SoA layouts' cell list (the soa_avx512 family): a counting sort of particle ids by
 // bucket, ids ascending within a bucket, so the 3 buckets of a row are one contiguous range.
 // A State provides params, size(), type, x, y, z, bucket_start (buckets + 1), bucket_fill
 // (buckets) and bucket_particles. Internal linkage: included by AVX-512 translation units.

@@ -1,4 +1,4 @@
-// The per-particle loops the SoA layouts' kernels (soa_avx512, soa_avx512_float) share. A State
+// The per-particle loops the SoA layouts' kernels (the soa_avx512 family) share. A State
 // is a variants/common/soa_state.hpp SoaArrays with store_pressure(i, P) and mirror(i) (what
 // refreshes its copies after particle i moved). Plain C++ with internal linkage: included by
 // AVX-512 translation units.

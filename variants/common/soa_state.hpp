@@ -1,4 +1,4 @@
-// What the SoA states (soa_avx512, soa_avx512_float) hold whatever their lane count: one double
+// What the SoA states (the soa_avx512 family) hold whatever their lane count: one double
 // array per component (x[], y[], z[], u[], ...), the types, a cell list and the AoS view of them.
 #pragma once
 

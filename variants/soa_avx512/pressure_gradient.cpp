@@ -1,34 +1,43 @@
-// soa_avx512 pressure gradient (PrsGrdTrm): masked minimum, then the repulsive gradient sum.
+// soa_avx512 pressure gradient (PrsGrdTrm): Pmin over the neighbours, then the gradient sum,
+// 8 gathered double candidates a step (16 float ones in the float modes).
 #include "variants/common/soa_kernels.hpp"
 #include "variants/soa_avx512/kernels.hpp"
 #include "variants/soa_avx512/neighbours.hpp"
 
 namespace mps::soa_avx512 {
+namespace {
 
-void pressure_gradient(SoaState& s) {
+template <class State>
+void pressure_gradient_on(State& s) {
+  using L = typename State::Lane;
+  using R = typename State::Result;
   const Params& p = s.params;
-  const double inv_density = 1.0 / p.density;
+  const R inv_density = static_cast<R>(1.0 / p.density), A3 = static_cast<R>(p.A3);
   for_each_soa_fluid_particle(s, [&](int i) {
-    const __m512d re = _mm512_set1_pd(p.re), re2 = _mm512_set1_pd(p.re2);
-    __m512d lowest = _mm512_set1_pd(s.p[i]);
-    for_each_block(s, i, s.x[i], s.y[i], s.z[i], [&](const CandidateBatch& b) {
-      const __mmask8 m = simd::below(b.live, b.dist2, re2);
+    const auto re = simd::splat(static_cast<L>(p.re)), re2 = simd::splat(static_cast<L>(p.re2));
+    auto lowest = simd::splat(s.lane_p()[i]);
+    for_each_block(s, i, [&](const auto& b) {
+      const auto m = simd::below(b.live, b.dist2, re2);
       // min(a, b) returns b when a is NaN: P_j first, so a NaN P_j is ignored as in the scalar
       // `if (P_j < Pmin)`.
-      lowest = _mm512_mask_min_pd(lowest, m, gather(b, m, s.p.data()), lowest);
+      lowest = simd::mask_min(lowest, m, gather(b, m, s.lane_p()), lowest);
     });
-    const __m512d pmin = _mm512_set1_pd(_mm512_reduce_min_pd(lowest));
-    __m512d sx = _mm512_setzero_pd(), sy = sx, sz = sx;
-    for_each_block(s, i, s.x[i], s.y[i], s.z[i], [&](const CandidateBatch& b) {
-      const __mmask8 m = simd::below(b.live, b.dist2, re2);
+    const auto pmin = simd::splat(simd::reduce_min(lowest));
+    auto sx = simd::zero_like(re), sy = sx, sz = sx;
+    for_each_block(s, i, [&](const auto& b) {
+      const auto m = simd::below(b.live, b.dist2, re2);
       if (!m) return;
       simd::pressure_gradient_pair(m, b.dx, b.dy, b.dz, b.dist2, re,
-                                   _mm512_sub_pd(gather(b, m, s.p.data()), pmin), sx, sy, sz);
+                                   simd::sub(gather(b, m, s.lane_p()), pmin), sx, sy, sz);
     });
-    s.ax[i] = _mm512_reduce_add_pd(sx) * inv_density * p.A3;
-    s.ay[i] = _mm512_reduce_add_pd(sy) * inv_density * p.A3;
-    s.az[i] = _mm512_reduce_add_pd(sz) * inv_density * p.A3;
+    s.ax[i] = static_cast<R>(simd::reduce_add(sx)) * inv_density * A3;
+    s.ay[i] = static_cast<R>(simd::reduce_add(sy)) * inv_density * A3;
+    s.az[i] = static_cast<R>(simd::reduce_add(sz)) * inv_density * A3;
   });
 }
+
+}  // namespace
+
+MPS_DEFINE_SOA_KERNEL(pressure_gradient)
 
 }  // namespace mps::soa_avx512

@@ -1,4 +1,6 @@
-// soa_avx512: registry entry (baseline code; the kernels run only where AVX-512F is available).
+// soa_avx512: registry entries soa_avx512 (8 double lanes), soa_avx512_fp32 and
+// soa_avx512_mixed (16 float lanes), the same kernels on each state (baseline code; the
+// kernels run only where AVX-512F is available).
 #include "variants/common/cell_list.hpp"
 #include "variants/common/cpu_features.hpp"
 #include "variants/soa_avx512/kernels.hpp"
@@ -7,8 +9,9 @@ namespace mps {
 
 namespace {
 
-constexpr KernelFunctions<SoaState> kFunctions = kernel_functions<SoaState>({
-    {Kernel::bucket, &build_cell_list<SoaState>},
+template <class State>
+constexpr KernelFunctions<State> kFunctions = kernel_functions<State>({
+    {Kernel::bucket, &build_cell_list<State>},
     {Kernel::viscosity, &soa_avx512::viscosity},
     {Kernel::update1, &soa_avx512::update1},
     {Kernel::collision, &soa_avx512::collision},
@@ -17,26 +20,38 @@ constexpr KernelFunctions<SoaState> kFunctions = kernel_functions<SoaState>({
     {Kernel::update2, &soa_avx512::update2},
 });
 
-}  // namespace
-
-std::vector<VariantEntry> soa_avx512_entries() {
+template <class State>
+VariantEntry soa_entry(std::string_view name, std::string_view precision,
+                       std::string_view description, std::string_view updates) {
   VariantEntry e{};
-  e.info = {"soa_avx512",
-            "SoA",
-            "OpenMP",
-            "AVX-512F",
-            "fp64",
-            "Structure of arrays and a counting-sort cell list, neighbour loops on 8 double lanes.",
-            true};
-  e.info.speed_rank = 4;
-  e.make = &table_factory<SoaState, kFunctions, true>;
+  e.info = {name, "SoA", "OpenMP", "AVX-512F", precision, description, true};
+  e.make = &table_factory<State, kFunctions<State>, true>;
   e.availability = avx512f_availability;
   e.sharing[index(Kernel::bucket)] = "serial counting sort";
   e.sharing[index(Kernel::relocate)] = "none: the SoA layout gathers through the cell list";
-  e.sharing[index(Kernel::update1)] = "plain per-particle loop (no intrinsics needed)";
-  e.sharing[index(Kernel::update2)] = "plain per-particle loop (no intrinsics needed)";
-  describe_defaults(e, kFunctions);
-  return {e};
+  e.sharing[index(Kernel::update1)] = updates;
+  e.sharing[index(Kernel::update2)] = updates;
+  describe_defaults(e, kFunctions<State>);
+  return e;
+}
+
+}  // namespace
+
+std::vector<VariantEntry> soa_avx512_entries() {
+  VariantEntry fp64 = soa_entry<SoaState>(
+      "soa_avx512", "fp64",
+      "Structure of arrays and a counting-sort cell list, neighbour loops on 8 double lanes.",
+      "plain per-particle loop (no intrinsics needed)");
+  fp64.info.speed_rank = 4;
+  constexpr std::string_view mirrored = "plain per-particle loop, mirrored into the float copies";
+  return {fp64,
+          soa_entry<SoaFloatState<FloatMode::fp32>>(
+              "soa_avx512_fp32", "fp32", "soa_avx512 on 16 float lanes, the whole state in float.",
+              mirrored),
+          soa_entry<SoaFloatState<FloatMode::mixed>>(
+              "soa_avx512_mixed", "mixed",
+              "soa_avx512 on 16 float lanes, positions relative to particle i, state in double.",
+              mirrored)};
 }
 
 }  // namespace mps

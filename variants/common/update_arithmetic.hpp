@@ -1,8 +1,7 @@
-// The updates' per-particle arithmetic (UpPcl1, UpPcl2) of the AVX-512 float layouts
-// (aosoa_avx512_float, soa_avx512_float): each operand rounded to the mode's per-particle
-// precision R (float in fp32, so the state stays in float; double in mixed), one component at a
-// time, the result stored in double. Plain C++ with internal linkage: included by AVX-512
-// translation units.
+// The updates' per-particle arithmetic (UpPcl1, UpPcl2) of the SoA and AoSoA AVX-512 layouts:
+// each operand rounded to the state's per-particle precision R (double in fp64 and mixed; float
+// in fp32, so that state stays in float), one component at a time, the result stored in double.
+// Plain C++ with internal linkage: included by AVX-512 translation units.
 #pragma once
 
 #include "kernels/params.hpp"
