@@ -1,19 +1,29 @@
-// aosoa_avx512 pressure (MkPrs): number density from the blocks; P kept in the AoS array and
-// in the slot, where the gradient reads it 8 at a time.
+// aosoa_avx512 pressure (MkPrs): number density from the blocks (8 doubles, or 16 floats in the
+// float modes); the equation of state in the state's per-particle precision; P kept in the AoS
+// array and in the slot, where the gradient reads it a block at a time.
 #include "variants/aosoa_avx512/kernels.hpp"
 #include "variants/aosoa_avx512/neighbours.hpp"
 #include "variants/common/aosoa_kernels.hpp"
 
 namespace mps::aosoa_avx512 {
+namespace {
 
-void pressure(AosoaState& s) {
+template <class State>
+void pressure_on(State& s) {
+  using L = typename State::Lane;
+  using R = typename State::Result;
   const Params& p = s.params;
   store_pressures(s, [&](int i) {
-    const double* xi = &s.p.pos[3 * i];
-    const double ni = simd::number_density(
-        p.re, p.re2, [&](auto&& add) { for_each_block(s, i, xi[0], xi[1], xi[2], add); });
-    return pressure_of(ni, p.n0, p.A2, p.density);
+    const L ni = simd::number_density(static_cast<L>(p.re), static_cast<L>(p.re2), [&](auto&& add) {
+      for_each_block(s, i, &s.p.pos[3 * i], add);
+    });
+    return pressure_of(static_cast<R>(ni), static_cast<R>(p.n0), static_cast<R>(p.A2),
+                       static_cast<R>(p.density));
   });
 }
+
+}  // namespace
+
+MPS_DEFINE_AOSOA_KERNEL(pressure)
 
 }  // namespace mps::aosoa_avx512

@@ -1,5 +1,6 @@
-// aosoa_avx512: registry entry for the paper's proposed method (baseline code; the kernels
-// run only where AVX-512F is available).
+// aosoa_avx512: registry entries for the paper's proposed method, aosoa_avx512 (blocks of 8
+// doubles), and the same code in blocks of 16 floats, aosoa_avx512_fp32 and aosoa_avx512_mixed
+// (baseline code; the kernels run only where AVX-512F is available).
 #include "variants/aosoa_avx512/kernels.hpp"
 #include "variants/common/aosoa_blocks.hpp"
 #include "variants/common/cpu_features.hpp"
@@ -8,9 +9,10 @@ namespace mps {
 
 namespace {
 
-constexpr KernelFunctions<AosoaState> kFunctions = kernel_functions<AosoaState>({
-    {Kernel::bucket, &count_into_buckets<AosoaState>},
-    {Kernel::relocate, &relocate_into_blocks<AosoaState>},
+template <class State>
+constexpr KernelFunctions<State> kFunctions = kernel_functions<State>({
+    {Kernel::bucket, &count_into_buckets<State>},
+    {Kernel::relocate, &relocate_into_blocks<State>},
     {Kernel::viscosity, &aosoa_avx512::viscosity},
     {Kernel::update1, &aosoa_avx512::update1},
     {Kernel::collision, &aosoa_avx512::collision},
@@ -19,23 +21,33 @@ constexpr KernelFunctions<AosoaState> kFunctions = kernel_functions<AosoaState>(
     {Kernel::update2, &aosoa_avx512::update2},
 });
 
+template <class State>
+VariantEntry aosoa_entry(std::string_view name, std::string_view precision,
+                         std::string_view description) {
+  VariantEntry e{};
+  e.info = {name, "AoSoA", "OpenMP", "AVX-512F", precision, description, true};
+  e.make = &table_factory<State, kFunctions<State>, true>;
+  e.availability = avx512f_availability;
+  describe_aosoa_sharing(e);
+  describe_defaults(e, kFunctions<State>);
+  return e;
+}
+
 }  // namespace
 
 std::vector<VariantEntry> aosoa_avx512_entries() {
-  VariantEntry e{};
-  e.info = {"aosoa_avx512",
-            "AoSoA",
-            "OpenMP",
-            "AVX-512F",
-            "fp64",
-            "The paper's method: each bucket relocated into AoSoA blocks of 8, AVX-512F loads.",
-            true};
-  e.info.speed_rank = 3;
-  e.make = &table_factory<AosoaState, kFunctions, true>;
-  e.availability = avx512f_availability;
-  describe_aosoa_sharing(e);
-  describe_defaults(e, kFunctions);
-  return {e};
+  VariantEntry fp64 = aosoa_entry<AosoaState>(
+      "aosoa_avx512", "fp64",
+      "The paper's method: each bucket relocated into AoSoA blocks of 8, AVX-512F loads.");
+  fp64.info.speed_rank = 3;
+  return {fp64,
+          aosoa_entry<AosoaFloatState<FloatMode::fp32>>(
+              "aosoa_avx512_fp32", "fp32",
+              "aosoa_avx512 in blocks of 16 floats, the whole state in float."),
+          aosoa_entry<AosoaFloatState<FloatMode::mixed>>(
+              "aosoa_avx512_mixed", "mixed",
+              "aosoa_avx512 in blocks of 16 floats relative to each bucket's corner, state in "
+              "double.")};
 }
 
 }  // namespace mps

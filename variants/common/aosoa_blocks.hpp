@@ -1,4 +1,4 @@
-// What the AoSoA layouts (aosoa_avx512, aosoa_avx512_float) share whatever their lane count
+// What the AoSoA layouts (the aosoa_avx512 family) share whatever their lane count
 // and element type: slots from the initial state, the bucket counts, the relocation of the
 // paper's Figure 3. A State provides params, p, the per-bucket and per-slot arrays, kLanes,
 // kEmpty, allocate(), block_offset(g) and block_coordinate(x, bucket, axis). Internal linkage:

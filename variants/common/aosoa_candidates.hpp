@@ -1,4 +1,4 @@
-// One register of AoSoA candidates, for both lane widths of aosoa_avx512 and aosoa_avx512_float.
+// One register of AoSoA candidates, for both lane widths of the aosoa_avx512 family.
 // AVX-512 translation units only (internal linkage, as variants/common/avx512.hpp).
 #pragma once
 

@@ -1,4 +1,4 @@
-// The per-particle loops the AoSoA layouts' kernels (aosoa_avx512, aosoa_avx512_float) share
+// The per-particle loops the AoSoA layouts' kernels (the aosoa_avx512 family) share
 // whatever their lane count and element type; those that write keep the slots a mirror of the
 // AoS arrays. A State is a variants/common/aosoa_state.hpp AosoaSlots with
 // block_coordinate(x, bucket, axis).

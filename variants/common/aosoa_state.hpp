@@ -1,4 +1,4 @@
-// What the AoSoA states (aosoa_avx512, aosoa_avx512_float) hold whatever their lane count and
+// What the AoSoA states (the aosoa_avx512 family) hold whatever their lane count and
 // element type T: the textbook AoS arrays every kernel keeps current, and each bucket's particles
 // relocated into blocks of kLanes slots (x, y, z of one group of lanes stored one after another).
 #pragma once

@@ -16,6 +16,9 @@ namespace {
   inline V add(V a, V b) {                                                         \
     return _mm512_add_##sfx(a, b);                                                 \
   }                                                                                \
+  inline V load(const Real* p) {                                                   \
+    return _mm512_load_##sfx(p);                                                   \
+  }                                                                                \
   inline V sub(V a, V b) {                                                         \
     return _mm512_sub_##sfx(a, b);                                                 \
   }                                                                                \

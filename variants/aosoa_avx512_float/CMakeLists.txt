@@ -1,3 +1,0 @@
-# aosoa_avx512_float: kernels compiled for AVX-512F, variant.cpp and state.cpp baseline (see
-# cmake/MpsVariant.cmake).
-mps_add_variant(ISA avx512)
