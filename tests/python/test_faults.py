@@ -308,6 +308,14 @@ def test_a_second_bench_on_the_same_directory_is_refused(mps_bin, run_mps, tmp_p
 
 # --- the whole pipeline under SIGKILL -------------------------------------------------------
 
+def record_count(runs: pathlib.Path) -> int:
+    """Complete records in runs.jsonl so far (0 before the directory exists)."""
+    try:
+        return runs.read_text().count("\n")
+    except FileNotFoundError:
+        return 0
+
+
 def test_bench_killed_at_20_random_points_then_resumed_holds_every_record_once(mps_bin, tmp_path):
     rng = random.Random(20261220)  # fixed: the same kill points every time
     out = tmp_path / "r"
@@ -318,15 +326,24 @@ def test_bench_killed_at_20_random_points_then_resumed_holds_every_record_once(m
         cmd = ["bench", "--resume", str(out)] if out.exists() else ["bench", *args, "--out", str(out)]
         proc = subprocess.Popen([str(mps_bin), *cmd], env=env(), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
         # Start-up (machine context, calibration) takes about a second: the first kills land
-        # while the directory is being made, the others anywhere.
+        # while the directory is being made; the others after 0-2 more records than the last
+        # kill left, and a random moment after that, so the kill points spread over the run
+        # however fast or loaded the host is.
+        runs = out / "runs.jsonl"
         try:
-            proc.wait(timeout=rng.uniform(0.01, 0.5) if kill < 3 else rng.uniform(0.05, 3.0))
+            if kill < 3:
+                proc.wait(timeout=rng.uniform(0.01, 0.5))
+            else:
+                target = record_count(runs) + rng.randint(0, 2)
+                deadline = time.time() + 120
+                while record_count(runs) < target and proc.poll() is None and time.time() < deadline:
+                    time.sleep(0.01)
+                proc.wait(timeout=rng.uniform(0.0, 0.5))
             _, err = proc.communicate()
             pytest.fail(f"the plan finished after {kill} kills (make it longer): {err}")
         except subprocess.TimeoutExpired:
             proc.kill()  # SIGKILL: no handler, no clean-up
             proc.communicate()
-        runs = out / "runs.jsonl"
         if out.exists():  # it appears whole or not at all
             assert {"plan.json", "context.json", "runs.jsonl"} <= {p.name for p in out.iterdir()}
         phases.append("no directory" if not out.exists() else f"{len(runs.read_text().splitlines())} records")

@@ -8,10 +8,9 @@
 namespace mps::aosoa_avx512 {
 namespace {
 
-template <class State>
+// L: the lanes' element type; R: the precision of per-particle results.
+template <class State, class L = typename State::Lane, class R = typename State::Result>
 void collision_on(State& s) {
-  using L = typename State::Lane;
-  using R = typename State::Result;
   constexpr int kLanes = State::kLanes;
   const Params& p = s.params;
   const L mass = collision_mass(static_cast<L>(p.collision_coefficient), static_cast<L>(p.density),

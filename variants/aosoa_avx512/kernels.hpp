@@ -4,34 +4,16 @@
 #pragma once
 
 #include "variants/aosoa_avx512/state.hpp"
+#include "variants/common/state_overloads.hpp"
 
 namespace mps::aosoa_avx512 {
 
-// Plain overloads, one per state (template instances would be weak symbols, which an AVX-512
-// object must not define: see tests/check_isa_isolation.sh).
-#define MPS_DECLARE_AOSOA_KERNEL(id)            \
-  void id(AosoaState& s);                       \
-  void id(AosoaFloatState<FloatMode::fp32>& s); \
-  void id(AosoaFloatState<FloatMode::mixed>& s);
-MPS_DECLARE_AOSOA_KERNEL(viscosity)
-MPS_DECLARE_AOSOA_KERNEL(update1)
-MPS_DECLARE_AOSOA_KERNEL(collision)
-MPS_DECLARE_AOSOA_KERNEL(pressure)
-MPS_DECLARE_AOSOA_KERNEL(pressure_gradient)
-MPS_DECLARE_AOSOA_KERNEL(update2)
+#define MPS_DECLARE_AOSOA_KERNEL(id) MPS_DECLARE_FOR_STATES(id, AosoaState, AosoaFloatState)
+MPS_LAYOUT_KERNELS(MPS_DECLARE_AOSOA_KERNEL)
 #undef MPS_DECLARE_AOSOA_KERNEL
 
 // Each kernel's .cpp writes id_on<State> once, lane type and precision taken from the state
 // (State::Lane, State::Result), and defines the three overloads with this.
-#define MPS_DEFINE_AOSOA_KERNEL(id)               \
-  void id(AosoaState& s) {                        \
-    id##_on(s);                                   \
-  }                                               \
-  void id(AosoaFloatState<FloatMode::fp32>& s) {  \
-    id##_on(s);                                   \
-  }                                               \
-  void id(AosoaFloatState<FloatMode::mixed>& s) { \
-    id##_on(s);                                   \
-  }
+#define MPS_DEFINE_AOSOA_KERNEL(id) MPS_DEFINE_FOR_STATES(id, AosoaState, AosoaFloatState)
 
 }  // namespace mps::aosoa_avx512

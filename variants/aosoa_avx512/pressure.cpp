@@ -8,10 +8,9 @@
 namespace mps::aosoa_avx512 {
 namespace {
 
-template <class State>
+// L: the lanes' element type; R: the precision of per-particle results.
+template <class State, class L = typename State::Lane, class R = typename State::Result>
 void pressure_on(State& s) {
-  using L = typename State::Lane;
-  using R = typename State::Result;
   const Params& p = s.params;
   store_pressures(s, [&](int i) {
     const L ni = simd::number_density(static_cast<L>(p.re), static_cast<L>(p.re2), [&](auto&& add) {

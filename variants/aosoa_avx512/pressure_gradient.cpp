@@ -7,10 +7,9 @@
 namespace mps::aosoa_avx512 {
 namespace {
 
-template <class State>
+// L: the lanes' element type; R: the precision of per-particle results.
+template <class State, class L = typename State::Lane, class R = typename State::Result>
 void pressure_gradient_on(State& s) {
-  using L = typename State::Lane;
-  using R = typename State::Result;
   const Params& p = s.params;
   const R inv_density = static_cast<R>(1.0 / p.density), A3 = static_cast<R>(p.A3);
   const L* prs = s.block_prs.data();

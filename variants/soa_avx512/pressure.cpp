@@ -7,10 +7,9 @@
 namespace mps::soa_avx512 {
 namespace {
 
-template <class State>
+// L: the lanes' element type; R: the precision of per-particle results.
+template <class State, class L = typename State::Lane, class R = typename State::Result>
 void pressure_on(State& s) {
-  using L = typename State::Lane;
-  using R = typename State::Result;
   const Params& p = s.params;
   store_soa_pressures(s, [&](int i) {
     const L ni = simd::number_density(static_cast<L>(p.re), static_cast<L>(p.re2),
