@@ -4,7 +4,9 @@
 A restructuring of a variant must move no bit: each configuration this CPU runs (variant,
 Highway target, threads 1 and 2, the default tuning) is run for the table's step count and
 its checksum compared with the committed one. A configuration the CPU cannot run is listed,
-not run; one it runs but the table lacks is an error (record it with --record).
+not run. One it runs but the table lacks (a CPU kind the table has not met yet) is listed as
+unrecorded and held to the one check that needs no table: its checksum is the same at every
+thread count, as every variant's is; --strict makes it an error, --record adds it.
 
   tests/bit_identity.py --mps build/mps --steps 100            # check the 100-step rows
   tests/bit_identity.py --mps build/mps --steps 2000 --record  # add rows this CPU can fill
@@ -13,7 +15,8 @@ not run; one it runs but the table lacks is an error (record it with --record).
 best target (a few minutes); `make test-bits STEPS=2000` every 2,000-step row (about half an
 hour on 2 cores: aos_serial and aos_omp take five minutes a run).
 
-Exit status: 0 all equal, 1 a checksum differs or is missing, 2 bad use or a run failed.
+Exit status: 0 all equal, 1 a checksum differs (or, with --strict, is missing), 2 bad use or a
+run failed.
 """
 
 from __future__ import annotations
@@ -125,6 +128,8 @@ def main() -> int:
     ap.add_argument("--record", action="store_true",
                     help="add the rows the table lacks (never replaces a committed row)")
     ap.add_argument("--source", default="", help="--record: where the rows come from")
+    ap.add_argument("--strict", action="store_true",
+                    help="a configuration the table lacks is an error, not only listed")
     args = ap.parse_args()
     if args.steps < 1:
         ap.error("--steps must be at least 1")
@@ -134,7 +139,8 @@ def main() -> int:
     listing = json.loads(subprocess.run([args.mps, "list", "--json"], check=True,
                                         capture_output=True, text=True).stdout)
     highway = {v["name"] for v in listing["variants"] if v.get("targets")}
-    failures, recorded = 0, 0
+    differs, recorded = 0, 0
+    unrecorded: list[tuple[str, str, int]] = []
     checksums = run_checksums(args.mps, args.scene, args.steps, runnable, highway)
     for variant, target, threads in runnable:
         key = (args.scene, args.steps, variant, target, threads)
@@ -143,7 +149,7 @@ def main() -> int:
         if key in rows:
             want = rows[key][0]
             status = "ok" if got == want else "DIFFERS"
-            failures += got != want
+            differs += got != want
             print(f"{status:8} {label}: {got}" + ("" if got == want else f" (table: {want})"),
                   flush=True)
         elif args.record:
@@ -151,8 +157,18 @@ def main() -> int:
             recorded += 1
             print(f"recorded {label}: {got}", flush=True)
         else:
-            failures += 1
-            print(f"MISSING  {label}: {got} has no committed checksum (run with --record)",
+            unrecorded.append((variant, target, threads))
+            print(f"{'MISSING' if args.strict else 'unrecorded'} {label}: {got} has no committed "
+                  "checksum (run with --record)", flush=True)
+    # Without a row, the thread counts of one configuration must still agree with each other.
+    by_config: dict[tuple[str, str], set[str]] = {}
+    for variant, target, threads in unrecorded:
+        by_config.setdefault((variant, target), set()).add(checksums[(variant, target, threads)])
+    disagree = 0
+    for (variant, target), values in sorted(by_config.items()):
+        if len(values) > 1:
+            disagree += 1
+            print(f"DIFFERS  {variant}@{target}: thread counts disagree ({', '.join(sorted(values))})",
                   flush=True)
     if recorded:
         save_table(args.table, rows)
@@ -165,9 +181,12 @@ def main() -> int:
         print("not run on this CPU: " + "; ".join(skipped))
     if unrun:
         print("table rows not run here: " + ", ".join(unrun))
-    print(f"{len(runnable) - failures} of {len(runnable)} configurations equal the table"
-          + (f", {recorded} recorded" if recorded else ""))
-    return 1 if failures else 0
+    compared = len(runnable) - len(unrecorded)
+    print(f"{compared - differs} of {compared} configurations equal the table"
+          + (f", {recorded} recorded" if recorded else "")
+          + (f"; {len(unrecorded)} not in it (thread counts compared with each other: record them"
+             " on this CPU with --record)" if unrecorded else ""))
+    return 1 if differs or disagree or (args.strict and unrecorded) else 0
 
 
 if __name__ == "__main__":
