@@ -20,21 +20,19 @@ constexpr KernelFunctions<AosState> kFunctions = kernel_functions<AosState>({
 }  // namespace
 
 std::vector<VariantEntry> aos_omp_entries() {
-  VariantEntry e{};
-  e.info = {"aos_omp",
-            "AoS",
-            "OpenMP",
-            "scalar",
-            "fp64",
-            "The paper's loop-parallel-only method: the textbook AoS code under omp parallel for.",
-            true};
-  e.info.speed_rank = 5;
-  e.make = &table_factory<AosState, kFunctions, true>;
-  e.availability = [] { return Availability{}; };
-  e.sharing[index(Kernel::bucket)] = "serial, as in the textbook: a serial fraction";
-  e.sharing[index(Kernel::relocate)] = "none: the AoS layout walks the linked lists directly";
-  describe_defaults(e, kFunctions);
-  return {e};
+  return {table_entry<AosState, kFunctions>(
+      {.name = "aos_omp",
+       .layout = "AoS",
+       .parallelism = "OpenMP",
+       .isa = "scalar",
+       .precision = "fp64",
+       .description =
+           "The paper's loop-parallel-only method: the textbook AoS code under omp parallel for.",
+       .tunable = true,
+       .speed_rank = 5},
+      runs_everywhere,
+      {{Kernel::bucket, "serial, as in the textbook: a serial fraction"},
+       {Kernel::relocate, "none: the AoS layout walks the linked lists directly"}})};
 }
 
 }  // namespace mps

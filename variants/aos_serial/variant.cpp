@@ -20,20 +20,18 @@ constexpr KernelFunctions<AosState> kFunctions = kernel_functions<AosState>({
 }  // namespace
 
 std::vector<VariantEntry> aos_serial_entries() {
-  VariantEntry e{};
-  e.info = {"aos_serial",
-            "AoS",
-            "serial",
-            "scalar",
-            "fp64",
-            "Reference: the textbook's EMPS code as it is, AoS, linked-list buckets, one thread.",
-            false};
-  e.info.speed_rank = 6;
-  e.make = &table_factory<AosState, kFunctions, false>;
-  e.availability = [] { return Availability{}; };
-  e.sharing[index(Kernel::relocate)] = "none: the AoS layout walks the linked lists directly";
-  describe_defaults(e, kFunctions);
-  return {e};
+  return {table_entry<AosState, kFunctions>(
+      {.name = "aos_serial",
+       .layout = "AoS",
+       .parallelism = "serial",
+       .isa = "scalar",
+       .precision = "fp64",
+       .description =
+           "Reference: the textbook's EMPS code as it is, AoS, linked-list buckets, one thread.",
+       .tunable = false,
+       .speed_rank = 6},
+      runs_everywhere,
+      {{Kernel::relocate, "none: the AoS layout walks the linked lists directly"}})};
 }
 
 }  // namespace mps

@@ -23,31 +23,28 @@ constexpr KernelFunctions<State> kFunctions = kernel_functions<State>({
 
 template <class State>
 VariantEntry aosoa_entry(std::string_view name, std::string_view precision,
-                         std::string_view description) {
-  VariantEntry e{};
-  e.info = {name, "AoSoA", "OpenMP", "AVX-512F", precision, description, true};
-  e.make = &table_factory<State, kFunctions<State>, true>;
-  e.availability = avx512f_availability;
-  describe_aosoa_sharing(e);
-  describe_defaults(e, kFunctions<State>);
-  return e;
+                         std::string_view description, int speed_rank) {
+  return table_entry<State, kFunctions<State>>(
+      {name, "AoSoA", "OpenMP", "AVX-512F", precision, description, true, false, kDefaultTuning,
+       speed_rank},
+      avx512f_availability, kAosoaNotes, {});
 }
 
 }  // namespace
 
 std::vector<VariantEntry> aosoa_avx512_entries() {
-  VariantEntry fp64 = aosoa_entry<AosoaState>(
-      "aosoa_avx512", "fp64",
-      "The paper's method: each bucket relocated into AoSoA blocks of 8, AVX-512F loads.");
-  fp64.info.speed_rank = 3;
-  return {fp64,
-          aosoa_entry<AosoaFloatState<FloatMode::fp32>>(
-              "aosoa_avx512_fp32", "fp32",
-              "aosoa_avx512 in blocks of 16 floats, the whole state in float."),
-          aosoa_entry<AosoaFloatState<FloatMode::mixed>>(
-              "aosoa_avx512_mixed", "mixed",
-              "aosoa_avx512 in blocks of 16 floats relative to each bucket's corner, state in "
-              "double.")};
+  return {
+      aosoa_entry<AosoaState>(
+          "aosoa_avx512", "fp64",
+          "The paper's method: each bucket relocated into AoSoA blocks of 8, AVX-512F loads.", 3),
+      aosoa_entry<AosoaFloatState<FloatMode::fp32>>(
+          "aosoa_avx512_fp32", "fp32",
+          "aosoa_avx512 in blocks of 16 floats, the whole state in float.", 100),
+      aosoa_entry<AosoaFloatState<FloatMode::mixed>>(
+          "aosoa_avx512_mixed", "mixed",
+          "aosoa_avx512 in blocks of 16 floats relative to each bucket's corner, state in "
+          "double.",
+          100)};
 }
 
 }  // namespace mps

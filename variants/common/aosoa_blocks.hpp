@@ -6,6 +6,8 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
+#include <array>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -13,6 +15,7 @@
 
 #include "kernels/params.hpp"
 #include "kernels/particles.hpp"
+#include "variants/common/table_solver.hpp"
 #include "variants/solver.hpp"
 
 namespace mps {
@@ -103,12 +106,12 @@ std::vector<std::pair<std::string, double>> slot_counters(const State& s) {
 }
 
 // What the AoSoA variants' registry entries say of the kernels they do not vectorise.
-inline void describe_aosoa_sharing(VariantEntry& e) {
-  e.sharing[index(Kernel::bucket)] = "serial: bucket of each particle and counts";
-  e.sharing[index(Kernel::relocate)] = "serial, as the paper's Figure 3";
-  e.sharing[index(Kernel::update1)] = "plain per-particle loop, mirrored into the slots";
-  e.sharing[index(Kernel::update2)] = "plain per-particle loop, mirrored into the slots";
-}
+inline constexpr std::array<KernelNote, 4> kAosoaNotes{{
+    {Kernel::bucket, "serial: bucket of each particle and counts"},
+    {Kernel::relocate, "serial, as the paper's Figure 3"},
+    {Kernel::update1, "plain per-particle loop, mirrored into the slots"},
+    {Kernel::update2, "plain per-particle loop, mirrored into the slots"},
+}};
 
 }  // namespace
 }  // namespace mps

@@ -56,16 +56,15 @@ std::size_t hwy_dispatch_index(std::int64_t bit) {
   return chosen.GetIndex();
 }
 
-void set_hwy_availability(VariantEntry& e) {
-  e.availability = [] {
-    return runnable_hwy_targets().empty() ? Availability{false, "no Highway target runs here"}
-                                          : Availability{};
-  };
-  e.targets = [] {
-    std::vector<std::string> names;
-    for (const HwyTarget& t : runnable_hwy_targets()) names.push_back(t.name);
-    return names;
-  };
+Availability hwy_availability() {
+  return runnable_hwy_targets().empty() ? Availability{false, "no Highway target runs here"}
+                                        : Availability{};
+}
+
+std::vector<std::string> hwy_target_names() {
+  std::vector<std::string> names;
+  for (const HwyTarget& t : runnable_hwy_targets()) names.push_back(t.name);
+  return names;
 }
 
 }  // namespace mps

@@ -24,7 +24,9 @@ std::vector<HwyTarget> compiled_hwy_targets();
 HwyTarget choose_hwy_target(const std::string& isa);
 // Its index in an HWY_EXPORT table of this build.
 std::size_t hwy_dispatch_index(std::int64_t bit);
-// A Highway variant's availability (some target runs here) and its runnable targets' names.
-void set_hwy_availability(VariantEntry& e);
+// A Highway variant's availability (some target runs here) and its runnable targets' names,
+// for VariantEntry::availability and VariantEntry::targets.
+Availability hwy_availability();
+std::vector<std::string> hwy_target_names();
 
 }  // namespace mps

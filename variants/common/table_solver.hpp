@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <initializer_list>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -134,6 +135,40 @@ std::unique_ptr<Solver> make_table_solver(const Params& p, SolverOptions o, bool
 template <class State, const KernelFunctions<State>& F, bool Tunable>
 std::unique_ptr<Solver> table_factory(const Params& p, const SolverOptions& o) {
   return make_table_solver<State>(p, o, Tunable, F);
+}
+
+// A kernel's registry note (VariantEntry::sharing).
+struct KernelNote {
+  Kernel kernel;
+  std::string_view note;
+};
+
+inline Availability runs_everywhere() {
+  return {};
+}
+
+// The registry entry of a variant over kernel table F: its line in `mps list`, its factory, whether
+// this CPU runs it, and the notes on the kernels it shares or folds into others: a family's
+// shared notes, then the variant's own (which win); the defaults' notes fill the kernels F
+// leaves to TableSolver.
+template <class State, const KernelFunctions<State>& F>
+VariantEntry table_entry(const VariantInfo& info, Availability (*availability)(),
+                         std::span<const KernelNote> shared,
+                         std::initializer_list<KernelNote> own) {
+  VariantEntry e{};
+  e.info = info;
+  e.make = info.tunable ? &table_factory<State, F, true> : &table_factory<State, F, false>;
+  e.availability = availability;
+  for (const KernelNote& n : shared) e.sharing[index(n.kernel)] = n.note;
+  for (const KernelNote& n : own) e.sharing[index(n.kernel)] = n.note;
+  describe_defaults(e, F);
+  return e;
+}
+
+template <class State, const KernelFunctions<State>& F>
+VariantEntry table_entry(const VariantInfo& info, Availability (*availability)(),
+                         std::initializer_list<KernelNote> own = {}) {
+  return table_entry<State, F>(info, availability, {}, own);
 }
 
 }  // namespace mps

@@ -1,6 +1,7 @@
 // nlist_hwy: registry entry (baseline code; the kernels run on the Highway target chosen when a
 // solver is made: the best this CPU runs, or the one asked for).
 #include "variants/common/hwy_targets.hpp"
+#include "variants/common/list_notes.hpp"
 #include "variants/common/table_solver.hpp"
 #include "variants/nlist_hwy/kernels.hpp"
 
@@ -22,34 +23,24 @@ constexpr KernelFunctions<NlistHwyState> kFunctions = kernel_functions<NlistHwyS
 }  // namespace
 
 std::vector<VariantEntry> nlist_hwy_entries() {
-  VariantEntry e{};
-  e.info = {
-      "nlist_hwy",
-      "SoA+list",
-      "OpenMP",
-      "Highway",
-      "fp64",
-      "nlist_avx512's algorithm in Google Highway, every target compiled, one chosen at run time.",
-      true};
-  e.info.affinity = true;
-  e.info.speed_rank = 2;
-  e.info.default_tuning = Tuning{Schedule::affinity, 0};
-  e.make = &table_factory<NlistHwyState, kFunctions, true>;
-  set_hwy_availability(e);
-  e.sharing[index(Kernel::bucket)] = "in sort: only at the first step (a run sorts in update1)";
-  e.sharing[index(Kernel::relocate)] =
-      "in list_build: the first step's build, then the check of update2's moves against the skin";
-  e.sharing[index(Kernel::update1)] =
-      "in sort: the move is made in the sort's first pass; the lists then built where the fluid is";
-  e.sharing[index(Kernel::sort)] = "stable counting sort by kind and bucket (walls sorted once)";
-  e.sharing[index(Kernel::list_build)] =
-      "padded lists on float vectors, bucket by bucket; a new sort and build once a list can miss "
-      "a pair";
-  e.sharing[index(Kernel::collision)] =
-      "one lane per particle over the padded lists; also sums the number densities for pressure";
-  e.sharing[index(Kernel::pressure)] =
-      "in collision: the number densities come from collision's walk; here the equation of state";
-  describe_defaults(e, kFunctions);
+  VariantEntry e = table_entry<NlistHwyState, kFunctions>(
+      {.name = "nlist_hwy",
+       .layout = "SoA+list",
+       .parallelism = "OpenMP",
+       .isa = "Highway",
+       .precision = "fp64",
+       .description = "nlist_avx512's algorithm in Google Highway, every target compiled, one "
+                      "chosen at run time.",
+       .tunable = true,
+       .affinity = true,
+       .default_tuning = Tuning{Schedule::affinity, 0},
+       .speed_rank = 2},
+      hwy_availability, kOwnListNotes,
+      {{Kernel::sort, "stable counting sort by kind and bucket (walls sorted once)"},
+       {Kernel::list_build,
+        "padded lists on float vectors, bucket by bucket; a new sort and build once a list can "
+        "miss a pair"}});
+  e.targets = hwy_target_names;
   return {e};
 }
 

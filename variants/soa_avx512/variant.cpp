@@ -22,36 +22,34 @@ constexpr KernelFunctions<State> kFunctions = kernel_functions<State>({
 
 template <class State>
 VariantEntry soa_entry(std::string_view name, std::string_view precision,
-                       std::string_view description, std::string_view updates) {
-  VariantEntry e{};
-  e.info = {name, "SoA", "OpenMP", "AVX-512F", precision, description, true};
-  e.make = &table_factory<State, kFunctions<State>, true>;
-  e.availability = avx512f_availability;
-  e.sharing[index(Kernel::bucket)] = "serial counting sort";
-  e.sharing[index(Kernel::relocate)] = "none: the SoA layout gathers through the cell list";
-  e.sharing[index(Kernel::update1)] = updates;
-  e.sharing[index(Kernel::update2)] = updates;
-  describe_defaults(e, kFunctions<State>);
-  return e;
+                       std::string_view description, std::string_view updates, int speed_rank) {
+  return table_entry<State, kFunctions<State>>(
+      {name, "SoA", "OpenMP", "AVX-512F", precision, description, true, false, kDefaultTuning,
+       speed_rank},
+      avx512f_availability,
+      {{Kernel::bucket, "serial counting sort"},
+       {Kernel::relocate, "none: the SoA layout gathers through the cell list"},
+       {Kernel::update1, updates},
+       {Kernel::update2, updates}});
 }
 
 }  // namespace
 
 std::vector<VariantEntry> soa_avx512_entries() {
-  VariantEntry fp64 = soa_entry<SoaState>(
-      "soa_avx512", "fp64",
-      "Structure of arrays and a counting-sort cell list, neighbour loops on 8 double lanes.",
-      "plain per-particle loop (no intrinsics needed)");
-  fp64.info.speed_rank = 4;
-  constexpr std::string_view mirrored = "plain per-particle loop, mirrored into the float copies";
-  return {fp64,
-          soa_entry<SoaFloatState<FloatMode::fp32>>(
-              "soa_avx512_fp32", "fp32", "soa_avx512 on 16 float lanes, the whole state in float.",
-              mirrored),
-          soa_entry<SoaFloatState<FloatMode::mixed>>(
-              "soa_avx512_mixed", "mixed",
-              "soa_avx512 on 16 float lanes, positions relative to particle i, state in double.",
-              mirrored)};
+  constexpr std::string_view plain = "plain per-particle loop (no intrinsics needed)",
+                             mirrored = "plain per-particle loop, mirrored into the float copies";
+  return {
+      soa_entry<SoaState>(
+          "soa_avx512", "fp64",
+          "Structure of arrays and a counting-sort cell list, neighbour loops on 8 double lanes.",
+          plain, 4),
+      soa_entry<SoaFloatState<FloatMode::fp32>>(
+          "soa_avx512_fp32", "fp32", "soa_avx512 on 16 float lanes, the whole state in float.",
+          mirrored, 100),
+      soa_entry<SoaFloatState<FloatMode::mixed>>(
+          "soa_avx512_mixed", "mixed",
+          "soa_avx512 on 16 float lanes, positions relative to particle i, state in double.",
+          mirrored, 100)};
 }
 
 }  // namespace mps
