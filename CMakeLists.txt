@@ -22,6 +22,12 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HWY REQUIRED IMPORTED_TARGET libhwy>=1.0)
+# Highway targets left out of every Highway translation unit, as "HWY_SSSE3|HWY_AVX3": the
+# sanitizer build keeps only what the CPU runs, one target a vector width (Makefile).
+set(MPS_HWY_DISABLED_TARGETS "" CACHE STRING "Highway targets not compiled (HWY_X|HWY_Y)")
+if(MPS_HWY_DISABLED_TARGETS)
+  add_compile_definitions("HWY_DISABLED_TARGETS=(${MPS_HWY_DISABLED_TARGETS})")
+endif()
 find_library(LIKWID_LIBRARY likwid)
 find_path(LIKWID_INCLUDE_DIR likwid-marker.h)
 

@@ -91,11 +91,18 @@ test-arm64: deps-arm64 $(ARM64_BUILD)/build.ninja
 # so an out-of-bounds AoSoA write cannot hide; bucket capacity 8 forces the overflow path;
 # then a short run of every SIMD variant this CPU can run. On a CPU without AVX-512 the AVX-512
 # folders are left out of this build (see MPS_AVX512_VARIANTS in CMakeLists.txt).
+# The build is -O1 with assertions on (the list variants' phase checks included), and holds the
+# Highway targets this CPU runs at each vector width once: not AVX3 or AVX3_DL where the CPU
+# cannot run them, nor SSSE3 (128-bit lanes, as SSE4): half the compile time of every target.
 ASAN_BUILD ?= build-asan
-SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+SANITIZE_FLAGS := -O1 -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+HAS_AVX512F := $(shell grep -qw avx512f /proc/cpuinfo && echo yes)
+HAS_AVX3_DL := $(shell grep -qw avx512vbmi2 /proc/cpuinfo && echo yes)
+SANITIZE_HWY_OFF := HWY_SSSE3$(if $(HAS_AVX512F),,|HWY_AVX3)$(if $(HAS_AVX3_DL),,|HWY_AVX3_DL)
 sanitize: deps
-	cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=$(SANITIZE_FLAGS)" \
-	  -DMPS_AVX512_VARIANTS=$(if $(shell grep -qw avx512f /proc/cpuinfo && echo yes),ON,OFF)
+	cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS=$(SANITIZE_FLAGS)" \
+	  "-DMPS_HWY_DISABLED_TARGETS=$(SANITIZE_HWY_OFF)" \
+	  -DMPS_AVX512_VARIANTS=$(if $(HAS_AVX512F),ON,OFF)
 	cmake --build $(ASAN_BUILD) -j $(JOBS) --target mps mps_tests
 	$(ASAN_BUILD)/tests/mps_tests --gtest_filter='AllVariants*:Check.*:Relocation.*:Buckets.*:StabilityGuard.*:Extremes.*'
 	MPS_NO_PROGRESS=1 $(ASAN_BUILD)/mps check --scene hydrostatic --steps 10 --threads 1,2 --tunings dynamic,64 static

@@ -16,8 +16,11 @@ target_compile_definitions(mps_tests PRIVATE MPS_BINARY="$<TARGET_FILE:mps>")
 add_dependencies(mps_tests mps)
 gtest_discover_tests(mps_tests DISCOVERY_TIMEOUT 60)
 
-# The physics validation with fewer experimental points (same bounds): about a minute.
-add_test(NAME validate_quick COMMAND mps validate --quick)
+# The physics validation with fewer experimental points (same bounds), run by nlist_hwy, the
+# fp64 variant every CPU runs fastest: it agrees with aos_serial to about 1e-13 (the Check tests
+# hold every variant to aos_serial), so the scheme is validated in a quarter of aos_serial's
+# time. `mps validate` alone validates aos_serial.
+add_test(NAME validate_quick COMMAND mps validate --quick --variant nlist_hwy)
 set_tests_properties(validate_quick PROPERTIES ENVIRONMENT "MPS_NO_PROGRESS=1" TIMEOUT 600 COST 1000)
 # The ISA isolation tests (isa_isolation_mps_variant_<folder>) come with each variant folder
 # (cmake/MpsVariant.cmake).
