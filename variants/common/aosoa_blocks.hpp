@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <array>
-#include <array>
 #include <string>
 #include <type_traits>
 #include <utility>
