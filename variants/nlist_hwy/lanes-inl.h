@@ -32,9 +32,13 @@ using DI32 = hn::Rebind<int32_t, D>;  // the lists' int32 indices, N of them
 using V = hn::Vec<D>;
 using M = hn::Mask<D>;
 
+// The lanes below are written for any tag of at most 8 doubles (D here; cluster_hwy's 4-lane
+// tag).
+
 // The N lanes from p, of which `have` (>= 1) exist.
-HWY_INLINE V load_lanes(const double* p, int have) {
-  const D d;
+template <class Tag = D>
+HWY_INLINE hn::Vec<Tag> load_lanes(const double* p, int have) {
+  const Tag d;
   const int n = static_cast<int>(hn::Lanes(d));
   if (have >= n) return hn::LoadU(d, p);
   HWY_ALIGN double part[8] = {0};
@@ -44,8 +48,9 @@ HWY_INLINE V load_lanes(const double* p, int have) {
 
 // Stores the lanes of m (only lanes below `have` can be set) and touches no other: the lanes
 // next to them may be another thread's (Highway's BlendedStore is a masked store, or lane by lane).
-HWY_INLINE void store_lanes(V v, M m, double* p, int have) {
-  const D d;
+template <class Vec>
+HWY_INLINE void store_lanes(Vec v, hn::Mask<hn::DFromV<Vec>> m, double* p, int have) {
+  const hn::DFromV<Vec> d;
   const int n = static_cast<int>(hn::Lanes(d));
   if (have >= n) {
     hn::BlendedStore(v, m, d, p);
@@ -60,8 +65,9 @@ HWY_INLINE void store_lanes(V v, M m, double* p, int have) {
 }
 
 // The lanes of `bits` (lane l of the vector: bit l) as a mask.
-HWY_INLINE M mask_of(unsigned bits) {
-  const D d;
+template <class Tag = D>
+HWY_INLINE hn::Mask<Tag> mask_of(unsigned bits) {
+  const Tag d;
   const uint8_t byte[8] = {static_cast<uint8_t>(bits), 0, 0, 0, 0, 0, 0, 0};
   return hn::LoadMaskBits(d, byte);
 }
@@ -113,8 +119,9 @@ HWY_INLINE V inverse_distance(V dist2) {
 }
 
 // weight_from_inverse: re (1/r) - 1 (the caller masks the cutoff).
-HWY_INLINE V weight_from_inverse(V inv, V re) {
-  return hn::Sub(hn::Mul(re, inv), hn::Set(D(), 1.0));
+template <class Vec>
+HWY_INLINE Vec weight_from_inverse(Vec inv, Vec re) {
+  return hn::Sub(hn::Mul(re, inv), hn::Set(hn::DFromV<Vec>(), 1.0));
 }
 
 // One slot of the padded lists for the N lanes from particle k (lanes l0 .. l0 + N - 1 of its
