@@ -21,48 +21,33 @@ void collision_on(ClusterHwyState& s) {
   for_fluid(s, [&](int k) { ax[k] = ay[k] = az[k] = 0.0; });
   start_densities(s);
   double* const density = s.fluid_density.data();
-  for_each_i_cluster(s, [&](int c, const int* fj, int nf, const int* wj, int nw) HWY_ATTR {
+  for_each_i_row(s, [&](const IRow& i, const int* fj, int nf, const int* wj, int nw) HWY_ATTR {
     const D4 d;
-    const ICluster ic = i_cluster(s, c);
-    if (!ic.rows) return;
     const V4 re = hn::Set(d, p.re), re2 = hn::Set(d, p.re2), rlim2 = hn::Set(d, p.rlim2),
              cm = hn::Set(d, mass), zero = hn::Zero(d);
-    ISums<4> sums;  // removals x, y, z; number density
-    V4 uj = zero, vj = zero, wj_ = zero, rx = zero, ry = zero, rz = zero, nj = zero;
-    for_each_pair_row(
-        s, c, ic, fj, nf, wj, nw,
-        [&](const JPiece& j, bool) HWY_ATTR {
-          uj = load_piece(j, s.u.data()), vj = load_piece(j, s.v.data()),
-          wj_ = load_piece(j, s.w.data());
-          rx = ry = rz = nj = zero;
-        },
-        [&](const JPiece& j, int r, M4 live, V4 dx, V4 dy, V4 dz, V4 dist2, V4 inv, bool) HWY_ATTR {
-          add_density(sums, 3, j, r, live, dist2, inv, re, re2, nj);
-          M4 m = hn::And(live, hn::Lt(dist2, rlim2));
-          if (hn::AllFalse(d, m)) return;
-          // collision_pair lane by lane (du = u_i - u_j): f symmetric in i and j.
-          const int k = ic.first + r;
-          const V4 du = hn::Sub(hn::Set(d, s.u[k]), uj), dv = hn::Sub(hn::Set(d, s.v[k]), vj),
-                   dw = hn::Sub(hn::Set(d, s.w[k]), wj_);
-          V4 f = hn::Add(hn::Add(hn::Mul(du, dx), hn::Mul(dv, dy)), hn::Mul(dw, dz));
-          m = hn::And(m, hn::Gt(f, zero));
-          if (hn::AllFalse(d, m)) return;
-          f = hn::Mul(f, hn::Div(cm, dist2));
-          const V4 tx = hn::Mul(dx, f), ty = hn::Mul(dy, f), tz = hn::Mul(dz, f);
-          sums.add(0, r, j.l0, m, tx), sums.add(1, r, j.l0, m, ty), sums.add(2, r, j.l0, m, tz);
-          rx = hn::IfThenElse(m, hn::Sub(rx, tx), rx), ry = hn::IfThenElse(m, hn::Sub(ry, ty), ry),
-          rz = hn::IfThenElse(m, hn::Sub(rz, tz), rz);
-        },
-        [&](const JPiece& j, bool wall) HWY_ATTR {
-          add_to_piece(j, nj, density);
-          if (wall) return;
-          add_to_piece(j, rx, ax), add_to_piece(j, ry, ay), add_to_piece(j, rz, az);
-        });
-    for (unsigned rows = ic.rows; rows; rows &= rows - 1) {
-      const int r = __builtin_ctz(rows), k = ic.first + r;
-      ax[k] += sums.total(0, r), ay[k] += sums.total(1, r), az[k] += sums.total(2, r);
-      density[k] += sums.total(3, r);
-    }
+    const V4 ui = hn::Set(d, s.u[i.k]), vi = hn::Set(d, s.v[i.k]), wi = hn::Set(d, s.w[i.k]);
+    RowSums<4> sums;  // removals x, y, z; number density
+    for_each_pair(s, i, fj, nf, wj, nw,
+                  [&](const JPiece& j, M4 live, V4 dx, V4 dy, V4 dz, V4 dist2, V4 inv,
+                      bool wall) MPS_INLINE_LAMBDA {
+                    add_density(sums, 3, j, live, dist2, inv, re, re2, density);
+                    M4 m = hn::And(live, hn::Lt(dist2, rlim2));
+                    if (hn::AllFalse(d, m)) return;  // rare: pairs closer than rlim
+                    // collision_pair lane by lane (du = u_i - u_j): f symmetric in i and j.
+                    const V4 du = hn::Sub(ui, load_piece(j, s.u.data())),
+                             dv = hn::Sub(vi, load_piece(j, s.v.data())),
+                             dw = hn::Sub(wi, load_piece(j, s.w.data()));
+                    V4 f = hn::Add(hn::Add(hn::Mul(du, dx), hn::Mul(dv, dy)), hn::Mul(dw, dz));
+                    m = hn::And(m, hn::Gt(f, zero));
+                    f = hn::Mul(f, hn::Div(cm, dist2));
+                    const V4 tx = hn::Mul(dx, f), ty = hn::Mul(dy, f), tz = hn::Mul(dz, f);
+                    sums.add(0, j.l0, m, tx), sums.add(1, j.l0, m, ty), sums.add(2, j.l0, m, tz);
+                    if (wall) return;
+                    add_to_piece(j, m, hn::Neg(tx), ax), add_to_piece(j, m, hn::Neg(ty), ay),
+                        add_to_piece(j, m, hn::Neg(tz), az);
+                  });
+    ax[i.k] += sums.total(0), ay[i.k] += sums.total(1), az[i.k] += sums.total(2);
+    density[i.k] += sums.total(3);
   });
   // Every pair has read the old velocities: the new ones, and a = 0 again.
   for_fluid(s, [&](int k) {

@@ -25,15 +25,15 @@ inline void start_densities(ClusterHwyState& s) {
   for (int k = 0; k < n; ++k) density[k] = k < walls ? s.wall_density_sorted[k] : 0.0;
 }
 
-// One row's number-density term: w on the lanes of m within re, into row r's sum (quantity q)
-// and the piece's j sum nj.
+// One piece's number-density terms: w on the lanes of m within re, into i's sum (quantity q)
+// and to the j particles.
 template <int K>
-HWY_INLINE void add_density(ISums<K>& sums, int q, const JPiece& j, int r, M4 live, V4 dist2,
-                            V4 inv, V4 re, V4 re2, V4& nj) {
+HWY_INLINE void add_density(RowSums<K>& sums, int q, const JPiece& j, M4 live, V4 dist2, V4 inv,
+                            V4 re, V4 re2, double* density) {
   const M4 m = hn::And(live, hn::Lt(dist2, re2));
   const V4 w = weight_from_inverse(inv, re);
-  sums.add(q, r, j.l0, m, w);
-  nj = add_where(m, nj, w);
+  sums.add(q, j.l0, m, w);
+  add_to_piece(j, m, w, density);
 }
 
 }  // namespace

@@ -1,10 +1,11 @@
 // cluster_hwy list build, right after a sort: the clusters (clusters.cpp), then for each fluid
-// i-cluster the j-clusters it shares a pair within re + buffer with: the fluid clusters at or
-// after it in sorted order (its own row from itself on, the next row, the three rows above:
-// each pair of particles once) and the wall clusters of the 9 rows around it, over the buckets
-// along x from one before its first to one after its last. A bounding-box distance filters the
-// candidates; the 16 pair distances, one j vector per i row, decide (the pruned list: a cluster
-// pair is listed only when some pair of it is near). Timed as the list_build phase; the
+// particle (a row of its i-cluster) the j-clusters it has a pair within re + buffer with: the
+// fluid clusters at or after its own in sorted order (its own row of buckets from its own
+// cluster on, the next row, the three rows above: each pair of particles once) and the wall
+// clusters of the 9 rows around it, over the buckets along x from one before its cluster's
+// first to one after its last. The distance to a cluster's bounding box filters the candidates;
+// the 4 pair distances, one j vector, decide (the list pruned per i row: a cluster pair keeps
+// only the rows that meet it). Timed as the list_build phase; the
 // check of the list after a move rides along.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "variants/cluster_hwy/list_build.cpp"
@@ -22,7 +23,7 @@ namespace mps::cluster_hwy::HWY_NAMESPACE {
 namespace {
 
 struct Tally {
-  double pairs = 0, lanes = 0, in_range = 0;
+  double pairs = 0, lanes = 0, in_range = 0;  // listed (i, j-cluster) rows, their lanes
 };
 
 // The squared distance between the bounding boxes of clusters a and b.
@@ -37,68 +38,84 @@ HWY_INLINE double box_distance2(const ClusterHwyState& s, int a, int b) {
   return d2;
 }
 
-// Whether some pair of i-cluster c and j-cluster jc is within radius2 (for c with itself, the
-// pairs after each row); if so the lanes a walk evaluates for them and the pairs within re2 go
-// into the tally.
-HWY_INLINE bool near_pairs(const ClusterHwyState& s, int c, const ICluster& ic, int jc,
-                           double radius2, double re2, Tally& tally) {
+// The rows of i-cluster c (as bits) with a pair within radius2 of j-cluster jc (with c itself,
+// the pairs after each row); the lanes a walk evaluates for those rows and their pairs within re2
+// go into the tally.
+HWY_INLINE unsigned near_rows(const ClusterHwyState& s, int c, int jc, double radius2, double re2,
+                              Tally& tally) {
   const D4 d;
   const V4 r2 = hn::Set(d, radius2), e2 = hn::Set(d, re2);
+  const int first = s.cluster_first[c], count = s.cluster_count[c];
   const bool self = jc == c;
-  bool near = false;
-  double lanes = 0, in_range = 0;
+  unsigned rows = 0;
   for_each_piece(s, jc, [&](const JPiece& j, V4 xj, V4 yj, V4 zj) HWY_ATTR {
-    for (unsigned rows = ic.rows; rows; rows &= rows - 1) {
-      const int r = __builtin_ctz(rows);
+    for (int r = 0; r < count; ++r) {
       const unsigned bits = row_lanes(j, r, self);
       if (!bits) continue;
-      const V4 dx = hn::Sub(xj, hn::Set(d, ic.x[r])), dy = hn::Sub(yj, hn::Set(d, ic.y[r])),
-               dz = hn::Sub(zj, hn::Set(d, ic.z[r]));
+      const int k = first + r;
+      const V4 dx = hn::Sub(xj, hn::Set(d, s.x[k])), dy = hn::Sub(yj, hn::Set(d, s.y[k])),
+               dz = hn::Sub(zj, hn::Set(d, s.z[k]));
       const V4 d2 = hn::Add(hn::Add(hn::Mul(dx, dx), hn::Mul(dy, dy)), hn::Mul(dz, dz));
       const M4 live = mask_of<D4>(bits);
-      near = near || !hn::AllFalse(d, hn::And(live, hn::Lt(d2, r2)));
-      lanes += static_cast<double>(hn::Lanes(d));
-      in_range += static_cast<double>(hn::CountTrue(d, hn::And(live, hn::Lt(d2, e2))));
+      if (hn::AllFalse(d, hn::And(live, hn::Lt(d2, r2)))) continue;
+      rows |= 1u << r;
+      tally.lanes += static_cast<double>(hn::Lanes(d));
+      tally.in_range += static_cast<double>(hn::CountTrue(d, hn::And(live, hn::Lt(d2, e2))));
     }
   });
-  if (near) tally.pairs += 1, tally.lanes += lanes, tally.in_range += in_range;
-  return near;
+  return rows;
 }
 
-// The half list of the fluid i-clusters of row r.
-void list_row(ClusterHwyState& s, int r, Tally& tally) {
+// The half list of the fluid i particles of row `row` of buckets: entry kM q + r for row r of
+// its q-th fluid cluster (empty for rows past the cluster).
+void list_row(ClusterHwyState& s, int row, Tally& tally, std::vector<int> (&scratch)[kM]) {
   const Params& p = s.params;
   const double radius2 = s.list_radius2;
-  ClusterHwyState::RowList& list = s.row_lists[r];
-  const int first = s.row_fluid[r], n = s.row_fluid[r + 1] - first;
-  list.j.clear(), list.begin.assign(n + 1, 0), list.walls.assign(n, 0);
-  const auto consider = [&](int c, const ICluster& ic, int jc) HWY_ATTR {
-    if (box_distance2(s, c, jc) < radius2 && near_pairs(s, c, ic, jc, radius2, p.re2, tally))
-      list.j.push_back(jc);
-  };
+  ClusterHwyState::RowList& list = s.row_lists[row];
+  const int first = s.row_fluid[row], n = s.row_fluid[row + 1] - first;
+  list.j.clear(), list.begin.assign(kM * n + 1, 0), list.walls.assign(kM * n, 0);
+  std::vector<int> fluid_near, walls_near;  // the j-clusters whose boxes are near c's
   for (int q = 0; q < n; ++q) {
     const int c = first + q;
-    const ICluster ic = i_cluster(s, c);
     const BucketSpan span = bucket_span(s, c);
-    list.begin[q] = static_cast<int>(list.j.size());
-    // Fluid: its own row from itself, the next row, the three rows above (rows in sorted order).
+    fluid_near.clear(), walls_near.clear();
+    // Fluid: its own row of buckets from its own cluster, the next row, the three rows above
+    // (rows in sorted order). Walls: the 9 rows around it.
     constexpr int kForward[5][2] = {{0, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
     for (const auto& [dy, dz] : kForward) {
       const ClusterRange range =
-          clusters_over(s, true, r + dz * p.nby + dy, span.lo - 1, span.hi + 1);
+          clusters_over(s, true, row + dz * p.nby + dy, span.lo - 1, span.hi + 1);
       for (int jc = std::max(range.first, dy == 0 && dz == 0 ? c : range.first); jc < range.end;
            ++jc)
-        consider(c, ic, jc);
+        if (box_distance2(s, c, jc) < radius2) fluid_near.push_back(jc);
     }
-    list.walls[q] = static_cast<int>(list.j.size());
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy) {
         const ClusterRange range =
-            clusters_over(s, false, r + dz * p.nby + dy, span.lo - 1, span.hi + 1);
-        for (int jc = range.first; jc < range.end; ++jc) consider(c, ic, jc);
+            clusters_over(s, false, row + dz * p.nby + dy, span.lo - 1, span.hi + 1);
+        for (int jc = range.first; jc < range.end; ++jc)
+          if (box_distance2(s, c, jc) < radius2) walls_near.push_back(jc);
       }
+    // Each j-cluster near the box once for the cluster's rows, then each row's list.
+    std::vector<int>(&rows)[kM] = scratch;
+    for (auto& r : rows) r.clear();
+    int fluid_rows[kM] = {0};
+    for (const std::vector<int>* near : {&fluid_near, &walls_near}) {
+      for (int jc : *near)
+        for (unsigned bits = near_rows(s, c, jc, radius2, p.re2, tally); bits; bits &= bits - 1)
+          rows[__builtin_ctz(bits)].push_back(jc);
+      if (near == &fluid_near)
+        for (int r = 0; r < kM; ++r) fluid_rows[r] = static_cast<int>(rows[r].size());
+    }
+    for (int r = 0; r < kM; ++r) {
+      const int e = kM * q + r;
+      list.begin[e] = static_cast<int>(list.j.size());
+      list.walls[e] = list.begin[e] + fluid_rows[r];
+      list.j.insert(list.j.end(), rows[r].begin(), rows[r].end());
+      tally.pairs += static_cast<double>(rows[r].size());
+    }
   }
-  list.begin[n] = static_cast<int>(list.j.size());
+  list.begin[kM * n] = static_cast<int>(list.j.size());
 }
 
 }  // namespace
@@ -110,7 +127,8 @@ void build_cluster_lists_on(ClusterHwyState& s) {
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : pairs, lanes, in_range)
   for (int q = 0; q < rows; ++q) {
     Tally tally;
-    list_row(s, s.colour_rows[q], tally);
+    thread_local std::vector<int> scratch[kM];  // a row's j-clusters before its list
+    list_row(s, s.colour_rows[q], tally, scratch);
     pairs += tally.pairs, lanes += tally.lanes, in_range += tally.in_range;
   }
   s.listed_cluster_pairs += pairs, s.listed_lanes += lanes, s.listed_in_range += in_range;

@@ -16,22 +16,14 @@ namespace {
 void sum_number_densities(ClusterHwyState& s) {
   start_densities(s);
   double* const density = s.fluid_density.data();
-  for_each_i_cluster(s, [&](int c, const int* fj, int nf, const int* wj, int nw) HWY_ATTR {
-    const D4 d;
-    const ICluster ic = i_cluster(s, c);
-    if (!ic.rows) return;
-    const V4 re = hn::Set(d, s.params.re), re2 = hn::Set(d, s.params.re2);
-    ISums<1> sums;
-    V4 nj = hn::Zero(d);
-    for_each_pair_row(
-        s, c, ic, fj, nf, wj, nw, [&](const JPiece&, bool) HWY_ATTR { nj = hn::Zero(d); },
-        [&](const JPiece& j, int r, M4 live, V4, V4, V4, V4 dist2, V4 inv, bool)
-            HWY_ATTR { add_density(sums, 0, j, r, live, dist2, inv, re, re2, nj); },
-        [&](const JPiece& j, bool) HWY_ATTR { add_to_piece(j, nj, density); });
-    for (unsigned rows = ic.rows; rows; rows &= rows - 1) {
-      const int r = __builtin_ctz(rows);
-      density[ic.first + r] += sums.total(0, r);
-    }
+  for_each_i_row(s, [&](const IRow& i, const int* fj, int nf, const int* wj, int nw) HWY_ATTR {
+    const V4 re = hn::Set(D4(), s.params.re), re2 = hn::Set(D4(), s.params.re2);
+    RowSums<1> sums;
+    for_each_pair(
+        s, i, fj, nf, wj, nw,
+        [&](const JPiece& j, M4 live, V4, V4, V4, V4 dist2, V4 inv, bool)
+            MPS_INLINE_LAMBDA { add_density(sums, 0, j, live, dist2, inv, re, re2, density); });
+    density[i.k] += sums.total(0);
   });
   s.fluid_density_ready = true;
 }
