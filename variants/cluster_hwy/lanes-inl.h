@@ -104,7 +104,10 @@ template <int K>
 struct RowSums {
   HWY_ALIGN double lane[K][kM];
   RowSums() {
-    for (int q = 0; q < K; ++q) hn::Store(hn::Zero(D4()), D4(), lane[q]), (void)0;
+    const D4 d;
+    const int n = static_cast<int>(hn::Lanes(d));
+    for (int q = 0; q < K; ++q)
+      for (int l0 = 0; l0 < kM; l0 += n) hn::Store(hn::Zero(d), d, lane[q] + l0);
   }
   // Adds t to quantity q on the lanes of m (piece from lane l0).
   HWY_INLINE void add(int q, int l0, M4 m, V4 t) {

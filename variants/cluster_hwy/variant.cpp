@@ -24,12 +24,13 @@ constexpr KernelFunctions<ClusterHwyState> kFunctions = kernel_functions<Cluster
 std::vector<VariantEntry> cluster_hwy_entries() {
   VariantEntry e = table_entry<ClusterHwyState, kFunctions>(
       {.name = "cluster_hwy",
-       .layout = "SoA+clusters",
+       .layout = "SoA+cluster list",
        .parallelism = "OpenMP",
        .isa = "Highway",
        .precision = "fp64",
-       .description = "Cluster pairs (GROMACS nbnxm): clusters of 4, a half list with a buffer, "
-                      "each pair once, no gathers; Highway, one target chosen at run time.",
+       .description =
+           "Clusters of 4 (GROMACS nbnxm cluster pairs): a half list with a buffer, each "
+           "pair once, no gathers.",
        .tunable = true,
        .default_tuning = Tuning{Schedule::dynamic, 1}},
       hwy_availability,
