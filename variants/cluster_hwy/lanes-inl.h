@@ -40,15 +40,6 @@ constexpr int kM = ClusterHwyState::kClusterSize;
 #define MPS_INLINE_LAMBDA HWY_ATTR __attribute__((always_inline))
 #endif
 
-// 1 / r without the divider (a square root and a division take 12 cycles a vector on AVX2, most
-// of a pair's cost): the classic bit-shift guess of 1 / sqrt(r^2) (within 3.5 %) refined by four
-// Newton steps y <- y (3/2 - (r^2 / 2) y y), each squaring the error: within a few ulp. Integer
-// and IEEE operations only, no FMA: the same bits on every target. (Lanes out of range, r^2
-// infinite, come out NaN and are masked by the callers.)
-HWY_INLINE V4 inverse_distance(V4 dist2) {
-  return hn::Div(hn::Set(D4(), 1.0), hn::Sqrt(dist2));
-}
-
 // One piece of a j-cluster: lanes l0 .. l0 + N - 1, those of the cluster (`lanes`, as bits from
 // l0), their first sorted index and how many exist before the arrays end, their coordinates.
 struct JPiece {
@@ -57,7 +48,7 @@ struct JPiece {
   bool whole;  // every lane of the vector is the cluster's: stores need no mask
 };
 
-// f(piece, xj, yj, zj) for each piece of j-cluster c.
+// f(piece) for each piece of j-cluster c.
 template <class F>
 HWY_INLINE void for_each_piece(const ClusterHwyState& s, int c, F&& f) {
   const D4 d;
@@ -68,9 +59,7 @@ HWY_INLINE void for_each_piece(const ClusterHwyState& s, int c, F&& f) {
     const unsigned lanes = (bits >> l0) & all;
     if (!lanes) continue;
     const int k = first + l0, have = size - k;
-    const JPiece piece{k, have, l0, lanes, lanes == all && have >= n};
-    f(piece, load_lanes<D4>(s.x.data() + k, have), load_lanes<D4>(s.y.data() + k, have),
-      load_lanes<D4>(s.z.data() + k, have));
+    f(JPiece{k, have, l0, lanes, lanes == all && have >= n});
   }
 }
 
@@ -97,10 +86,23 @@ HWY_INLINE void add_to_piece(const JPiece& j, M4 m, V4 v, double* a) {
     store_lanes(sum, mask_of<D4>(j.lanes), a + j.k, j.have);
 }
 
-// An i particle's sums of K quantities, one per j lane, kept in memory (SVE vectors cannot sit
-// in arrays): each lane sums its terms in list order; the total adds the 4 lanes as
-// (0 + 1) + (2 + 3), the same on every target.
-template <int K>
+// v on the lanes of m where it is below held, else held: as the scalar `if (P < Pmin) Pmin = P`,
+// a NaN v is ignored.
+HWY_INLINE V4 lower(M4 m, V4 v, V4 held) {
+  return hn::IfThenElse(hn::And(m, hn::Lt(v, held)), v, held);
+}
+
+// An i particle's sums of K quantities, one per j lane: each lane sums its terms in list order;
+// the total adds the 4 lanes as (0 + 1) + (2 + 3), the same on every target. Where a j-cluster
+// is one vector (AVX2, AVX-512 at 256 bits) the sums are K vectors, kept in registers; elsewhere
+// (two or four pieces, or SVE, whose sizeless vectors cannot sit in arrays) in memory.
+#if HWY_HAVE_SCALABLE
+constexpr bool kOnePiece = false;
+#else
+constexpr bool kOnePiece = hn::MaxLanes(D4()) == kM;
+#endif
+
+template <int K, bool kInRegisters = kOnePiece>
 struct RowSums {
   HWY_ALIGN double lane[K][kM];
   RowSums() {
@@ -109,13 +111,46 @@ struct RowSums {
     for (int q = 0; q < K; ++q)
       for (int l0 = 0; l0 < kM; l0 += n) hn::Store(hn::Zero(d), d, lane[q] + l0);
   }
+  // Sets quantity q to v on every lane.
+  HWY_INLINE void start(int q, V4 v) {
+    const D4 d;
+    const int n = static_cast<int>(hn::Lanes(d));
+    for (int l0 = 0; l0 < kM; l0 += n) hn::Store(v, d, lane[q] + l0);
+  }
   // Adds t to quantity q on the lanes of m (piece from lane l0).
   HWY_INLINE void add(int q, int l0, M4 m, V4 t) {
     const D4 d;
     double* p = lane[q] + l0;
     hn::Store(add_where(m, hn::Load(d, p), t), d, p);
   }
+  // Lowers quantity q to v on the lanes of m where v is below it (a NaN v is ignored).
+  HWY_INLINE void lower(int q, int l0, M4 m, V4 v) {
+    const D4 d;
+    double* p = lane[q] + l0;
+    hn::Store(HWY_NAMESPACE::lower(m, v, hn::Load(d, p)), d, p);
+  }
+  const double* lanes(int q) const { return lane[q]; }
   double total(int q) const { return (lane[q][0] + lane[q][1]) + (lane[q][2] + lane[q][3]); }
+};
+
+template <int K>
+struct RowSums<K, true> {
+  V4 sum[K];
+  HWY_ALIGN mutable double out[kM];
+  RowSums() {
+    for (int q = 0; q < K; ++q) sum[q] = hn::Zero(D4());
+  }
+  HWY_INLINE void start(int q, V4 v) { sum[q] = v; }
+  HWY_INLINE void add(int q, int, M4 m, V4 t) { sum[q] = add_where(m, sum[q], t); }
+  HWY_INLINE void lower(int q, int, M4 m, V4 v) { sum[q] = HWY_NAMESPACE::lower(m, v, sum[q]); }
+  const double* lanes(int q) const {
+    hn::Store(sum[q], D4(), out);
+    return out;
+  }
+  double total(int q) const {
+    const double* l = lanes(q);
+    return (l[0] + l[1]) + (l[2] + l[3]);
+  }
 };
 
 // An i particle of the list: its sorted index, its cluster and row in it.
@@ -149,29 +184,59 @@ HWY_INLINE void for_each_i_row(ClusterHwyState& s, F&& f) {
 }
 
 // pair(piece, lanes, dx, dy, dz, dist2, 1/r, wall) for i particle i against each piece of its
-// j-clusters, fluid ones then walls (wall: true); d = x_j - x_i, dist2 floored; lanes: the
-// piece's (for i's own cluster those after i: each pair once).
+// j-clusters, in list order, fluid ones then walls (wall: true); d = x_j - x_i, dist2 floored;
+// lanes: the piece's (for i's own cluster those after i: each pair once). The pieces go in
+// batches of 4 whose geometry and 1/r come first, straight-line: a piece's chain (a square root,
+// then a division) is long, and only independent chains side by side keep the FP units busy.
 template <class Pair>
 HWY_INLINE void for_each_pair(const ClusterHwyState& s, const IRow& i, const int* fluid_js,
                               int fluid_count, const int* wall_js, int wall_count, Pair&& pair) {
   const D4 d;
-  const V4 floor2 = hn::Set(d, s.params.min_dist2);
+  const V4 floor2 = hn::Set(d, s.params.min_dist2), one = hn::Set(d, 1.0);
   const V4 xi = hn::Set(d, s.x[i.k]), yi = hn::Set(d, s.y[i.k]), zi = hn::Set(d, s.z[i.k]);
+  struct Entry {
+    JPiece j;
+    unsigned lanes;
+    bool wall;
+  };
+  Entry batch[4];
+  int held = 0;
+  const auto run = [&]() MPS_INLINE_LAMBDA {
+    // A short batch is padded with lane-less copies of its first piece (they change nothing).
+    for (int b = held; b < 4; ++b) batch[b] = batch[0], batch[b].lanes = 0;
+    const auto geometry = [&](const JPiece& j, V4& dx, V4& dy, V4& dz) MPS_INLINE_LAMBDA {
+      dx = hn::Sub(load_piece(j, s.x.data()), xi), dy = hn::Sub(load_piece(j, s.y.data()), yi),
+      dz = hn::Sub(load_piece(j, s.z.data()), zi);
+      return separation2(dx, dy, dz, floor2);
+    };
+    V4 dx0 = one, dy0 = one, dz0 = one, dx1 = one, dy1 = one, dz1 = one;
+    V4 dx2 = one, dy2 = one, dz2 = one, dx3 = one, dy3 = one, dz3 = one;
+    const V4 r0 = geometry(batch[0].j, dx0, dy0, dz0), r1 = geometry(batch[1].j, dx1, dy1, dz1),
+             r2 = geometry(batch[2].j, dx2, dy2, dz2), r3 = geometry(batch[3].j, dx3, dy3, dz3);
+    const V4 s0 = hn::Sqrt(r0), s1 = hn::Sqrt(r1), s2 = hn::Sqrt(r2), s3 = hn::Sqrt(r3);
+    const V4 i0 = hn::Div(one, s0), i1 = hn::Div(one, s1), i2 = hn::Div(one, s2),
+             i3 = hn::Div(one, s3);
+    pair(batch[0].j, mask_of<D4>(batch[0].lanes), dx0, dy0, dz0, r0, i0, batch[0].wall);
+    pair(batch[1].j, mask_of<D4>(batch[1].lanes), dx1, dy1, dz1, r1, i1, batch[1].wall);
+    pair(batch[2].j, mask_of<D4>(batch[2].lanes), dx2, dy2, dz2, r2, i2, batch[2].wall);
+    pair(batch[3].j, mask_of<D4>(batch[3].lanes), dx3, dy3, dz3, r3, i3, batch[3].wall);
+    held = 0;
+  };
   const auto walk = [&](const int* js, int count, bool wall) MPS_INLINE_LAMBDA {
     for (int e = 0; e < count; ++e) {
       const int jc = js[e];
       const bool self = jc == i.c;
-      for_each_piece(s, jc, [&](const JPiece& j, V4 xj, V4 yj, V4 zj) MPS_INLINE_LAMBDA {
+      for_each_piece(s, jc, [&](const JPiece& j) MPS_INLINE_LAMBDA {
         const unsigned lanes = row_lanes(j, i.r, self);
         if (!lanes) return;
-        const V4 dx = hn::Sub(xj, xi), dy = hn::Sub(yj, yi), dz = hn::Sub(zj, zi);
-        const V4 dist2 = separation2(dx, dy, dz, floor2);
-        pair(j, mask_of<D4>(lanes), dx, dy, dz, dist2, inverse_distance(dist2), wall);
+        batch[held++] = Entry{j, lanes, wall};
+        if (held == 4) run();
       });
     }
   };
   walk(fluid_js, fluid_count, false);
   walk(wall_js, wall_count, true);
+  if (held) run();
 }
 
 // Sets a[k] = 0 (or value(k)) for the fluid, in a parallel loop of its own.

@@ -48,7 +48,9 @@ HWY_INLINE unsigned near_rows(const ClusterHwyState& s, int c, int jc, double ra
   const int first = s.cluster_first[c], count = s.cluster_count[c];
   const bool self = jc == c;
   unsigned rows = 0;
-  for_each_piece(s, jc, [&](const JPiece& j, V4 xj, V4 yj, V4 zj) HWY_ATTR {
+  for_each_piece(s, jc, [&](const JPiece& j) HWY_ATTR {
+    const V4 xj = load_piece(j, s.x.data()), yj = load_piece(j, s.y.data()),
+             zj = load_piece(j, s.z.data());
     for (int r = 0; r < count; ++r) {
       const unsigned bits = row_lanes(j, r, self);
       if (!bits) continue;
@@ -57,9 +59,10 @@ HWY_INLINE unsigned near_rows(const ClusterHwyState& s, int c, int jc, double ra
                dz = hn::Sub(zj, hn::Set(d, s.z[k]));
       const V4 d2 = hn::Add(hn::Add(hn::Mul(dx, dx), hn::Mul(dy, dy)), hn::Mul(dz, dz));
       const M4 live = mask_of<D4>(bits);
-      if (hn::AllFalse(d, hn::And(live, hn::Lt(d2, r2)))) continue;
-      rows |= 1u << r;
-      tally.lanes += static_cast<double>(hn::Lanes(d));
+      // No branch on the test: about half the rows are near, unpredictably.
+      const unsigned near = !hn::AllFalse(d, hn::And(live, hn::Lt(d2, r2)));
+      rows |= near << r;
+      tally.lanes += static_cast<double>(near * hn::Lanes(d));
       tally.in_range += static_cast<double>(hn::CountTrue(d, hn::And(live, hn::Lt(d2, e2))));
     }
   });

@@ -13,15 +13,6 @@ namespace mps::cluster_hwy::HWY_NAMESPACE {
 
 using nlist_hwy::HWY_NAMESPACE::weight_from_inverse;
 
-namespace {
-
-// As the scalar `if (P < Pmin) Pmin = P`: a NaN P is ignored.
-HWY_INLINE V4 lower(M4 m, V4 p, V4 lowest) {
-  return hn::IfThenElse(hn::And(m, hn::Lt(p, lowest)), p, lowest);
-}
-
-}  // namespace
-
 void pressure_gradient_on(ClusterHwyState& s) {
   ensure_cluster_list(s);
   const Params& p = s.params;
@@ -38,14 +29,14 @@ void pressure_gradient_on(ClusterHwyState& s) {
   for_each_i_row(s, [&](const IRow& i, const int* fj, int nf, const int* wj, int nw) HWY_ATTR {
     const D4 d;
     const V4 re = hn::Set(d, p.re), re2 = hn::Set(d, p.re2), pi = hn::Set(d, prs[i.k]);
-    RowSums<6> sums;  // sum P_j g (x, y, z), sum g (x, y, z)
-    HWY_ALIGN double low[kM] = {prs[i.k], prs[i.k], prs[i.k], prs[i.k]};  // per j lane
+    RowSums<7> sums;  // sum P_j g (x, y, z), sum g (x, y, z), the lowest P_j seen
+    sums.start(6, pi);
     for_each_pair(s, i, fj, nf, wj, nw,
                   [&](const JPiece& j, M4 live, V4 dx, V4 dy, V4 dz, V4 dist2, V4 inv,
                       bool wall) MPS_INLINE_LAMBDA {
                     const M4 m = hn::And(live, hn::Lt(dist2, re2));
                     const V4 pj = load_piece(j, prs);
-                    hn::Store(lower(m, pj, hn::Load(d, low + j.l0)), d, low + j.l0);
+                    sums.lower(6, j.l0, m, pj);
                     const V4 q = hn::Mul(weight_from_inverse(inv, re), hn::Mul(inv, inv));
                     const V4 qx = hn::Mul(dx, q), qy = hn::Mul(dy, q), qz = hn::Mul(dz, q);
                     sums.add(0, j.l0, m, hn::Mul(qx, pj)), sums.add(1, j.l0, m, hn::Mul(qy, pj)),
@@ -64,6 +55,7 @@ void pressure_gradient_on(ClusterHwyState& s) {
     ax[i.k] += sums.total(0), ay[i.k] += sums.total(1), az[i.k] += sums.total(2);
     gx[i.k] += sums.total(3), gy[i.k] += sums.total(4), gz[i.k] += sums.total(5);
     double least = lowest[i.k];
+    const double* low = sums.lanes(6);
     for (int l = 0; l < kM; ++l) least = low[l] < least ? low[l] : least;
     lowest[i.k] = least;
   });
