@@ -184,44 +184,15 @@ HWY_INLINE void for_each_i_row(ClusterHwyState& s, F&& f) {
 }
 
 // pair(piece, lanes, dx, dy, dz, dist2, 1/r, wall) for i particle i against each piece of its
-// j-clusters, in list order, fluid ones then walls (wall: true); d = x_j - x_i, dist2 floored;
-// lanes: the piece's (for i's own cluster those after i: each pair once). The pieces go in
-// batches of 4 whose geometry and 1/r come first, straight-line: a piece's chain (a square root,
-// then a division) is long, and only independent chains side by side keep the FP units busy.
+// j-clusters, in list order, fluid ones then walls (wall: true); d = x_j - x_i, dist2 floored,
+// 1/r from a correctly rounded square root and division (no fused multiply-adds: the same bits
+// on every target); lanes: the piece's (for i's own cluster those after i: each pair once).
 template <class Pair>
 HWY_INLINE void for_each_pair(const ClusterHwyState& s, const IRow& i, const int* fluid_js,
                               int fluid_count, const int* wall_js, int wall_count, Pair&& pair) {
   const D4 d;
   const V4 floor2 = hn::Set(d, s.params.min_dist2), one = hn::Set(d, 1.0);
   const V4 xi = hn::Set(d, s.x[i.k]), yi = hn::Set(d, s.y[i.k]), zi = hn::Set(d, s.z[i.k]);
-  struct Entry {
-    JPiece j;
-    unsigned lanes;
-    bool wall;
-  };
-  Entry batch[4];
-  int held = 0;
-  const auto run = [&]() MPS_INLINE_LAMBDA {
-    // A short batch is padded with lane-less copies of its first piece (they change nothing).
-    for (int b = held; b < 4; ++b) batch[b] = batch[0], batch[b].lanes = 0;
-    const auto geometry = [&](const JPiece& j, V4& dx, V4& dy, V4& dz) MPS_INLINE_LAMBDA {
-      dx = hn::Sub(load_piece(j, s.x.data()), xi), dy = hn::Sub(load_piece(j, s.y.data()), yi),
-      dz = hn::Sub(load_piece(j, s.z.data()), zi);
-      return separation2(dx, dy, dz, floor2);
-    };
-    V4 dx0 = one, dy0 = one, dz0 = one, dx1 = one, dy1 = one, dz1 = one;
-    V4 dx2 = one, dy2 = one, dz2 = one, dx3 = one, dy3 = one, dz3 = one;
-    const V4 r0 = geometry(batch[0].j, dx0, dy0, dz0), r1 = geometry(batch[1].j, dx1, dy1, dz1),
-             r2 = geometry(batch[2].j, dx2, dy2, dz2), r3 = geometry(batch[3].j, dx3, dy3, dz3);
-    const V4 s0 = hn::Sqrt(r0), s1 = hn::Sqrt(r1), s2 = hn::Sqrt(r2), s3 = hn::Sqrt(r3);
-    const V4 i0 = hn::Div(one, s0), i1 = hn::Div(one, s1), i2 = hn::Div(one, s2),
-             i3 = hn::Div(one, s3);
-    pair(batch[0].j, mask_of<D4>(batch[0].lanes), dx0, dy0, dz0, r0, i0, batch[0].wall);
-    pair(batch[1].j, mask_of<D4>(batch[1].lanes), dx1, dy1, dz1, r1, i1, batch[1].wall);
-    pair(batch[2].j, mask_of<D4>(batch[2].lanes), dx2, dy2, dz2, r2, i2, batch[2].wall);
-    pair(batch[3].j, mask_of<D4>(batch[3].lanes), dx3, dy3, dz3, r3, i3, batch[3].wall);
-    held = 0;
-  };
   const auto walk = [&](const int* js, int count, bool wall) MPS_INLINE_LAMBDA {
     for (int e = 0; e < count; ++e) {
       const int jc = js[e];
@@ -229,14 +200,16 @@ HWY_INLINE void for_each_pair(const ClusterHwyState& s, const IRow& i, const int
       for_each_piece(s, jc, [&](const JPiece& j) MPS_INLINE_LAMBDA {
         const unsigned lanes = row_lanes(j, i.r, self);
         if (!lanes) return;
-        batch[held++] = Entry{j, lanes, wall};
-        if (held == 4) run();
+        const V4 dx = hn::Sub(load_piece(j, s.x.data()), xi),
+                 dy = hn::Sub(load_piece(j, s.y.data()), yi),
+                 dz = hn::Sub(load_piece(j, s.z.data()), zi);
+        const V4 dist2 = separation2(dx, dy, dz, floor2);
+        pair(j, mask_of<D4>(lanes), dx, dy, dz, dist2, hn::Div(one, hn::Sqrt(dist2)), wall);
       });
     }
   };
   walk(fluid_js, fluid_count, false);
   walk(wall_js, wall_count, true);
-  if (held) run();
 }
 
 // Sets a[k] = 0 (or value(k)) for the fluid, in a parallel loop of its own.
