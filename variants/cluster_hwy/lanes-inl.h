@@ -34,8 +34,8 @@ using nlist_hwy::HWY_NAMESPACE::store_lanes;
 
 constexpr int kM = ClusterHwyState::kClusterSize;
 
-// On the walks' lambdas: inlined, or gcc calls the pair terms out of line for every j-cluster
-// (and they are latency-bound: the call keeps consecutive j-clusters from overlapping).
+// On the walks' lambdas: inlined, or gcc 12 calls the pair terms out of line for every
+// j-cluster (forcing them inline took a 400-step viscosity from 2.8 to 1.8 s here).
 #ifndef MPS_INLINE_LAMBDA
 #define MPS_INLINE_LAMBDA HWY_ATTR __attribute__((always_inline))
 #endif

@@ -29,9 +29,11 @@ struct ClusterHwyState : NlistHwyState {
   std::vector<int> row_walls, row_fluid;
   // Each cluster's bounding box at the build.
   std::vector<std::array<double, 6>> box;  // x, y, z lows, then highs
-  // The half list, a row at a time: i-cluster row_fluid[r] + q has the fluid j-clusters
-  // j[begin[q] .. walls[q]) (itself first, then those after it in sorted order: each pair of
-  // particles once) and the wall j-clusters j[walls[q] .. begin[q + 1]).
+  // The half list, a row of buckets r at a time, pruned per i particle: particle m of i-cluster
+  // row_fluid[r] + q (entry e = 4 q + m) has the fluid j-clusters j[begin[e] .. walls[e]) (its
+  // own cluster first when it has a pair after m there, then clusters after it in sorted order:
+  // each pair of particles once) and the wall j-clusters j[walls[e] .. begin[e + 1]); rows past
+  // a cluster's count are empty.
   struct RowList {
     std::vector<int> j, begin, walls;
   };
