@@ -1,11 +1,11 @@
 """python -m analysis: report RESULTS_DIR | report --latest results/ | summary RESULTS_DIR |
-compare OLD NEW | quotes --check|--write FILE_OR_DIR..."""
+compare OLD NEW | quotes --check|--write FILE_OR_DIR... | cluster-lanes --info INFO SNAPSHOT..."""
 from __future__ import annotations
 
 import argparse
 import sys
 
-from analysis import compare, quotes, report, stats
+from analysis import cluster_lanes, compare, quotes, report, stats
 from analysis.results import ResultsError, latest, load
 
 
@@ -33,6 +33,10 @@ def main(argv=None) -> int:
     mode.add_argument("--write", action="store_true",
                       help="recompute every quote and table in place")
     quo.add_argument("paths", nargs="+", help="Markdown files, or folders searched for *.md")
+    lanes = sub.add_parser("cluster-lanes",
+                           help="a cluster-pair list's lanes for each pair within re, on snapshots")
+    lanes.add_argument("--info", required=True, help="the scene's `mps info --json` output")
+    lanes.add_argument("snapshots", nargs="+", help=".vtu frames (mps run --output)")
     args = parser.parse_args(argv)
     try:
         if args.command == "report":
@@ -42,6 +46,9 @@ def main(argv=None) -> int:
             return 0
         if args.command == "quotes":
             return quotes.run(args.paths, write=args.write)
+        if args.command == "cluster-lanes":
+            print(cluster_lanes.table(args.snapshots, args.info))
+            return 0
         if args.command == "summary":
             print("\n".join(stats.run_summary_lines(stats.run_summary(load(args.directory)))))
             return 0
