@@ -72,7 +72,7 @@ BITS_STEPS ?= 100
 test-bits: build
 	tests/bit_identity.py --mps $(BUILD)/mps --steps $(BITS_STEPS)
 	$(if $(filter 100,$(BITS_STEPS)),tests/bit_identity.py --mps $(BUILD)/mps --steps 2000 --best-target-only \
-	  --variants $$($(BUILD)/mps list --json | $(PYTHON) -c 'import json, sys; print(",".join(v["name"] for v in json.load(sys.stdin)["variants"] if "list" in v["layout"]))'))
+	  --variants $$($(BUILD)/mps list --json | $(PYTHON) -c 'import json, sys; print(",".join(v["name"] for v in json.load(sys.stdin)["variants"] if v["family"].startswith("nlist")))'))
 
 # The suite cross-compiled for aarch64 (cmake/aarch64-linux-gnu.cmake) into ARM64_BUILD and run
 # under qemu-user, once per emulated CPU: NEON only, then SVE at 128, 256 and 512 bits. Each

@@ -14,11 +14,16 @@ mps() { qemu-aarch64 "$build/mps" "$@"; }
 
 # The Highway variants' tests on an SVE CPU: the brute-force comparison at the targets named
 # (each target and each vector length once over the runs: the other variants are the same
-# scalar C++ as under NEON), the extremes, kernel benchmarks and list tests at the target
-# the CPU chooses. hwy_tests TARGET...
-hwy_tests() {
+# scalar C++ as under NEON); with hwy_tests, also the extremes, kernel benchmarks and list
+# tests at the target the CPU chooses (run at the widest SVE, and at NEON with every test: at
+# each of the three SVE widths they took 150 s more each, past CI's time budget).
+# hwy_brute_force TARGET..., hwy_tests TARGET...
+hwy_brute_force() {
   local IFS='|'
-  echo "^AllVariants/KernelsAgainstBruteForce\\..*@($*)\"|^Extremes\\.|^KernelBenchmarks\\.|^NeighbourList\\."
+  echo "^AllVariants/KernelsAgainstBruteForce\\..*@($*)\""
+}
+hwy_tests() {
+  echo "$(hwy_brute_force "$@")|^Extremes\\.|^KernelBenchmarks\\.|^NeighbourList\\."
 }
 # Too slow under emulation (half a minute or more each; `make test` runs them on x86-64) and not
 # about the instruction set: the physics validation, the whole-scene comparison of every variant
@@ -60,9 +65,9 @@ run max,sve=off NEON "$tunings" "-E $slow_tests"
 # SVE at 128, 256 and 512 bits: mps check of the Highway variants at every target the CPU runs
 # (SVE2_128 or SVE_256 or neither, SVE2, SVE, NEON; at 256 bits SVE_256 alone, the others run
 # at 128 and 512), and their tests: the brute force of SVE2_128 at 128 bits, SVE_256 at 256,
-# SVE2 and SVE at 512 (NEON's ran above).
+# SVE2 and SVE at 512 (NEON's ran above), the other Highway tests at 512.
 hwy=$(QEMU_CPU=max mps list --names simd | tr '\n' ' ')
-run max,sve128=on SVE2_128 "--variants $hwy $tunings" "-R $(hwy_tests SVE2_128)"
-run max,sve256=on SVE_256 "--variants $hwy $tunings --isa SVE_256" "-R $(hwy_tests SVE_256)"
+run max,sve128=on SVE2_128 "--variants $hwy $tunings" "-R $(hwy_brute_force SVE2_128)"
+run max,sve256=on SVE_256 "--variants $hwy $tunings --isa SVE_256" "-R $(hwy_brute_force SVE_256)"
 run max,sve512=on SVE2 "--variants $hwy $tunings" "-R $(hwy_tests SVE2 SVE)"
 echo "test-arm64 passed in $((SECONDS - start)) s under qemu-aarch64:$ran"

@@ -11,8 +11,8 @@ thread count, as every variant's is; --strict makes it an error, --record adds i
   tests/bit_identity.py --mps build/mps --steps 100            # check the 100-step rows
   tests/bit_identity.py --mps build/mps --steps 2000 --record  # add rows this CPU can fill
 
-`make test-bits` runs the 100-step rows and the 2,000-step rows of the list variants at their
-best target (a few minutes); `make test-bits STEPS=2000` every 2,000-step row (about half an
+`make test-bits` runs the 100-step rows and the 2,000-step rows of the neighbour-list
+variants (nlist_*) at their best target (a few minutes); `make test-bits STEPS=2000` every 2,000-step row (about half an
 hour on 2 cores: aos_serial and aos_omp take five minutes a run).
 
 Exit status: 0 all equal, 1 a checksum differs (or, with --strict, is missing), 2 bad use or a

@@ -133,6 +133,7 @@ struct RowSums {
   double total(int q) const { return (lane[q][0] + lane[q][1]) + (lane[q][2] + lane[q][3]); }
 };
 
+#if !HWY_HAVE_SCALABLE  // (SVE vectors cannot be array elements, even in a template unused)
 template <int K>
 struct RowSums<K, true> {
   V4 sum[K];
@@ -152,6 +153,7 @@ struct RowSums<K, true> {
     return (l[0] + l[1]) + (l[2] + l[3]);
   }
 };
+#endif
 
 // An i particle of the list: its sorted index, its cluster and row in it.
 struct IRow {
