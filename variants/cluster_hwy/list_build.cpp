@@ -71,13 +71,19 @@ HWY_INLINE unsigned near_rows(const ClusterHwyState& s, int c, int jc, double ra
 
 // The half list of the fluid i particles of row `row` of buckets: entry kM q + r for row r of
 // its q-th fluid cluster (empty for rows past the cluster).
-void list_row(ClusterHwyState& s, int row, Tally& tally, std::vector<int> (&scratch)[kM]) {
+// A thread's scratch for list_row: the j-clusters near a cluster's box, then each row's.
+struct RowScratch {
+  std::vector<int> fluid_near, walls_near, rows[kM];
+};
+
+void list_row(ClusterHwyState& s, int row, Tally& tally, RowScratch& scratch) {
   const Params& p = s.params;
   const double radius2 = s.list_radius2;
   ClusterHwyState::RowList& list = s.row_lists[row];
   const int first = s.row_fluid[row], n = s.row_fluid[row + 1] - first;
   list.j.clear(), list.begin.assign(kM * n + 1, 0), list.walls.assign(kM * n, 0);
-  std::vector<int> fluid_near, walls_near;  // the j-clusters whose boxes are near c's
+  std::vector<int>&fluid_near = scratch.fluid_near, &walls_near = scratch.walls_near;
+  std::vector<int>(&rows)[kM] = scratch.rows;
   for (int q = 0; q < n; ++q) {
     const int c = first + q;
     const BucketSpan span = bucket_span(s, c);
@@ -100,7 +106,6 @@ void list_row(ClusterHwyState& s, int row, Tally& tally, std::vector<int> (&scra
           if (box_distance2(s, c, jc) < radius2) walls_near.push_back(jc);
       }
     // Each j-cluster near the box once for the cluster's rows, then each row's list.
-    std::vector<int>(&rows)[kM] = scratch;
     for (auto& r : rows) r.clear();
     int fluid_rows[kM] = {0};
     for (const std::vector<int>* near : {&fluid_near, &walls_near}) {
@@ -130,7 +135,7 @@ void build_cluster_lists_on(ClusterHwyState& s) {
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : pairs, lanes, in_range)
   for (int q = 0; q < rows; ++q) {
     Tally tally;
-    thread_local std::vector<int> scratch[kM];  // a row's j-clusters before its list
+    thread_local RowScratch scratch;
     list_row(s, s.colour_rows[q], tally, scratch);
     pairs += tally.pairs, lanes += tally.lanes, in_range += tally.in_range;
   }
@@ -164,7 +169,6 @@ void ensure_cluster_list(ClusterHwyState& s) {
     ++s.steps_checked;
     return s.phase.lists_checked();
   }
-  ++s.list_rebuilds;
   nlist_hwy::sort_by_bucket(s, false);
   build_cluster_lists(s);
 }

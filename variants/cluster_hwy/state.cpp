@@ -17,7 +17,7 @@ void ClusterHwyState::load(const ParticleSet& s) {
   cluster_first.clear(), cluster_count.clear(), row_walls.clear(), row_fluid.clear();
   box.clear(), row_lists.clear(), colour_rows.clear(), colour_start.clear();
   listed_cluster_pairs = listed_lanes = listed_in_range = 0;
-  list_builds = list_rebuilds = steps_checked = 0;
+  list_builds = steps_checked = 0;
 }
 
 std::vector<std::pair<std::string, double>> ClusterHwyState::counters() const {
@@ -25,7 +25,6 @@ std::vector<std::pair<std::string, double>> ClusterHwyState::counters() const {
   const double per_build = builds > 0 ? 1.0 / builds : 0.0;
   return {
       {"cluster_list_builds", builds},
-      {"cluster_list_rebuilds_mid_step", static_cast<double>(list_rebuilds)},
       // Checks that kept the list, two a step (after update1 and update2), plus the builds.
       {"cluster_list_checks_per_build",
        builds > 0 ? (static_cast<double>(steps_checked) + builds) / builds : 0.0},
