@@ -189,7 +189,8 @@ HWY_INLINE void for_each_i_row(ClusterHwyState& s, F&& f) {
 // j-clusters, in list order, fluid ones then walls (wall: true); d = x_j - x_i, dist2 floored,
 // 1/r from a correctly rounded square root and division (no fused multiply-adds: the same bits
 // on every target); lanes: the piece's (for i's own cluster those after i: each pair once).
-template <class Pair>
+// kInverse false: no 1/r (0 passed), for walks that need only the distance.
+template <bool kInverse = true, class Pair>
 HWY_INLINE void for_each_pair(const ClusterHwyState& s, const IRow& i, const int* fluid_js,
                               int fluid_count, const int* wall_js, int wall_count, Pair&& pair) {
   const D4 d;
@@ -206,7 +207,8 @@ HWY_INLINE void for_each_pair(const ClusterHwyState& s, const IRow& i, const int
                  dy = hn::Sub(load_piece(j, s.y.data()), yi),
                  dz = hn::Sub(load_piece(j, s.z.data()), zi);
         const V4 dist2 = separation2(dx, dy, dz, floor2);
-        pair(j, mask_of<D4>(lanes), dx, dy, dz, dist2, hn::Div(one, hn::Sqrt(dist2)), wall);
+        pair(j, mask_of<D4>(lanes), dx, dy, dz, dist2,
+             kInverse ? hn::Div(one, hn::Sqrt(dist2)) : hn::Zero(d), wall);
       });
     }
   };

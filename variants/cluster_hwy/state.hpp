@@ -40,8 +40,8 @@ struct ClusterHwyState : NlistHwyState {
   std::vector<RowList> row_lists;
   // The rows holding fluid, by colour: colour_rows[colour_start[c] .. colour_start[c + 1]).
   std::vector<int> colour_rows, colour_start;
-  // The pressure gradient's sums besides a (in ax, ay, az): sum g_ij and the lowest P seen.
-  AlignedVector<double> gx, gy, gz, lowest;
+  // The pressure gradient's Pmin of each particle.
+  AlignedVector<double> lowest;
   // The j lanes a walk uses (0xF; 0x7 when a fault drops the last lane: fault.hpp).
   unsigned j_lanes = 0xF;
   // List statistics since load: pairs listed at each build, and those within re then.

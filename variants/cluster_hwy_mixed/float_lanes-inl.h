@@ -113,8 +113,9 @@ HWY_INLINE void add_density(const Pieces& j, MF live, VF dist2, VF inv, VF re, V
 // pair(pieces, live, dx, dy, dz, dist2, 1/r, wall) for i particle i against its j-clusters in
 // list order, as cluster_hwy's for_each_pair, two pieces a call where they fit: d = x_j - x_i in
 // float, dist2 floored, 1/r from the correctly rounded float square root and division (the same
-// bits on every target); live: the pieces' lanes the row meets.
-template <class Pair>
+// bits on every target); live: the pieces' lanes the row meets. kInverse false: no 1/r (0
+// passed), for walks that need only the distance.
+template <bool kInverse = true, class Pair>
 HWY_INLINE void for_each_float_pair(const ClusterHwyMixedState& s, const IRow& i,
                                     const int* fluid_js, int fluid_count, const int* wall_js,
                                     int wall_count, Pair&& pair) {
@@ -122,17 +123,17 @@ HWY_INLINE void for_each_float_pair(const ClusterHwyMixedState& s, const IRow& i
   const int half = static_cast<int>(hn::Lanes(DH()));
   const VF floor2 = hn::Set(d, static_cast<float>(s.params.min_dist2)), one = hn::Set(d, 1.0f);
   const VF xi = hn::Set(d, s.fx[i.k]), yi = hn::Set(d, s.fy[i.k]), zi = hn::Set(d, s.fz[i.k]);
-  const auto evaluate = [&](const JPiece& a, unsigned la, const JPiece& b, unsigned lb, bool wall)
-                            MPS_INLINE_LAMBDA {
-                              const M4 ma = fp64::mask_of<D4>(la), mb = fp64::mask_of<D4>(lb);
-                              const Pieces j{a, b, la, lb, ma, mb};
-                              const VF dx = hn::Sub(load_pieces(j, s.fx.data()), xi),
-                                       dy = hn::Sub(load_pieces(j, s.fy.data()), yi),
-                                       dz = hn::Sub(load_pieces(j, s.fz.data()), zi);
-                              const VF dist2 = fp64::separation2(dx, dy, dz, floor2);
-                              const MF live = fp64::mask_of<DF>(la | (lb << half));
-                              pair(j, live, dx, dy, dz, dist2, hn::Div(one, hn::Sqrt(dist2)), wall);
-                            };
+  const auto evaluate = [&](const JPiece& a, unsigned la, const JPiece& b, unsigned lb,
+                            bool wall) MPS_INLINE_LAMBDA {
+    const M4 ma = fp64::mask_of<D4>(la), mb = fp64::mask_of<D4>(lb);
+    const Pieces j{a, b, la, lb, ma, mb};
+    const VF dx = hn::Sub(load_pieces(j, s.fx.data()), xi),
+             dy = hn::Sub(load_pieces(j, s.fy.data()), yi),
+             dz = hn::Sub(load_pieces(j, s.fz.data()), zi);
+    const VF dist2 = fp64::separation2(dx, dy, dz, floor2);
+    const MF live = fp64::mask_of<DF>(la | (lb << half));
+    pair(j, live, dx, dy, dz, dist2, kInverse ? hn::Div(one, hn::Sqrt(dist2)) : hn::Zero(d), wall);
+  };
 #if MPS_CLUSTER_TWO_A_VECTOR
   // Two entries a step; each j-cluster one piece (for_each_piece's, at 4 lanes a vector).
   const int size = static_cast<int>(s.size());

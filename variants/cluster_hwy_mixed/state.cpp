@@ -10,7 +10,8 @@ void write_floats(ClusterHwyMixedState& s, Floats also) {
   const int n = static_cast<int>(s.size()), live = s.live;
   const std::size_t floats = static_cast<std::size_t>(n) + 8;
   if (s.fx.size() != floats) {
-    for (auto* a : {&s.fx, &s.fy, &s.fz, &s.fu, &s.fv, &s.fw, &s.fp}) a->assign(floats, 0.0f);
+    for (auto* a : {&s.fx, &s.fy, &s.fz, &s.fu, &s.fv, &s.fw, &s.fp, &s.fmin})
+      a->assign(floats, 0.0f);
     s.floats_built = -1;
   }
   const bool reordered = s.floats_built != s.list_builds;

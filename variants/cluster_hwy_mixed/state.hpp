@@ -12,6 +12,7 @@ struct ClusterHwyMixedState : ClusterHwyState {
   // rounded once from the double state (sized past the last particle by a vector: the walks
   // load a piece of a cluster whole).
   AlignedVector<float> fx, fy, fz, fu, fv, fw, fp;
+  AlignedVector<float> fmin;  // the pressure gradient's Pmin, as floats
   // The list build the floats' order is from (-1: unwritten), and whether the fluid's
   // coordinates in them are the double state's (the moves clear it).
   long floats_built = -1;
