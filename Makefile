@@ -89,8 +89,10 @@ test-arm64: deps-arm64 $(ARM64_BUILD)/build.ninja
 
 # The variant checks under AddressSanitizer and UBSan (valgrind cannot run AVX-512 code),
 # so an out-of-bounds AoSoA write cannot hide; bucket capacity 8 forces the overflow path;
-# then a short run of every SIMD variant this CPU can run. On a CPU without AVX-512 the AVX-512
-# folders are left out of this build (see MPS_AVX512_VARIANTS in CMakeLists.txt).
+# then a short run of every SIMD variant this CPU can run (the whole-scene comparison of every
+# variant is the two mps check lines: the tests' own one is left out). On a CPU without
+# AVX-512 the AVX-512 folders are left out of this build (see MPS_AVX512_VARIANTS in
+# CMakeLists.txt).
 # The build is -O1 with assertions on (the list variants' phase checks included), and holds the
 # Highway targets this CPU runs at each vector width once: not AVX3 or AVX3_DL where the CPU
 # cannot run them, nor SSSE3 (128-bit lanes, as SSE4): half the compile time of every target.
@@ -104,7 +106,7 @@ sanitize: deps
 	  "-DMPS_HWY_DISABLED_TARGETS=$(SANITIZE_HWY_OFF)" \
 	  -DMPS_AVX512_VARIANTS=$(if $(HAS_AVX512F),ON,OFF)
 	cmake --build $(ASAN_BUILD) -j $(JOBS) --target mps mps_tests
-	$(ASAN_BUILD)/tests/mps_tests --gtest_filter='AllVariants*:Check.*:Relocation.*:Buckets.*:StabilityGuard.*:Extremes.*'
+	$(ASAN_BUILD)/tests/mps_tests --gtest_filter='AllVariants*:Check.*:Relocation.*:Buckets.*:StabilityGuard.*:Extremes.*-Check.EveryAvailableVariantAgreesAtOneAndTwoThreads'
 	MPS_NO_PROGRESS=1 $(ASAN_BUILD)/mps check --scene hydrostatic --steps 10 --threads 1,2 --tunings dynamic,64 static
 	MPS_NO_PROGRESS=1 $(ASAN_BUILD)/mps check --scene hydrostatic --steps 10 --threads 2 --tunings dynamic,8 --bucket-capacity 8
 	for v in $$($(ASAN_BUILD)/mps list --names simd); do \

@@ -209,13 +209,14 @@ def roofline(results: Results) -> pd.DataFrame:
     model's arithmetic intensity (flops per byte), the modelled GFLOP/s per core, the roofline's
     attainable rate there (min(peak, bandwidth x intensity), per core) and the fraction of it.
     The model counts the textbook's work (27-bucket candidates), so a variant that skips work
-    shows as doing more of it per second."""
+    shows as doing more of it per second. A benchmark under 1 us a call timed no work (a list
+    kept while it holds, nothing rebuilt): it has no point on the roofline."""
     kb = results.kernel_benchmarks
     columns = ["kernel", "variant", "tuning", "threads", "intensity", "gflops_per_core", "attainable_gflops",
                "fraction"]
     if kb.empty or "bytes_per_second" not in kb or not (kb["bytes_per_second"] > 0).any():
         return pd.DataFrame(columns=columns)
-    rows = kb[(kb["flops_per_second"] > 0) & (kb["bytes_per_second"] > 0)]
+    rows = kb[(kb["flops_per_second"] > 0) & (kb["bytes_per_second"] > 0) & (kb["seconds"] >= 1e-6)]
     best = rows.loc[rows.groupby(["kernel", "variant", "threads"])["seconds"].idxmin()]
     peak, bandwidth = compute_ceiling_per_core(results), bandwidth_ceiling_per_core(results)
     out = best.assign(intensity=best["flops_per_second"] / best["bytes_per_second"],

@@ -2,6 +2,7 @@
 // a frozen dam-break state (dambreak_41352 at t = 0.3 s, made once by the reference, cached).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -144,6 +145,23 @@ bool folded_into_phases(const SolverChoice& choice, Kernel k) {
   return own < 3e-6 || (phases > 0.0 && own < 0.02 * (own + phases));
 }
 
+// Whether phase `phase` inside `call` works only now and then (a list kept until it expires):
+// called again as the benchmark calls it, it takes under 1 us at least once in 3 calls. Its
+// benchmark would time next to nothing, and Google Benchmark would iterate ever longer to fill
+// the minimum time; the full runs' rows hold its cost.
+bool phase_only_now_and_then(const SolverChoice& choice, Kernel phase, Kernel call) {
+  const std::unique_ptr<Solver> solver = solver_before(choice, call);
+  const auto snapshot = solver->clone();
+  double least = 1.0;
+  for (int n = 0; n < 3; ++n) {
+    if (drifts(call)) solver->assign(*snapshot);
+    KernelTimes times;
+    timed_run(*solver, call, times);
+    least = std::min(least, times.seconds[index(phase)]);
+  }
+  return least < 1e-6;
+}
+
 // Times `k` (a kernel, or a phase inside `call`) with manual time: a kernel's iteration time
 // leaves out the phases inside its call, a phase's is its own, as in a full run's rows.
 void run_kernel(benchmark::State& st, SolverChoice choice, Kernel k, Kernel call) {
@@ -194,6 +212,13 @@ int main(int argc, char** argv) {
         std::fprintf(stderr,
                      "mps_kernels: %s/%s not benchmarked: no work of its own there (see "
                      "its note in mps list)\n",
+                     std::string(k.name).c_str(), c.label().c_str());
+        continue;
+      }
+      if (k.phase && phase_only_now_and_then(c, k.id, *call)) {
+        std::fprintf(stderr,
+                     "mps_kernels: %s/%s not benchmarked: its work comes only in some steps "
+                     "(see the full runs' row)\n",
                      std::string(k.name).c_str(), c.label().c_str());
         continue;
       }

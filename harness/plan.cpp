@@ -16,6 +16,12 @@ bool every_tuning(const PlanRequest& q) {
                            : q.tunings == std::vector<std::string>{"all"};
 }
 
+// Each variant's own default tuning: asked for by "default", or by nothing outside check.
+bool each_default(const PlanRequest& q) {
+  return q.tunings.empty() ? !q.every_tuning_by_default
+                           : q.tunings == std::vector<std::string>{"default"};
+}
+
 // The tunings of one variant: a tuning only some variants implement (affinity) is left out
 // where absent, and noted.
 std::vector<std::string> tunings_for(const VariantEntry& v, const PlanRequest& q, Plan& plan) {
@@ -26,7 +32,7 @@ std::vector<std::string> tunings_for(const VariantEntry& v, const PlanRequest& q
     for (const Tuning& t : taken) out.push_back(t.name());
     return out;
   }
-  if (q.tunings.empty()) return {default_tuning_of(v.info).name()};
+  if (each_default(q)) return {default_tuning_of(v.info).name()};
   for (const std::string& name : q.tunings) {
     if (std::find(taken.begin(), taken.end(), *tuning_from_name(name)) == taken.end())
       plan.not_implemented.push_back(std::string(v.info.name) + "/" + name);
@@ -40,7 +46,7 @@ std::vector<std::string> tunings_for(const VariantEntry& v, const PlanRequest& q
 
 Plan make_plan(const PlanRequest& q) {
   for (const std::string& name : q.variants) resolve_choice(name, "", 1);  // unknown: BadInput
-  if (!every_tuning(q))
+  if (!every_tuning(q) && !each_default(q))
     for (const std::string& name : q.tunings)
       if (!tuning_from_name(name) || name == kSerialTuning.name())
         throw BadInput("unknown tuning '" + name + "' (see mps list)");

@@ -11,7 +11,8 @@ namespace mps {
 
 struct PlanRequest {
   std::vector<std::string> variants;     // empty: every variant this machine runs
-  std::vector<std::string> tunings;      // empty: see every_tuning_by_default; "all": every tuning
+  std::vector<std::string> tunings;      // empty: see every_tuning_by_default; "all": every
+                                         // tuning; "default": each variant's default
   std::vector<int> threads;              // serial variants run at 1 thread whatever the list
   std::vector<std::string> isas;         // dispatched variants' targets (empty: see every_target)
   bool every_tuning_by_default = false;  // check: every tuning; bench: each variant's default

@@ -30,8 +30,8 @@ hwy_tests() {
 # (mps check makes it on a small scene), the checker's own fault injections, the textbook
 # scene's bucket and determinism tests, the 40-step dam breaks of the precision tests.
 slow_tests='^validate_quick$|^Check\.EveryAvailableVariantAgreesAtOneAndTwoThreads$|^Check\.Flags|^Buckets\.EveryNeighbourIsACandidateInTheTextbookScene$|^Simulation\.DeterministicAndWallsStayFixed$|^Precision\.'
-# The OpenMP schedules are the same C++ on every processor: the Highway variants' default and
-# the paper's.
+# The OpenMP schedules are the same C++ on every processor: under NEON the Highway variants'
+# default and the paper's; under SVE each variant's default.
 tunings="--tunings affinity dynamic,64"
 start=$SECONDS
 ran=""
@@ -62,12 +62,14 @@ for v in json.load(sys.stdin)["variants"]:
 
 # NEON only: every variant built here, and every test but the slow ones.
 run max,sve=off NEON "$tunings" "-E $slow_tests"
-# SVE at 128, 256 and 512 bits: mps check of the Highway variants at every target the CPU runs
-# (SVE2_128 or SVE_256 or neither, SVE2, SVE, NEON; at 256 bits SVE_256 alone, the others run
-# at 128 and 512), and their tests: the brute force of SVE2_128 at 128 bits, SVE_256 at 256,
-# SVE2 and SVE at 512 (NEON's ran above), the other Highway tests at 512.
+# SVE at 128, 256 and 512 bits: mps check of the Highway variants at each SVE target the CPU
+# runs, each variant's default tuning (SVE2_128, SVE2 and SVE at 128 bits; SVE_256 alone at 256;
+# SVE2 and SVE at 512: NEON's code is the same at every vector length and ran above), and their
+# tests: the brute force of SVE2_128 at 128 bits, SVE_256 at 256, SVE2 and SVE at 512 (NEON's
+# ran above), the other Highway tests at 512.
 hwy=$(QEMU_CPU=max mps list --names simd | tr '\n' ' ')
-run max,sve128=on SVE2_128 "--variants $hwy $tunings" "-R $(hwy_brute_force SVE2_128)"
-run max,sve256=on SVE_256 "--variants $hwy $tunings --isa SVE_256" "-R $(hwy_brute_force SVE_256)"
-run max,sve512=on SVE2 "--variants $hwy $tunings" "-R $(hwy_tests SVE2 SVE)"
+sve="--variants $hwy --tunings default"
+run max,sve128=on SVE2_128 "$sve --isa SVE2_128,SVE2,SVE" "-R $(hwy_brute_force SVE2_128)"
+run max,sve256=on SVE_256 "$sve --isa SVE_256" "-R $(hwy_brute_force SVE_256)"
+run max,sve512=on SVE2 "$sve --isa SVE2,SVE" "-R $(hwy_tests SVE2 SVE)"
 echo "test-arm64 passed in $((SECONDS - start)) s under qemu-aarch64:$ran"

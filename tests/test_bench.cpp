@@ -56,6 +56,10 @@ TEST(Plan, DefaultsDifferForBenchAndCheck) {
   PlanRequest check = bench;
   check.every_tuning_by_default = true;
   EXPECT_EQ(make_plan(check).configurations.size(), tunings_of(*find_variant("aos_omp")).size());
+  check.tunings = {"default"};  // each variant's own, in check too
+  const Plan own = make_plan(check);
+  ASSERT_EQ(own.configurations.size(), 1u);
+  EXPECT_EQ(own.configurations[0].tuning.name(), one.configurations[0].tuning.name());
 }
 
 TEST(Plan, RefusesUnknownNames) {

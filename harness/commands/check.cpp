@@ -89,7 +89,8 @@ Command add_check(CLI::App& app) {
       ->check(kPositive);
   sub->add_option("--variants", a->variants, "variants (default: every available one)")
       ->delimiter(',');
-  sub->add_option("--tunings", a->tunings, "tunings, space separated (default: all)");
+  sub->add_option("--tunings", a->tunings,
+                  "tunings, space separated, or default (each variant's own) (default: all)");
   sub->add_option("--threads", a->threads, "thread counts (default: 1 and all cores)")
       ->delimiter(',')
       ->check(kPositive);

@@ -66,8 +66,8 @@ HWY_INLINE VF weight_in(MF m, VF inv, VF re) {
   return hn::IfThenElseZero(m, nlist_hwy::HWY_NAMESPACE::weight_from_inverse(inv, re));
 }
 
-// to(piece, lanes, term) for each piece of v: its lanes widened to double. Terms outside a
-// pair's cut-off are 0 (the walks zero them), so the lanes are the pieces' whole.
+// to(piece, lanes, term) for each piece of v: its lanes widened to double. Terms past a pair's
+// cut-off are 0 (the walks zero them), so the lanes are all those the row meets.
 template <class To>
 HWY_INLINE void widen(const Pieces& j, VF v, To&& to) {
   const D4 d;
