@@ -88,19 +88,21 @@ test-arm64: deps-arm64 $(ARM64_BUILD)/build.ninja
 	tests/arm64_qemu.sh $(ARM64_BUILD) $(JOBS)
 
 # The variant checks under AddressSanitizer and UBSan (valgrind cannot run AVX-512 code),
-# so an out-of-bounds AoSoA write cannot hide; bucket capacity 8 forces the overflow path;
+# so an out-of-bounds AoSoA write cannot hide; bucket capacity 8 forces the AoSoA variants'
+# overflow path (where one runs);
 # then a short run of every SIMD variant this CPU can run (the whole-scene comparison of every
 # variant is the two mps check lines: the tests' own one is left out). On a CPU without
 # AVX-512 the AVX-512 folders are left out of this build (see MPS_AVX512_VARIANTS in
 # CMakeLists.txt).
 # The build is -O1 with assertions on (the list variants' phase checks included), and holds the
-# Highway targets this CPU runs at each vector width once: not AVX3 or AVX3_DL where the CPU
-# cannot run them, nor SSSE3 (128-bit lanes, as SSE4): half the compile time of every target.
+# Highway targets this CPU runs at 256 and 512 bits and the scalar one: not AVX3 or AVX3_DL
+# where the CPU cannot run them, nor SSSE3 and SSE4 (128-bit lanes: `make test` runs them, and
+# test-arm64 NEON's): less than half the compile time of every target.
 ASAN_BUILD ?= build-asan
 SANITIZE_FLAGS := -O1 -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 HAS_AVX512F := $(shell grep -qw avx512f /proc/cpuinfo && echo yes)
 HAS_AVX3_DL := $(shell grep -qw avx512vbmi2 /proc/cpuinfo && echo yes)
-SANITIZE_HWY_OFF := HWY_SSSE3$(if $(HAS_AVX512F),,|HWY_AVX3)$(if $(HAS_AVX3_DL),,|HWY_AVX3_DL)
+SANITIZE_HWY_OFF := HWY_SSSE3|HWY_SSE4$(if $(HAS_AVX512F),,|HWY_AVX3)$(if $(HAS_AVX3_DL),,|HWY_AVX3_DL)
 sanitize: deps
 	cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS=$(SANITIZE_FLAGS)" \
 	  "-DMPS_HWY_DISABLED_TARGETS=$(SANITIZE_HWY_OFF)" \
@@ -108,7 +110,9 @@ sanitize: deps
 	cmake --build $(ASAN_BUILD) -j $(JOBS) --target mps mps_tests
 	$(ASAN_BUILD)/tests/mps_tests --gtest_filter='AllVariants*:Check.*:Relocation.*:Buckets.*:StabilityGuard.*:Extremes.*-Check.EveryAvailableVariantAgreesAtOneAndTwoThreads'
 	MPS_NO_PROGRESS=1 $(ASAN_BUILD)/mps check --scene hydrostatic --steps 10 --threads 1,2 --tunings dynamic,64 static
-	MPS_NO_PROGRESS=1 $(ASAN_BUILD)/mps check --scene hydrostatic --steps 10 --threads 2 --tunings dynamic,8 --bucket-capacity 8
+	@aosoa=$$($(ASAN_BUILD)/mps list --json | $(PYTHON) -c 'import json, sys; print(",".join(v["name"] for v in json.load(sys.stdin)["variants"] if v["layout"] == "AoSoA" and v["available"]))'); \
+	if [ -n "$$aosoa" ]; then set -x; MPS_NO_PROGRESS=1 $(ASAN_BUILD)/mps check --scene hydrostatic --steps 10 --threads 2 --tunings dynamic,8 --bucket-capacity 8 --variants $$aosoa; \
+	else echo "sanitize: no AoSoA variant runs here: no bucket-overflow check"; fi
 	for v in $$($(ASAN_BUILD)/mps list --names simd); do \
 	  MPS_NO_PROGRESS=1 $(ASAN_BUILD)/mps run --scene hydrostatic --steps 4 --every 2 --threads 2 \
 	    --variant $$v --output $(ASAN_BUILD)/sanitize-output/$$v > /dev/null || exit 1; done
@@ -174,12 +178,13 @@ figures: venv
 	$(VENV)/bin/python -m analysis report $(if $(RESULTS),$(RESULTS),--latest results)
 
 # CI's smoke run: every variant at 2 threads (aos_serial at 1), 50 steps, kernel benchmarks
-# of the default tunings with a short minimum time, into a temporary directory; then a check
+# of the paper's tuning at 2 threads (aos_serial's at 1) with a short minimum time, into a
+# temporary directory; then a check
 # that every record and the context are complete and valid, and the report drawn from them.
 bench-smoke: build venv
 	@dir=$$(mktemp -d)/smoke; \
 	MPS_NO_PROGRESS=1 $(BUILD)/mps bench --steps 50 --threads 2 --out $$dir && \
-	BUILD=$(BUILD) VENV_PYTHON=$(VENV)/bin/python harness/kernel_benchmarks.sh $$dir 0.005 0 '/(none|dynamic,64)/' && \
+	BUILD=$(BUILD) VENV_PYTHON=$(VENV)/bin/python harness/kernel_benchmarks.sh $$dir 0.005 0 '/(none/threads:1|dynamic,64/threads:2)/' && \
 	VENV_PYTHON=$(VENV)/bin/python harness/scaling_ceiling.sh $$dir 1 && \
 	$(VENV)/bin/python -m analysis.schema $$dir && \
 	$(VENV)/bin/python -m analysis report $$dir
