@@ -67,11 +67,13 @@ test: build venv
 # 2,000-step dam break of the list variants at their best target (about 2 minutes on 2 cores;
 # runs of t threads go cores / t at a time). BITS_STEPS=2000 checks every 2,000-step row instead
 # (about 25 minutes: aos_serial and aos_omp take 5 minutes a run); the AVX-512 rows are
-# checked only on a CPU with AVX-512.
+# checked only on a CPU with AVX-512. BITS_LONG=0 leaves out the 2,000-step rows of the default
+# (CI does, for its time budget).
 BITS_STEPS ?= 100
+BITS_LONG ?= 1
 test-bits: build
 	tests/bit_identity.py --mps $(BUILD)/mps --steps $(BITS_STEPS)
-	$(if $(filter 100,$(BITS_STEPS)),tests/bit_identity.py --mps $(BUILD)/mps --steps 2000 --best-target-only \
+	$(if $(and $(filter 100,$(BITS_STEPS)),$(filter 1,$(BITS_LONG))),tests/bit_identity.py --mps $(BUILD)/mps --steps 2000 --best-target-only \
 	  --variants $$($(BUILD)/mps list --json | $(PYTHON) -c 'import json, sys; print(",".join(v["name"] for v in json.load(sys.stdin)["variants"] if v["family"].startswith("nlist")))'))
 
 # The suite cross-compiled for aarch64 (cmake/aarch64-linux-gnu.cmake) into ARM64_BUILD and run
