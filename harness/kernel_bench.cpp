@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -126,39 +127,40 @@ std::unique_ptr<Solver> solver_before(const SolverChoice& choice, Kernel call) {
   return solver;
 }
 
+// Three calls of kernel `call` as the benchmark makes them (the state reset before each where
+// the call changes it), each call's times.
+std::array<KernelTimes, 3> three_calls(const SolverChoice& choice, Kernel call) {
+  const std::unique_ptr<Solver> solver = solver_before(choice, call);
+  const auto snapshot = solver->clone();
+  std::array<KernelTimes, 3> out{};
+  for (KernelTimes& times : out) {
+    if (drifts(call)) solver->assign(*snapshot);
+    timed_run(*solver, call, times);
+  }
+  return out;
+}
+
 // Whether kernel k of `choice`, called as the benchmark calls it, does next to nothing of its
 // own: under 1 us a call, or under 2 % of the call beside the phases timed in rows of their own
 // (kernels/phase.hpp). Such a row has no work to benchmark: its manual time would be about
 // zero, and Google Benchmark would iterate ever longer to fill the minimum time.
 bool folded_into_phases(const SolverChoice& choice, Kernel k) {
-  const std::unique_ptr<Solver> solver = solver_before(choice, k);
-  const auto snapshot = solver->clone();
-  KernelTimes times;
-  for (int call = 0; call < 3; ++call) {
-    if (drifts(k)) solver->assign(*snapshot);
-    timed_run(*solver, k, times);
+  double own = 0.0, phases = 0.0;
+  for (const KernelTimes& times : three_calls(choice, k)) {
+    own += times.seconds[index(k)];
+    for (const auto& info : kKernels)
+      if (info.phase) phases += times.seconds[index(info.id)];
   }
-  double phases = 0.0;
-  for (const auto& info : kKernels)
-    if (info.phase) phases += times.seconds[index(info.id)];
-  const double own = times.seconds[index(k)];
   return own < 3e-6 || (phases > 0.0 && own < 0.02 * (own + phases));
 }
 
 // Whether phase `phase` inside `call` works only now and then (a list kept until it expires):
-// called again as the benchmark calls it, it takes under 1 us at least once in 3 calls. Its
-// benchmark would time next to nothing, and Google Benchmark would iterate ever longer to fill
-// the minimum time; the full runs' rows hold its cost.
+// it takes under 1 us in at least one of three calls. Its benchmark would time next to
+// nothing, as above; the full runs' rows hold its cost.
 bool phase_only_now_and_then(const SolverChoice& choice, Kernel phase, Kernel call) {
-  const std::unique_ptr<Solver> solver = solver_before(choice, call);
-  const auto snapshot = solver->clone();
   double least = 1.0;
-  for (int n = 0; n < 3; ++n) {
-    if (drifts(call)) solver->assign(*snapshot);
-    KernelTimes times;
-    timed_run(*solver, call, times);
+  for (const KernelTimes& times : three_calls(choice, call))
     least = std::min(least, times.seconds[index(phase)]);
-  }
   return least < 1e-6;
 }
 
