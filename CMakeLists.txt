@@ -104,9 +104,24 @@ endif()
 list(JOIN MPS_NOT_BUILT_VARIANTS " " MPS_NOT_BUILT_VARIANTS)
 configure_file(harness/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/build_info.hpp @ONLY)
 
-add_library(mps_variants STATIC variants/registry.cpp)
+# MPI (Open MPI from Debian) for the hybrid variant; without it, variants/common/mpi_world.cpp is
+# one rank and nlist_hwy_mpi reports itself unavailable. The sanitizer and cross builds go
+# without (-DMPS_MPI=OFF).
+option(MPS_MPI "build the hybrid MPI variant with MPI" ON)
+if(MPS_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
+add_library(mps_variants STATIC variants/registry.cpp variants/common/mpi_world.cpp)
 target_include_directories(mps_variants PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(mps_variants PUBLIC mps_core ${variant_targets})
+if(MPS_MPI AND MPI_CXX_FOUND)
+  message(STATUS "MPI: ${MPI_CXX_LIBRARY_VERSION_STRING}")
+  set_source_files_properties(variants/common/mpi_world.cpp PROPERTIES COMPILE_DEFINITIONS
+                              MPS_HAVE_MPI=1)
+  target_link_libraries(mps_variants PUBLIC MPI::MPI_CXX)
+else()
+  message(STATUS "MPI not found or off: nlist_hwy_mpi is built as one rank and unavailable")
+endif()
 
 # Harness: timers, the time-step loop, output, validation, the CLI.
 add_library(mps_harness STATIC

@@ -6,7 +6,8 @@ VENV := .venv
 JOBS ?= $(shell nproc)
 # Debian 12 packages the suite builds and runs with.
 APT_PACKAGES := cmake ninja-build g++ make pkg-config libgtest-dev libbenchmark-dev \
-  libeigen3-dev likwid nlohmann-json3-dev libcli11-dev libhwy-dev python3-venv clang-format libbenchmark-tools
+  libeigen3-dev likwid nlohmann-json3-dev libcli11-dev libhwy-dev python3-venv clang-format libbenchmark-tools \
+  openmpi-bin libopenmpi-dev
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 STAMP := $(shell date -u +%Y%m%d-%H%M%S)-$(shell hostname -s)
 
@@ -80,10 +81,10 @@ test-bits: build
 # under qemu-user, once per emulated CPU: NEON only, then SVE at 128, 256 and 512 bits. Each
 # time `mps check` on a small scene (hydrostatic, 10 steps, 1 and 2 threads) and the tests that
 # fit (tests/arm64_qemu.sh says which), and a check that every Highway variant chose the target
-# meant.
+# meant. Without MPI (no :arm64 Open MPI is installed): the hybrid variant is tested on the host.
 ARM64_BUILD ?= build-arm64
 $(ARM64_BUILD)/build.ninja: CMakeLists.txt cmake/aarch64-linux-gnu.cmake | deps-arm64
-	cmake -S . -B $(ARM64_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_TOOLCHAIN_FILE=cmake/aarch64-linux-gnu.cmake
+	cmake -S . -B $(ARM64_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_TOOLCHAIN_FILE=cmake/aarch64-linux-gnu.cmake -DMPS_MPI=OFF
 
 test-arm64: deps-arm64 $(ARM64_BUILD)/build.ninja
 	cmake --build $(ARM64_BUILD) -j $(JOBS)
@@ -99,7 +100,8 @@ test-arm64: deps-arm64 $(ARM64_BUILD)/build.ninja
 # The build is -O1 with assertions on (the list variants' phase checks included), and holds the
 # Highway targets this CPU runs at 256 and 512 bits and the scalar one: not AVX3 or AVX3_DL
 # where the CPU cannot run them, nor SSSE3 and SSE4 (128-bit lanes: `make test` runs them, and
-# test-arm64 NEON's): less than half the compile time of every target.
+# test-arm64 NEON's): less than half the compile time of every target. Without MPI: Open MPI's
+# own allocations would read as leaks, and its variant is nlist_hwy's code, checked here.
 ASAN_BUILD ?= build-asan
 SANITIZE_FLAGS := -O1 -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 HAS_AVX512F := $(shell grep -qw avx512f /proc/cpuinfo && echo yes)
@@ -108,7 +110,7 @@ SANITIZE_HWY_OFF := HWY_SSSE3|HWY_SSE4$(if $(HAS_AVX512F),,|HWY_AVX3)$(if $(HAS_
 sanitize: deps
 	cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS=$(SANITIZE_FLAGS)" \
 	  "-DMPS_HWY_DISABLED_TARGETS=$(SANITIZE_HWY_OFF)" \
-	  -DMPS_AVX512_VARIANTS=$(if $(HAS_AVX512F),ON,OFF)
+	  -DMPS_AVX512_VARIANTS=$(if $(HAS_AVX512F),ON,OFF) -DMPS_MPI=OFF
 	cmake --build $(ASAN_BUILD) -j $(JOBS) --target mps mps_tests
 	$(ASAN_BUILD)/tests/mps_tests --gtest_filter='AllVariants*:Check.*:Relocation.*:Buckets.*:StabilityGuard.*:Extremes.*-Check.EveryAvailableVariantAgreesAtOneAndTwoThreads'
 	MPS_NO_PROGRESS=1 $(ASAN_BUILD)/mps check --scene hydrostatic --steps 10 --threads 1,2 --tunings dynamic,64 static

@@ -236,7 +236,7 @@ class Results:
 
     def variant_info(self, name: str) -> dict:
         """A variant's catalogue entry; name@TARGET (a Highway variant at a forced target) is its variant's."""
-        base = name.split("@", 1)[0]
+        base = name.split(":", 1)[0].split("@", 1)[0]
         return next((v for v in self.catalogue.get("variants", []) if v["name"] == base), {})
 
     def default_tuning(self, variant: str) -> str | None:
@@ -331,6 +331,28 @@ def not_measured(rec: dict) -> bool:
     return rec["status"] == "ok" and (rec["measured_steps"] < 1 or rec["wall_seconds"] == 0)
 
 
+def _mpi_counters(rec: dict) -> dict:
+    """A hybrid MPI run's decomposition, from its per-rank counters (NaN for other runs): the
+    halo's share of the particles a rank holds (the largest over ranks), bytes sent a step (all
+    ranks), the largest rank's seconds waiting, in transfer and in set-up, and the largest over
+    the mean of the ranks' compute seconds."""
+    c = rec.get("counters") or {}
+    ranks = int(c.get("ranks", 0))
+    if ranks < 1 or "rank0_particles" not in c:
+        return {k: np.nan for k in ("halo_share", "bytes_per_step", "wait_seconds", "transfer_seconds",
+                                    "setup_seconds", "compute_imbalance")}
+    per = {name: [float(c.get(f"rank{r}_{name}", np.nan)) for r in range(ranks)]
+           for name in ("particles", "halo_particles", "bytes_sent_per_step", "wait_seconds",
+                        "transfer_seconds", "setup_seconds", "compute_seconds")}
+    halo = [h / (p + h) if p + h > 0 else np.nan for p, h in zip(per["particles"], per["halo_particles"])]
+    compute = per["compute_seconds"]
+    mean = sum(compute) / ranks
+    return {"halo_share": max(halo), "bytes_per_step": sum(per["bytes_sent_per_step"]),
+            "wait_seconds": max(per["wait_seconds"]), "transfer_seconds": max(per["transfer_seconds"]),
+            "setup_seconds": max(per["setup_seconds"]),
+            "compute_imbalance": max(compute) / mean if mean > 0 else np.nan}
+
+
 def _runs_frame(records: list[dict], kernels: list[str]) -> pd.DataFrame:
     """One row per record (already checked by check_record)."""
     rows = []
@@ -339,8 +361,13 @@ def _runs_frame(records: list[dict], kernels: list[str]) -> pd.DataFrame:
         measured = rec.get("measured_steps", 0)
         wall = rec.get("wall_seconds", np.nan)
         sweep, front = rec.get("sweep", {}), rec.get("front", {})
+        ranks = rec.get("ranks", 1)
         row = {
             **{k: rec.get(k) for k in CONFIG},
+            # A hybrid MPI variant's runs at R > 1 ranks are configurations of their own: variant:R.
+            "variant": rec["variant"] + (f":{ranks}" if ranks > 1 else ""),
+            "ranks": ranks,
+            **_mpi_counters(rec),
             "precision": rec.get("precision", "fp64"),
             "target": rec.get("target", ""),  # the instruction set it ran (a Highway variant's target)
             "repeat": rec.get("repeat", 0),
@@ -376,7 +403,7 @@ def _runs_frame(records: list[dict], kernels: list[str]) -> pd.DataFrame:
         rows.append(row)
     frame = pd.DataFrame(rows)
     frame["pairs_per_step"] = frame[[f"pairs_per_step_{k}" for k in kernels]].sum(axis=1, min_count=1)
-    for col in ("threads", "steps", "repeat"):
+    for col in ("threads", "steps", "repeat", "ranks"):
         frame[col] = frame[col].astype(int)
     return frame
 

@@ -11,6 +11,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
@@ -18,6 +19,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <utility>
 
 #include "harness/choice.hpp"
@@ -30,6 +32,7 @@
 #include "harness/simulation.hpp"
 #include "kernels/particles.hpp"
 #include "kernels/scene.hpp"
+#include "variants/common/mpi_world.hpp"
 
 namespace mps {
 
@@ -39,9 +42,13 @@ using nlohmann::json;
 namespace {
 
 std::string record_key(const std::string& scene, const std::string& variant,
-                       const std::string& tuning, int threads, long steps, int repeat) {
+                       const std::string& tuning, int threads, long steps, int repeat, int ranks) {
   return scene + "|" + variant + "|" + tuning + "|" + std::to_string(threads) + "|" +
-         std::to_string(steps) + "|" + std::to_string(repeat);
+         std::to_string(steps) + "|" + std::to_string(repeat) + "|" + std::to_string(ranks);
+}
+
+bool hybrid(const VariantEntry& v) {
+  return std::string_view(v.info.parallelism).find("MPI") != std::string_view::npos;
 }
 
 // A record is a line holding a JSON object with the keys that identify its run.
@@ -141,6 +148,86 @@ std::string binary_hash() {
     if (!in) break;
   }
   return hex_checksum(h);
+}
+
+// One run of a hybrid variant on `ranks` ranks as its own job: mpirun starts this binary's
+// mps bench for that one run into dir/mpi/NAME, and its record comes back with the repeat
+// number and the launch line. Each rank gets threads cores where the machine has them (Open
+// MPI's slot:PE mapping); oversubscribed, nothing is bound and the record says so.
+json spawn_mpi_run(const fs::path& dir, const std::string& scene, const SolverChoice& c, long steps,
+                   int ranks, int repeat, bool& interrupted) {
+  const std::string name =
+      file_safe(c.label() + "_ranks" + std::to_string(ranks) + "_repeat" + std::to_string(repeat));
+  const fs::path out = dir / "mpi" / name, log = dir / "mpi" / (name + ".log");
+  std::error_code ec;
+  fs::create_directories(dir / "mpi");
+  fs::remove_all(out, ec);  // a run a kill cut short left it unfinished
+  const bool fits = ranks * c.threads <= physical_cores();
+  std::vector<std::string> argv = {"mpirun", "--oversubscribe", "-np", std::to_string(ranks)};
+  if (::geteuid() == 0) argv.push_back("--allow-run-as-root");
+  for (const std::string& a :
+       fits ? std::vector<std::string>{"--map-by", "slot:PE=" + std::to_string(c.threads),
+                                       "--bind-to", "core", "-x", "OMP_PROC_BIND=close"}
+            : std::vector<std::string>{"--bind-to", "none", "-x", "OMP_PROC_BIND=false"})
+    argv.push_back(a);
+  for (const char* e : {"OMP_PLACES=cores", "MPS_OMP_BINDING_SET=1", "MPS_NO_PROGRESS=1"})
+    argv.insert(argv.end(), {"-x", e});
+  if (const char* b = std::getenv("MPS_MPI_BALANCE"))
+    argv.insert(argv.end(), {"-x", std::string("MPS_MPI_BALANCE=") + b});
+  argv.insert(argv.end(), {fs::read_symlink("/proc/self/exe").string(), "bench", "--scene", scene,
+                           "--variants", c.variant_name(), "--tunings", c.tuning.name(),
+                           "--threads", std::to_string(c.threads), "--steps", std::to_string(steps),
+                           "--repeat", "1", "--out", out.string()});
+  if (!c.isa.empty()) argv.insert(argv.end(), {"--isa", c.isa});
+  std::string line;
+  for (const std::string& a : argv) line += (line.empty() ? "" : " ") + a;
+
+  const pid_t child = fork();
+  if (child == 0) {
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd >= 0) ::dup2(fd, 1), ::dup2(fd, 2);
+    std::vector<char*> args;
+    for (std::string& a : argv) args.push_back(a.data());
+    args.push_back(nullptr);
+    ::execvp(args[0], args.data());
+    std::fprintf(stderr, "cannot run mpirun: %s\n", std::strerror(errno));
+    ::_exit(127);
+  }
+  int status = 0;
+  if (child < 0 || ::waitpid(child, &status, 0) < 0) status = -1;
+  const int code = status >= 0 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (code == 130 || (status >= 0 && WIFSIGNALED(status) && WTERMSIG(status) == SIGINT)) {
+    interrupted = true;
+    return {};
+  }
+  std::vector<json> got = code == 0 ? read_records(out / "runs.jsonl") : std::vector<json>{};
+  json rec;
+  if (got.size() == 1) {
+    rec = got.front();
+  } else {
+    rec = {{"schema", 1},
+           {"scene", scene},
+           {"variant", c.variant_name()},
+           {"target", c.target()},
+           {"tuning", c.tuning.name()},
+           {"precision", c.variant->info.precision},
+           {"threads", c.threads},
+           {"ranks", ranks},
+           {"steps", steps},
+           {"status", "error"},
+           {"message", "mpirun exited " + std::to_string(code) + " (" + std::to_string(got.size()) +
+                           " records): see " + fs::relative(log, dir).string()}};
+  }
+  rec["repeat"] = repeat;
+  rec["launch"] = line;
+  rec["bound"] = fits;
+  rec["mpi_results"] = fs::relative(out, dir).string();
+  if (rec.value("status", "") == "ok")
+    std::printf("%.2f s (+%.3f s warm-up)\n", rec.value("wall_seconds", 0.0),
+                rec.value("warmup_seconds", 0.0));
+  else
+    std::printf("%s\n", rec.value("message", std::string("error")).c_str());
+  return rec;
 }
 
 }  // namespace
@@ -277,8 +364,8 @@ namespace {
 
 json request_json(const BenchConfig& c) {
   return {{"scene", c.scene},     {"variants", c.variants}, {"tunings", c.tunings},
-          {"threads", c.threads}, {"isa", c.isas},          {"steps", c.steps},
-          {"repeat", c.repeat}};
+          {"threads", c.threads}, {"isa", c.isas},          {"ranks", c.ranks},
+          {"steps", c.steps},     {"repeat", c.repeat}};
 }
 
 json binary_json() {
@@ -353,7 +440,10 @@ std::string joined(const std::vector<std::string>& items, const std::string& sep
 int run_bench(const BenchConfig& asked) {
   BenchConfig cfg = asked;
   const bool resuming = !cfg.resume.empty();
-  const fs::path dir = resuming ? cfg.resume : (cfg.out.empty() ? default_results_dir() : cfg.out);
+  // The ranks of an MPI job take rank 0's directory (a default name holds the time).
+  const bool writer = mpi::rank() == 0;
+  const fs::path dir = mpi::broadcast(
+      (resuming ? cfg.resume : (cfg.out.empty() ? default_results_dir() : cfg.out)).string(), 0);
   json stored;
   if (resuming) {
     if (!fs::is_directory(dir))
@@ -371,7 +461,7 @@ int run_bench(const BenchConfig& asked) {
     const json given = request_json(cfg);
     std::vector<std::string> differ;
     for (const auto& key : cfg.given)
-      if (given[key] != stored["request"][key])
+      if (given[key] != stored["request"].value(key, json()))
         differ.push_back("--" + key + " " + given[key].dump() + " (the plan has " +
                          stored["request"][key].dump() + ")");
     if (!differ.empty())
@@ -386,6 +476,7 @@ int run_bench(const BenchConfig& asked) {
       cfg.tunings = q.at("tunings").get<std::vector<std::string>>();
       cfg.threads = q.at("threads").get<std::vector<int>>();
       cfg.isas = q.at("isa").get<std::vector<std::string>>();
+      cfg.ranks = q.value("ranks", std::vector<int>{});
       cfg.steps = q.at("steps").get<long>();
       cfg.repeat = q.at("repeat").get<int>();
     } catch (const json::exception& e) {
@@ -408,8 +499,18 @@ int run_bench(const BenchConfig& asked) {
   const int cores = physical_cores();
   const std::vector<int> threads = cfg.threads.empty() ? default_thread_list(cores) : cfg.threads;
 
-  const PlanRequest plan_request{cfg.variants, cfg.tunings, threads,   cfg.isas,
-                                 false,        false,       cfg.repeat};
+  // --ranks: each hybrid variant's runs become mpirun jobs, one per rank count; with no
+  // variants named, the hybrid ones run.
+  std::vector<std::string> variant_names = cfg.variants;
+  if (!cfg.ranks.empty()) {
+    if (mpi::size() > 1)
+      throw BadInput("--ranks starts an mpirun job for each run: give it without mpirun");
+    if (variant_names.empty())
+      for (const VariantEntry& v : variants())
+        if (hybrid(v)) variant_names.emplace_back(v.info.name);
+  }
+  const PlanRequest plan_request{variant_names, cfg.tunings, threads,   cfg.isas,
+                                 false,         false,       cfg.repeat};
   const Plan planned = make_plan(plan_request);
   for (const auto& [name, why] : planned.unavailable)
     std::printf("skipping %s: %s\n", name.c_str(), why.c_str());
@@ -417,7 +518,19 @@ int run_bench(const BenchConfig& asked) {
     std::printf("skipping %s: %s does not implement it\n", skipped.c_str(),
                 skipped.substr(0, skipped.find('/')).c_str());
   const std::vector<SolverChoice>& configurations = planned.configurations;
-  const std::vector<PlannedRun>& plan = planned.runs;
+  // The runs, round-robin over repeats: a hybrid variant's once for each --ranks count.
+  struct Job {
+    SolverChoice choice;
+    int repeat, ranks;
+    bool spawned;  // an mpirun job of its own
+  };
+  std::vector<Job> plan;
+  for (const PlannedRun& it : planned.runs) {
+    if (hybrid(*it.choice.variant) && !cfg.ranks.empty())
+      for (int r : cfg.ranks) plan.push_back({it.choice, it.repeat, r, true});
+    else
+      plan.push_back({it.choice, it.repeat, mpi::size(), false});
+  }
   if (plan.empty()) throw BadInput("nothing to run: no available variant matches");
 
   json labels = json::array();
@@ -426,6 +539,7 @@ int run_bench(const BenchConfig& asked) {
                           {"request", request_json(cfg)},
                           {"configurations", labels},
                           {"records", plan.size()},
+                          {"ranks", cfg.ranks},
                           {"scene",
                            {{"name", scene.name},
                             {"particles", initial.size()},
@@ -447,9 +561,13 @@ int run_bench(const BenchConfig& asked) {
           "; results from two builds or machines are not mixed in one directory");
   }
 
+  // Under mpirun rank 0 alone creates, locks and tidies the directory, after every rank has
+  // checked it; the others read it once rank 0 is done.
+  mpi::barrier();
   DirectoryLock lock;
-  if (resuming) lock = DirectoryLock(dir);  // before anything in it changes
-  if (!resuming) {
+  if (writer && resuming) lock = DirectoryLock(dir);  // before anything in it changes
+  if (!writer) {
+  } else if (!resuming) {
     // The directory appears whole (plan, context, empty records) or not at all.
     const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
     if (const std::string why = writable_directory_problem(parent); !why.empty())
@@ -484,23 +602,31 @@ int run_bench(const BenchConfig& asked) {
     set_damaged_lines_aside(dir);
     replace_file(dir / "context.json", ctx.dump(2) + "\n");
   }
+  mpi::barrier();
 
   std::set<std::string> done;
   if (resuming)
     for (const json& r : read_records(dir / "runs.jsonl"))
       done.insert(record_key(r.value("scene", ""), r.value("variant", ""), r.value("tuning", ""),
-                             r.value("threads", 0), r.value("steps", 0L), r.value("repeat", 0)));
+                             r.value("threads", 0), r.value("steps", 0L), r.value("repeat", 0),
+                             r.value("ranks", 1)));
 
   // Estimate from a two-step calibration of each configuration; the developing surge makes
   // later steps dearer (about 1.6x the first ones on the dam breaks).
   std::map<std::string, double> per_step;
   double estimate = 0;
   int todo = 0;
-  for (const PlannedRun& it : plan) {
+  int unestimated = 0;
+  for (const Job& it : plan) {
     if (done.count(record_key(scene.name, it.choice.variant_name(), it.choice.tuning.name(),
-                              it.choice.threads, cfg.steps, it.repeat)))
+                              it.choice.threads, cfg.steps, it.repeat, it.ranks)))
       continue;
     ++todo;
+    // An mpirun job is not calibrated here: this process must not become an MPI one.
+    if (it.spawned) {
+      ++unestimated;
+      continue;
+    }
     const std::string label = it.choice.label();
     if (!per_step.count(label)) {
       auto solver = it.choice.variant->make(params, it.choice.options());
@@ -515,29 +641,40 @@ int run_bench(const BenchConfig& asked) {
   std::printf("mps bench: %s (%zu particles), %ld steps, %zu runs planned, %d to do -> %s\n",
               scene.name.c_str(), initial.size(), cfg.steps, plan.size(), todo,
               dir.string().c_str());
-  std::printf("estimate: %.1f minutes (2-step calibration x 1.6 for the developing flow)\n",
-              estimate / 60);
+  std::printf("estimate: %.1f minutes (2-step calibration x 1.6 for the developing flow)%s\n",
+              estimate / 60,
+              unestimated
+                  ? (", plus " + std::to_string(unestimated) + " mpirun runs not estimated").c_str()
+                  : "");
   std::fflush(stdout);
 
   RecordLog records(dir / "runs.jsonl");
   int index_in_plan = 0;
   std::size_t written = done.size();
-  for (const PlannedRun& it : plan) {
+  for (const Job& it : plan) {
     ++index_in_plan;
     const std::string variant = it.choice.variant_name(), tuning = it.choice.tuning.name();
     const std::string key =
-        record_key(scene.name, variant, tuning, it.choice.threads, cfg.steps, it.repeat);
+        record_key(scene.name, variant, tuning, it.choice.threads, cfg.steps, it.repeat, it.ranks);
     if (done.count(key)) continue;
-    std::printf("[%d/%zu] %s repeat %d ... ", index_in_plan, plan.size(), it.choice.label().c_str(),
-                it.repeat);
+    const std::string ranks =
+        it.ranks > 1 || it.spawned ? " x " + std::to_string(it.ranks) + " ranks" : "";
+    std::printf("[%d/%zu] %s%s repeat %d ... ", index_in_plan, plan.size(),
+                it.choice.label().c_str(), ranks.c_str(), it.repeat);
     std::fflush(stdout);
     bool interrupted = false;
-    MeasureRequest request{scene.name,   &params,  &initial, it.choice, cfg.steps, it.repeat,
-                           cfg.progress, cfg.stop, {},       {},        {}};
-    request.unstable_dir = dir / "unstable";
-    request.unstable_stem =
-        file_safe(scene.name + "_" + it.choice.label() + "_repeat" + std::to_string(it.repeat));
-    const json rec = measure_run(request, interrupted);
+    json rec;
+    if (it.spawned) {
+      rec = spawn_mpi_run(dir, scene.name, it.choice, cfg.steps, it.ranks, it.repeat, interrupted);
+    } else {
+      MeasureRequest request{scene.name,   &params,  &initial, it.choice, cfg.steps, it.repeat,
+                             cfg.progress, cfg.stop, {},       {},        {}};
+      request.unstable_dir = dir / "unstable";
+      request.unstable_stem =
+          file_safe(scene.name + "_" + it.choice.label() + "_repeat" + std::to_string(it.repeat));
+      rec = measure_run(request, interrupted);
+    }
+    if (cfg.stop && cfg.stop->load()) interrupted = true;
     if (interrupted) {
       std::printf("interrupted: record discarded\n");
       return 130;
@@ -552,6 +689,7 @@ int run_bench(const BenchConfig& asked) {
     }
     ++written;
   }
+  if (!writer) return 0;
   if (const int code = print_summary(dir); code > 0)
     std::printf("summary: the analysis exited %d; the records are intact\n", code);
   std::printf("results in %s\n", dir.string().c_str());

@@ -21,13 +21,16 @@ struct BenchConfig {
   std::vector<std::string> tunings;   // empty: each variant's default; "all": every tuning
   std::vector<int> threads;           // empty: 1, 2, 4, ... and the physical core count
   std::vector<std::string> isas;  // dispatched variants: each of these targets (empty: the best)
+  // Hybrid MPI variants: one run per rank count, each its own mpirun job whose results
+  // directory lands in mpi/ and whose record joins runs.jsonl (empty: this process's ranks).
+  std::vector<int> ranks;
   long steps = 2000;
   int repeat = 1;
   std::filesystem::path out;     // a new directory (default results/<date>-<time>-<host>)
   std::filesystem::path resume;  // continue this directory instead
   bool progress = false;
   const std::atomic<bool>* stop = nullptr;
-  // Request keys the user gave (scene, variants, tunings, threads, isa, steps, repeat): with
+  // Request keys the user gave (scene, variants, tunings, threads, isa, ranks, steps, repeat): with
   // --resume they must agree with the stored plan.
   std::set<std::string> given;
 };

@@ -19,6 +19,7 @@
 #include "harness/choice.hpp"
 #include "harness/scene_info.hpp"
 #include "kernels/kernel_table.hpp"
+#include "variants/common/mpi_world.hpp"
 #include "variants/registry.hpp"
 #include "variants/tuning.hpp"
 
@@ -220,6 +221,13 @@ nlohmann::json machine_context(const std::vector<int>& thread_counts) {
                  {"set_by_harness", std::getenv("MPS_OMP_BINDING_SET") != nullptr}};
   for (int t : thread_counts)
     c["openmp"]["observed_affinity"][std::to_string(t)] = observed_affinity(t);
+  // MPI: what the build links and, under mpirun, the job's size and the launcher's binding.
+  c["mpi"] = {
+      {"built", mpi::built_with_mpi()},
+      {"launched_by_mpirun", mpi::launched_by_mpirun()},
+      {"ranks", mpi::size()},
+      {"library", mpi::library_version()},  // callable before MPI_Init
+      {"OMPI_MCA_hwloc_base_binding_policy", env_or_empty("OMPI_MCA_hwloc_base_binding_policy")}};
   const CounterAccess likwid = likwid_counter_access();
   c["likwid"] = {
 #ifdef MPS_HAVE_LIKWID

@@ -13,6 +13,7 @@
 #include "harness/safe_io.hpp"
 #include "kernels/particles.hpp"
 #include "kernels/scene.hpp"
+#include "variants/common/mpi_world.hpp"
 
 namespace {
 
@@ -70,10 +71,34 @@ int exit_code_of(const std::exception_ptr& thrown) {
   }
 }
 
+// Under mpirun every rank runs the same command and takes part in the hybrid variant's
+// collectives; rank 0 alone prints to stdout and writes files (the others' errors and warnings
+// still reach stderr).
+void join_mpi_job() {
+  if (!mpi::launched_by_mpirun() || !mpi::built_with_mpi()) return;
+  mpi::init();
+  if (mpi::rank() == 0) return;
+  if (!std::freopen("/dev/null", "w", stdout)) std::perror("mps: stdout to /dev/null");
+  setenv("MPS_NO_PROGRESS", "1", 1);
+  set_output_suppressed(true);
+}
+
+// A command that failed on one rank must not leave the others waiting in a collective: the
+// job ends (MPI_Abort) with the command's exit code.
+int end_of_failed_command(int code) {
+  if (mpi::size() > 1) {
+    std::fprintf(stderr, "mps: rank %d of %d failed (exit code %d): ending the MPI job\n",
+                 mpi::rank(), mpi::size(), code);
+    mpi::abort_job(code);
+  }
+  return code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   bind_openmp_threads(argv);
+  join_mpi_job();
   warn_of_test_hooks();
   CLI::App app{"mps: explicit MPS (EMPS) benchmark suite"};
   app.require_subcommand(1);
@@ -96,7 +121,7 @@ int main(int argc, char** argv) {
     for (const Command& c : commands)
       if (c.app->parsed()) return c.run();
   } catch (...) {
-    return exit_code_of(std::current_exception());
+    return end_of_failed_command(exit_code_of(std::current_exception()));
   }
   return kOk;
 }

@@ -2,6 +2,9 @@
 #include "harness/plan.hpp"
 
 #include <algorithm>
+#include <string_view>
+
+#include "variants/common/mpi_world.hpp"
 
 namespace mps {
 
@@ -54,6 +57,18 @@ Plan make_plan(const PlanRequest& q) {
   for (const VariantEntry& v : variants()) {
     const std::string name(v.info.name);
     if (!q.variants.empty() && !listed(q.variants, name)) continue;
+    // Unless named: a single process runs no hybrid variant (at one rank it is its inner
+    // variant), and the ranks of an MPI job run only hybrids (each rank would run any other
+    // alone, the ranks side by side on the same cores).
+    const bool hybrid = std::string_view(v.info.parallelism).find("MPI") != std::string_view::npos;
+    if (q.variants.empty() && hybrid != (mpi::size() > 1)) {
+      plan.unavailable.emplace_back(
+          name, hybrid ? "a hybrid MPI variant: run under mpirun, or name it (one rank is its "
+                         "inner variant)"
+                       : "a single-node variant: under mpirun each rank would run it alone; name "
+                         "it to run it anyway");
+      continue;
+    }
     if (Availability a = v.availability(); !a.available) {
       plan.unavailable.emplace_back(name, a.reason);
       continue;

@@ -3,6 +3,8 @@
 
 #include <cstdio>
 
+#include "variants/common/mpi_world.hpp"
+
 namespace mps {
 
 using nlohmann::json;
@@ -23,8 +25,10 @@ json run_record(const RunRecordInput& in) {
               {"tuning", choice.tuning.name()},
               {"precision", choice.variant->info.precision},
               {"threads", choice.threads},
+              {"ranks", mpi::size()},
               {"steps", in.steps},
               {"status", in.status}};
+  if (mpi::initialized()) rec["mpi_library"] = mpi::library_version();
   if (!in.timed || !in.final_state) return rec;
   const RunResult& timed = *in.timed;
   const RunResult& last = *in.final_state;

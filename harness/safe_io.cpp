@@ -16,6 +16,7 @@ namespace fs = std::filesystem;
 namespace {
 
 long long g_written = 0;  // bytes written through write_all, for the injected limit
+bool g_suppressed = false;
 
 [[noreturn]] void fail(const std::string& what, const fs::path& file, int error) {
   throw IoError(what + " " + file.string() + ": " + std::strerror(error));
@@ -57,7 +58,12 @@ long long injected_io_limit() {
   return limit;
 }
 
+void set_output_suppressed(bool suppressed) {
+  g_suppressed = suppressed;
+}
+
 void replace_file(const fs::path& file, std::string_view content) {
+  if (g_suppressed) return;
   const fs::path dir = file.parent_path();
   const fs::path tmp = (dir.empty() ? fs::path(".") : dir) /
                        ("." + file.filename().string() + ".tmp." + std::to_string(::getpid()));
@@ -75,6 +81,7 @@ void replace_file(const fs::path& file, std::string_view content) {
 }
 
 RecordLog::RecordLog(fs::path file) : file_(std::move(file)) {
+  if (g_suppressed) return;
   fd_ = ::open(file_.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) fail("cannot open", file_, errno);
 }
@@ -84,6 +91,7 @@ RecordLog::~RecordLog() {
 }
 
 void RecordLog::append(std::string_view line) {
+  if (fd_ < 0) return;  // suppressed
   std::string whole(line);
   whole += '\n';
   struct stat before {};
@@ -96,6 +104,7 @@ void RecordLog::append(std::string_view line) {
 }
 
 void RecordLog::sync() {
+  if (fd_ < 0) return;
   if (::fsync(fd_) != 0) fail("cannot sync", file_, errno);
 }
 

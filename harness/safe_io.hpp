@@ -41,6 +41,10 @@ class RecordLog {
 // long run so that a bad output path fails at once rather than after the run.
 std::string writable_directory_problem(const std::filesystem::path& dir);
 
+// Every write above becomes a no-op: the ranks of an MPI job other than rank 0, which compute
+// the same records and files, leave writing them to rank 0.
+void set_output_suppressed(bool suppressed);
+
 // MPS_IO_FAIL_AFTER_BYTES=N (tests only): every checked write fails with "no space left" once
 // N bytes have been written in total, the last write cut short, as a full disk does.
 long long injected_io_limit();

@@ -90,7 +90,8 @@ RunResult run_simulation(Solver& solver, const Params& params, const RunSettings
       cfg.after_step(step, time, solver);
       r.callback_seconds += seconds_since(t0);
     }
-    if (bar.due()) bar.update(step, time, r.particles - solver.ghost_count());
+    // ghosts, not ghost_count(): a hybrid variant's count is collective, due() a rank's clock.
+    if (bar.due()) bar.update(step, time, r.particles - ghosts);
     if (cfg.stop && cfg.stop->load()) {
       r.interrupted = step < cfg.steps;
       break;

@@ -49,10 +49,13 @@ struct CostModel {
 // every variant. sort: a layout's reordering of its particles by bucket (read and written:
 // positions, velocities, accelerations, pressure, type, id, key); list_build: its neighbour
 // lists (a float distance test a candidate, 12 bytes of coordinates read, the index
-// written). A variant that does neither leaves them at zero; none is called by the step.
-#define MPS_PHASES(X)                               \
-  X(sort, "-", non_ghost, none, 0, 0, 0, 0, 0, 184) \
-  X(list_build, "-", fluid, effective, 1, 9, 0, 0, 12, 24)
+// written); exchange: a hybrid MPI variant's once-a-step halo exchange and migration with its
+// packing and the rank's reload (no cost model: its bytes are the variant's counters). A variant
+// that does none of them leaves them at zero; none is called by the step.
+#define MPS_PHASES(X)                                      \
+  X(sort, "-", non_ghost, none, 0, 0, 0, 0, 0, 184)        \
+  X(list_build, "-", fluid, effective, 1, 9, 0, 0, 12, 24) \
+  X(exchange, "-", non_ghost, none, 0, 0, 0, 0, 0, 0)
 
 enum class Kernel : int {
 #define MPS_KERNEL_ENUM(id, ...) id,

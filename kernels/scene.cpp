@@ -9,6 +9,7 @@
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -364,11 +365,76 @@ Scene load_scene_file(const std::filesystem::path& path) {
   return s;
 }
 
+namespace {
+
+// The textbook's dam-break counts (docs/physics.md, "Particle generation"): a full-width column
+// from the tank's corner in an open tank of w wall layers: fluid cx cy cz, wall
+// (Nx + 2w)(Ny + 2w)(Nz + 2w) - Nx Ny (Nz + w). Worked out from the rule, not from the generator,
+// which must then agree (the expect block).
+void expect_dam_break_counts(Scene& s) {
+  const auto [nx, ny, nz] = s.cells();
+  const Box& c = s.columns.front();
+  auto points = [&](double width, int cells) {
+    return std::min<long>(static_cast<long>(std::floor(width / s.spacing + 1e-9)) + 1, cells);
+  };
+  const long w = s.wall_layers;
+  s.expect_fluid = points(c.max[0], nx) * ny * points(c.max[2], nz);
+  s.expect_wall = (nx + 2 * w) * (ny + 2 * w) * (nz + 2 * w) - long{nx} * ny * (nz + w);
+}
+
+// <base>_y<R>: the tank and its column R times as wide in y (weak scaling along x slabs: R ranks,
+// each about the base's work). <base>_fine<k>: spacing l0 / k, dt / k (the acoustic Courant
+// number c dt / l0 kept) and k times the headroom layers, the same geometry (strong scaling).
+// Both only for a dam break: one full-width column from the corner of an open tank.
+Scene derived_scene(const Scene& base, const std::string& rule, long factor,
+                    const std::string& name) {
+  const bool dam_break = !base.closed_top && base.columns.size() == 1 &&
+                         base.columns[0].min == std::array<double, 3>{} &&
+                         base.columns[0].max[1] >= base.tank[1];
+  if (!dam_break)
+    throw SceneError(base.source.string(), "(scene rule)",
+                     "'" + name + "': the _" + rule +
+                         "N rules derive from a dam break (one full-width column from the tank's "
+                         "corner, open top), which this scene is not");
+  if (factor < 1 || factor > 4096)
+    throw SceneError(base.source.string(), "(scene rule)",
+                     "'" + name + "': the factor must be within 1 and 4096");
+  Scene s = base;
+  s.name = name;
+  const double k = static_cast<double>(factor);
+  if (rule == "y") {
+    s.tank[1] *= k, s.columns[0].max[1] = s.tank[1];
+    s.description = base.name + " with tank and column " + std::to_string(factor) +
+                    " times as wide in y (weak scaling: the same work a rank on " +
+                    std::to_string(factor) + " slabs along x)";
+  } else {
+    s.spacing /= k, s.dt /= k, s.headroom_layers *= factor;
+    s.description = base.name + " at spacing l0 / " + std::to_string(factor) + " and dt / " +
+                    std::to_string(factor) + " (strong scaling)";
+  }
+  if (const auto n = s.cells(); n[0] < 1 || n[1] < 1 || n[2] < 1)
+    throw SceneError(base.source.string(), "(scene rule)",
+                     "'" + name + "': the tank is no whole number of spacings");
+  if (s.output_every() < 1 || s.steps() < 1)
+    throw SceneError(base.source.string(), "(scene rule)",
+                     "'" + name + "': the output interval is no whole number of steps");
+  expect_dam_break_counts(s);
+  return s;
+}
+
+}  // namespace
+
 Scene load_scene(const std::string& name_or_path, const std::filesystem::path& scenes_dir) {
   std::filesystem::path p(name_or_path);
   bool is_path = name_or_path.find('/') != std::string::npos || p.extension() == ".json";
   if (is_path) return load_scene_file(p);
   std::filesystem::path candidate = scenes_dir / (name_or_path + ".json");
+  static const std::regex rule("^(.+)_(y|fine)([0-9]+)$");
+  if (std::smatch m; !std::filesystem::exists(candidate) &&
+                     std::regex_match(name_or_path, m, rule) &&
+                     std::filesystem::exists(scenes_dir / (m[1].str() + ".json")))
+    return derived_scene(load_scene(m[1].str(), scenes_dir), m[2].str(),
+                         std::stol(m[3].str().substr(0, 9)), name_or_path);
   if (!std::filesystem::exists(candidate)) {
     std::string known;
     if (std::filesystem::is_directory(scenes_dir))

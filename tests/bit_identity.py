@@ -72,6 +72,8 @@ def configurations(mps: str, variants: set[str] | None,
         if not v["available"]:
             skipped.append(f"{v['name']} ({v['reason']})")
             continue
+        if "MPI" in v["parallelism"]:  # one rank is its inner variant's code: tests/mpi_ranks.sh
+            continue
         targets = v.get("targets") or [v["isa"]]
         if best_target_only:
             targets = targets[:1]  # best first

@@ -63,7 +63,8 @@ TEST(Phases, NoListenerOutsideATimedCall) {
 }
 
 // A few steps of a particle cloud: the list variants sort and build lists in rows of their
-// own; a variant without lists leaves both phase rows at zero calls.
+// own; a variant without lists leaves both phase rows at zero calls, and one rank exchanges
+// nothing.
 TEST(Phases, ListVariantsTimeSortAndListBuildInTheirOwnRows) {
   const reference::Cloud cloud = reference::make_cloud({.jitter = 0.2, .speed = 1.0, .seed = 5});
   for (const auto& v : variants()) {
@@ -75,8 +76,10 @@ TEST(Phases, ListVariantsTimeSortAndListBuildInTheirOwnRows) {
       for (Kernel k : kStepKernels) timed_run(*solver, k, times);
     const bool lists = std::string_view(v.info.layout).find("list") != std::string_view::npos;
     SCOPED_TRACE(std::string(v.info.name));
+    // exchange is a hybrid MPI variant's, and only at more than one rank: this process is one.
     for (const auto& k : kKernels)
-      if (k.phase) EXPECT_EQ(times.calls[index(k.id)] > 0, lists) << k.name;
+      if (k.phase)
+        EXPECT_EQ(times.calls[index(k.id)] > 0, lists && k.id != Kernel::exchange) << k.name;
     for (Kernel k : kStepKernels) EXPECT_EQ(times.calls[index(k)], 3);
   }
 }

@@ -199,3 +199,38 @@ TEST(SceneParsing, SceneByNameOrPath) {
 
 }  // namespace
 }  // namespace mps
+
+namespace mps {
+namespace {
+
+// The scaling rules: the generator's lattice holds the counts the textbook's formula puts in the
+// expect block (weak: 14,256 R fluid; strong: l0 / 2 and dt / 2, the Courant number kept).
+TEST(SceneRules, WidenedAndRefinedDamBreaksMakeTheirExpectedCounts) {
+  for (long r : {1, 2, 3}) {
+    const Scene s = load_scene("dambreak_41352_y" + std::to_string(r), test::scenes_dir());
+    const ParticleSet p = generate_particles(s);
+    EXPECT_EQ(static_cast<long>(p.count(kFluid)), 14256 * r);
+    EXPECT_EQ(static_cast<long>(p.count(kWall)), 10296 * r + 16800);
+    EXPECT_DOUBLE_EQ(s.tank[1], 0.44 * static_cast<double>(r));
+  }
+  const Scene base = load_scene("dambreak_41352", test::scenes_dir());
+  const Scene fine = load_scene("dambreak_41352_fine2", test::scenes_dir());
+  const ParticleSet p = generate_particles(fine);
+  EXPECT_EQ(p.count(kFluid), 36u * 44u * 71u);
+  EXPECT_EQ(static_cast<long>(p.count(kFluid)), *fine.expect_fluid);
+  EXPECT_EQ(static_cast<long>(p.count(kWall)), *fine.expect_wall);
+  EXPECT_DOUBLE_EQ(fine.spacing, base.spacing / 2);
+  EXPECT_DOUBLE_EQ(fine.dt, base.dt / 2);
+  EXPECT_EQ(fine.steps(), 2 * base.steps());
+}
+
+TEST(SceneRules, RefuseWhatIsNoDamBreakOrNoFactor) {
+  EXPECT_THROW(load_scene("hydrostatic_y2", test::scenes_dir()), SceneError);  // closed top
+  EXPECT_THROW(load_scene("dambreak_41352_y0", test::scenes_dir()), SceneError);
+  EXPECT_THROW(load_scene("hydrostatic_fine2", test::scenes_dir()), SceneError);
+  EXPECT_THROW(load_scene("dambreak_41352_fine5000", test::scenes_dir()), SceneError);
+  EXPECT_THROW(load_scene("no_such_scene_y2", test::scenes_dir()), SceneError);
+}
+
+}  // namespace
+}  // namespace mps

@@ -14,10 +14,11 @@ namespace {
 
 struct BenchArgs {
   BenchConfig config;
-  std::string threads, summarize_dir;
+  std::string threads, ranks, summarize_dir;
 };
 
-std::vector<int> thread_counts(const std::string& list) {
+std::vector<int> counts(const std::string& list, const std::string& option,
+                        const std::string& what) {
   std::vector<int> out;
   if (list.empty() || list == "all") return out;
   std::stringstream ss(list);
@@ -28,7 +29,7 @@ std::vector<int> thread_counts(const std::string& list) {
       n = std::stoi(item);
     } catch (const std::exception&) {
     }
-    if (n < 1) throw BadInput("--threads: '" + item + "' is not a positive thread count");
+    if (n < 1) throw BadInput(option + ": '" + item + "' is not a positive " + what);
     out.push_back(n);
   }
   return out;
@@ -42,9 +43,11 @@ int bench_command(BenchArgs& a, CLI::App& sub) {
     return code < 0 ? kBadInput : code;
   }
   BenchConfig& cfg = a.config;
-  cfg.threads = thread_counts(a.threads);
+  cfg.threads = counts(a.threads, "--threads", "thread count");
+  cfg.ranks = counts(a.ranks, "--ranks", "rank count");
   if (!cfg.out.empty() && !cfg.resume.empty()) throw BadInput("give --out or --resume, not both");
-  for (const char* key : {"scene", "variants", "tunings", "threads", "isa", "steps", "repeat"})
+  for (const char* key :
+       {"scene", "variants", "tunings", "threads", "isa", "ranks", "steps", "repeat"})
     if (sub.get_option(std::string("--") + key)->count() > 0) cfg.given.insert(key);
   cfg.progress = progress_wanted();
   cfg.stop = stop_on_signals();
@@ -65,6 +68,9 @@ Command add_bench(CLI::App& app) {
                   "tunings, space separated, or all (default: each variant's default)");
   sub->add_option("--threads", a->threads,
                   "comma-separated thread counts or all (default: 1, 2, 4, ... and all cores)");
+  sub->add_option("--ranks", a->ranks,
+                  "hybrid MPI variants: comma-separated rank counts, each run an mpirun job of "
+                  "its own, interleaved with the rest (default: the ranks of this process)");
   sub->add_option("--steps", c.steps, "steps per run (default 2000)")->check(kPositive);
   sub->add_option("--isa", c.isas,
                   "Highway variants: the targets, comma-separated, each run side by side as "
