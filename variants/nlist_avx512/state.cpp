@@ -33,6 +33,12 @@ void NlistState::load(const ParticleSet& s) {
       x[i] = y[i] = z[i] = kFarAway;
     }
   }
+  std::vector<double> walls_now;
+  for (std::size_t i = 0; i < n; ++i)
+    if (s.type[i] == kWall) walls_now.insert(walls_now.end(), {x[i], y[i], z[i]});
+  walls_unchanged = !wall_density_sorted.empty() && walls_now == loaded_walls &&
+                    wall_density_sorted.size() * 3 == walls_now.size();
+  loaded_walls = std::move(walls_now);
   // Until the first bucket build (which sorts), the ghosts are not yet at the end.
   live = static_cast<int>(n);
   bucket_start.assign(2 * params.buckets + 1, 0);

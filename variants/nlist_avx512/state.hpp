@@ -170,6 +170,12 @@ struct NlistState {
   std::vector<double> wall_density;
   std::vector<double> wall_density_sorted;  // the same by sorted index (walls keep theirs)
   long static_wall_pairs = 0;               // (wall, wall) pairs within re, summed once
+  // A load of the same walls (the same positions in the same order: a hybrid MPI rank reloads
+  // its particles every step, and its walls change only when its slab's cuts move) keeps the
+  // sum: the walls sort into the same places, so wall_density_sorted and the pair count are the
+  // same bits. loaded_walls: the walls' positions in load order; walls_unchanged: this load's.
+  std::vector<double> loaded_walls;
+  bool walls_unchanged = false;
   // Collision and pressure see the same positions (collision changes only velocities), so
   // collision's walk also sums the fluid's number density (per sorted index) for pressure to
   // take; ready from collision until pressure takes it or anything moves or sorts. A fact apart

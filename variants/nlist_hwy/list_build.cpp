@@ -45,6 +45,10 @@ int candidates_of_key(const NlistState& s, int key) {
 void sum_wall_density(NlistState& s) {
   const Params& p = s.params;
   const int walls = s.walls();
+  if (s.walls_unchanged && static_cast<int>(s.wall_density_sorted.size()) == walls) {
+    for (int k = 0; k < walls; ++k) s.wall_density[s.id[k]] = s.wall_density_sorted[k];
+    return;  // the same walls loaded again: the same sums (NlistState::loaded_walls)
+  }
   s.wall_density_sorted.assign(walls, 0.0);
   long pairs = 0;
 #pragma omp parallel for schedule(dynamic, 64) reduction(+ : pairs)
