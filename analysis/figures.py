@@ -566,6 +566,59 @@ def figure_sweep_kind(results: Results, kind: str, out: pathlib.Path):
 
 
 SWEEP_FIGURE = ("fig7_sweep.png", "Speed against accuracy: Pareto view and stability map")
+def figure_ranks(results: Results, out: pathlib.Path):
+    """10. MPI ranks x threads (hybrid variants): seconds per step against the cores used, one line
+    per thread count a rank, the single-node inner variant beside; and each configuration's step
+    split into compute, the exchange's set-up, waiting and transfer (the slowest rank's)."""
+    rows = stats.ranks_table(results)
+    fig, (ax_t, ax_s) = plt.subplots(1, 2, figsize=(13, 5))
+    if rows.empty:
+        _no_data(ax_t, "hybrid MPI run")
+        _no_data(ax_s, "hybrid MPI run")
+        return _finish(fig, results, out, "MPI ranks x threads")
+    scenes = rows["scene"].nunique() > 1
+    for (scene, base, tuning, threads), line in rows.groupby(["scene", "base", "tuning", "threads"]):
+        label = f"{base}/{tuning}, {threads} thread{'s' if threads > 1 else ''} a rank" + (
+            f" ({scene})" if scenes else "")
+        drawn = ax_t.plot(line["cores_used"], line["seconds_per_step"] * 1e3, "o-", label=label)
+        for r in line.itertuples():
+            ax_t.annotate(f"{r.ranks} rank{'s' if r.ranks > 1 else ''}", (r.cores_used, r.seconds_per_step * 1e3),
+                          textcoords="offset points", xytext=(6, 4), fontsize=8)
+        single = line["single_node"].dropna()
+        if not single.empty:
+            ax_t.plot([threads], [single.iloc[0] * 1e3], "s", mfc="white", color=drawn[0].get_color(), ms=9,
+                      label=f"single node, {threads} thread{'s' if threads > 1 else ''}")
+    ax_t.set_xlabel("cores asked for (ranks x threads a rank; more than the machine's is oversubscribed)")
+    ax_t.set_ylabel("ms per time step (median)")
+    ax_t.set_xticks(sorted(rows["cores_used"].unique()))
+    ax_t.legend(fontsize=8)
+    ax_t.set_title("time per step")
+    labels = [f"{r.ranks}x{r.threads}" + (f" {r.scene}" if scenes else "") for r in rows.itertuples()]
+    ms = 1e3
+    exchange = (rows["setup_per_step"] + rows["wait_per_step"] + rows["transfer_per_step"]).fillna(0)
+    compute = (rows["seconds_per_step"] - exchange).clip(lower=0)
+    bottom = np.zeros(len(rows))
+    for name, values in (("compute (kernels on owned + halo)", compute), ("exchange set-up (pack, reload)",
+                                                                         rows["setup_per_step"]),
+                         ("waiting (sizes' all-to-all)", rows["wait_per_step"]),
+                         ("transfer (payload)", rows["transfer_per_step"])):
+        v = values.fillna(0).to_numpy() * ms
+        ax_s.bar(range(len(rows)), v, bottom=bottom, label=name)
+        bottom += v
+    for i, r in enumerate(rows.itertuples()):
+        if r.ranks > 1 and np.isfinite(r.halo_share):
+            ax_s.annotate(f"halo {100 * r.halo_share:.0f} %", (i, bottom[i]), textcoords="offset points",
+                          xytext=(0, 3), ha="center", fontsize=8)
+    ax_s.set_xticks(range(len(rows)), labels, fontsize=9)
+    ax_s.set_xlabel("ranks x threads a rank")
+    ax_s.set_ylabel("ms per time step (medians; the slowest rank's exchange)")
+    ax_s.legend(fontsize=8)
+    ax_s.set_title("where a step goes")
+    return _finish(fig, results, out, "MPI ranks x threads: time per step and where it goes")
+
+
+RANKS_FIGURE = ("fig10_ranks.png", "MPI ranks x threads: time per step and where it goes")
+
 SWEEP_KIND_FIGURES = {"spacing": ("fig8_spacing.png", "Resolution: cost growth with N and error against l0"),
                       "precision": ("fig8_precision.png", "Precision: pressure-field error over time and speed-up"),
                       "terms": ("fig8_terms.png", "Model options: speed gain and accuracy cost")}
@@ -590,6 +643,8 @@ def write_all(results: Results, summary: pd.DataFrame, directory: pathlib.Path) 
         for name, (_, draw) in FIGURES.items():
             path = directory / name
             written[name] = draw(results, path) if draw is figure_tunings else draw(results, summary, path)
+    if not stats.ranks_table(results).empty:
+        written[RANKS_FIGURE[0]] = figure_ranks(results, directory / RANKS_FIGURE[0])
     points = stats.sweep_points(results)
     if not points.empty:
         written[SWEEP_FIGURE[0]] = figure_sweep(results, directory / SWEEP_FIGURE[0])

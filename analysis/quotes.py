@@ -124,7 +124,25 @@ QUERIES = {
     "growth": "growth particles|pairs_per_step: cost exponent over a sweep",
     "machine": "machine peak_flops|cache_copy|memory_copy: the machine's own speed-up",
     "context": "context KEY.PATH: a number in context.json",
+    "ranks": "ranks FIELD VARIANT[@TARGET][:RANKS]/TUNING/THREADS: a hybrid MPI run's decomposition "
+             "(stats.ranks_table: halo_share, bytes_per_step, setup_per_step, wait_per_step, "
+             "transfer_per_step, compute_imbalance, vs_one_rank, single_node)",
 }
+RANKS_FIELDS = ("halo_share", "bytes_per_step", "setup_per_step", "wait_per_step", "transfer_per_step",
+                "compute_imbalance", "vs_one_rank", "single_node", "seconds_per_step")
+
+
+def _ranks_value(directory: str, field: str, config: str) -> float:
+    if field not in RANKS_FIELDS:
+        raise QuoteError(f"ranks field {field!r} is not one of {', '.join(RANKS_FIELDS)}")
+    row = _config(directory, config)  # the configuration must exist
+    base, _, ranks = row["variant"].partition(":")
+    table = stats.ranks_table(_load(directory))
+    mine = table[(table["base"] == base) & (table["tuning"] == row["tuning"])
+                 & (table["threads"] == row["threads"]) & (table["ranks"] == int(ranks or 1))]
+    if mine.empty:
+        raise QuoteError(f"{config} is no hybrid MPI configuration in {directory}")
+    return float(mine.iloc[0][field])
 
 
 def _sweep_value(directory: str, label: str, field: str) -> float:
@@ -170,7 +188,7 @@ def evaluate(directory: str, query: list[str]) -> float:
     op, args = query[0], query[1:]
     if op not in QUERIES:
         raise QuoteError(f"unknown query {op!r} (one of {', '.join(QUERIES)})")
-    wanted = {"ratio": 2, "kernel_ms": 2, "kernel_scaling": 2, "pairs": 2, "sweep": 2}.get(op, 1)
+    wanted = {"ratio": 2, "kernel_ms": 2, "kernel_scaling": 2, "pairs": 2, "sweep": 2, "ranks": 2}.get(op, 1)
     if len(args) != wanted:
         raise QuoteError(f"{op} takes {wanted} argument(s), not {len(args)}: {QUERIES[op]}")
     if op in CONFIG_FIELDS:
@@ -187,6 +205,8 @@ def evaluate(directory: str, query: list[str]) -> float:
         return float(one[column] / _config(directory, args[1])[column])
     if op == "pairs":
         return _pairs(directory, args[0], args[1])
+    if op == "ranks":
+        return _ranks_value(directory, args[0], args[1])
     if op == "sweep":
         return _sweep_value(directory, args[0], args[1])
     if op == "growth":  # exponent b of seconds per step ~ x^b over a sweep's completed runs

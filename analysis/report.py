@@ -282,8 +282,26 @@ def sweep_section(results: Results) -> str:
                      "stopped because"], rows))
 
 
+def ranks_section(results: Results) -> str:
+    rows = stats.ranks_table(results)
+    body = [[r.scene, r.base, r.tuning, r.ranks, r.threads, r.n, _fmt(r.seconds_per_step * 1e3, ".2f"),
+             _fmt(r.single_node * 1e3, ".2f"), _fmt(r.vs_one_rank, ".2f", "x"), _fmt(100 * r.halo_share, ".1f", " %"),
+             _fmt(r.bytes_per_step / 1e6, ".3f"), _fmt(r.setup_per_step * 1e3, ".2f"),
+             _fmt(r.wait_per_step * 1e3, ".2f"), _fmt(r.transfer_per_step * 1e3, ".2f"),
+             _fmt(r.compute_imbalance, ".3f")] for r in rows.itertuples()]
+    return section("MPI ranks x threads (hybrid variants)",
+                   "Medians over repeats. single node: the inner variant in one process at the same threads. "
+                   "halo: the largest share of a rank's particles that are copies of a neighbour's; MB/step: "
+                   "all ranks' sends; set-up, wait, transfer: the slowest rank's ms per step in the exchange "
+                   "(packing and reload; the sizes' all-to-all, where a rank waits for the slowest; the payload); "
+                   "imbalance: the ranks' largest compute time over their mean.",
+                   ["scene", "variant", "tuning", "ranks", "threads", "runs", "ms/step", "single node ms/step",
+                    "vs 1 rank", "halo", "MB/step", "set-up ms", "wait ms", "transfer ms", "imbalance"], body)
+
+
 def write(results: Results, summary: pd.DataFrame, written: dict[str, pathlib.Path], path: pathlib.Path):
     every = {**{name: title for name, (title, _) in figures.FIGURES.items()},
+             figures.RANKS_FIGURE[0]: figures.RANKS_FIGURE[1],
              figures.SWEEP_FIGURE[0]: figures.SWEEP_FIGURE[1],
              **{name: title for name, title in figures.SWEEP_KIND_FIGURES.values()}}
     figs = "\n".join(f"- [{title}](figures/{name})" for name, title in every.items() if name in written)
@@ -306,6 +324,8 @@ def write(results: Results, summary: pd.DataFrame, written: dict[str, pathlib.Pa
         parts += [paper_section(results, summary), runs_section(results, summary), failed_section(results),
                   breakdown_section(results, summary), speedup_section(results, summary),
                   scaling_section(results, summary), tuning_section(results), throughput_section(results, summary), roofline_section(results)]
+    if not stats.ranks_table(results).empty:
+        parts.append(ranks_section(results))
     if not stats.sweep_points(results).empty:
         parts.append(sweep_section(results))
     parts.append("## Figures\n\n" + inline)

@@ -341,6 +341,7 @@ def _mpi_counters(rec: dict) -> dict:
     if ranks < 1 or "rank0_particles" not in c:
         return {k: np.nan for k in ("halo_share", "bytes_per_step", "wait_seconds", "transfer_seconds",
                                     "setup_seconds", "compute_imbalance")}
+    # One rank exchanges nothing: its halo, bytes and waits are zero.
     per = {name: [float(c.get(f"rank{r}_{name}", np.nan)) for r in range(ranks)]
            for name in ("particles", "halo_particles", "bytes_sent_per_step", "wait_seconds",
                         "transfer_seconds", "setup_seconds", "compute_seconds")}

@@ -307,3 +307,45 @@ def run_summary_lines(summary: pd.DataFrame) -> list[str]:
         lines.append(f"WARNING: {_label(r)}: CV {100 * r.cv:.1f} % over {r.n} repeats is above "
                      f"{100 * NOISY_CV:.0f} %: noisy, quote with care")
     return lines
+
+
+def hybrid_variants(results: Results) -> set[str]:
+    """Variant names (as the runs show them: name[@TARGET][:R]) of the hybrid MPI variants."""
+    return {v for v in results.runs["variant"].unique()
+            if "MPI" in results.variant_info(v).get("parallelism", "")}
+
+
+def ranks_table(results: Results) -> pd.DataFrame:
+    """One row per (scene, hybrid variant, tuning, threads a rank, ranks) over its completed repeats:
+    median seconds per step and, per step, where a rank's time goes (the slowest rank's set-up,
+    wait and transfer; the compute is the rest of the step), the halo's share of a rank's particles,
+    bytes sent a step and the ranks' compute imbalance (largest over mean). single_node: the
+    median seconds per step of the directory's single-node variant of the same name less _mpi
+    (the inner variant) at the same thread count, NaN without one."""
+    runs = results.runs[(results.runs["status"] == "ok") & (results.runs["sweep_kind"] == "")]
+    hybrid = runs[runs["variant"].isin(hybrid_variants(results))]
+    if hybrid.empty:
+        return pd.DataFrame()
+    hybrid = hybrid.assign(base=hybrid["variant"].str.split(":").str[0],
+                           wait_per_step=hybrid["wait_seconds"] / hybrid["steps"],
+                           transfer_per_step=hybrid["transfer_seconds"] / hybrid["steps"],
+                           setup_per_step=hybrid["setup_seconds"] / hybrid["steps"])
+    rows = hybrid.groupby(["scene", "base", "tuning", "threads", "ranks"], as_index=False).agg(
+        n=("seconds", "size"), seconds_per_step=("seconds_per_step", "median"),
+        particles=("particles", "first"), halo_share=("halo_share", "median"),
+        bytes_per_step=("bytes_per_step", "median"), wait_per_step=("wait_per_step", "median"),
+        transfer_per_step=("transfer_per_step", "median"), setup_per_step=("setup_per_step", "median"),
+        compute_imbalance=("compute_imbalance", "median"))
+    single = runs[~runs["variant"].isin(hybrid_variants(results))]
+    single = single.groupby(["scene", "variant", "threads"])["seconds_per_step"].median()
+
+    def inner(r):
+        name = r.base.split("@")[0].removesuffix("_mpi")
+        return single.get((r.scene, name, r.threads), np.nan)
+
+    rows["single_node"] = [inner(r) for r in rows.itertuples()]
+    one = rows[rows["ranks"] == 1].set_index(["scene", "base", "tuning", "threads"])["seconds_per_step"]
+    rows["vs_one_rank"] = [one.get((r.scene, r.base, r.tuning, r.threads), np.nan) / r.seconds_per_step
+                           for r in rows.itertuples()]
+    rows["cores_used"] = rows["ranks"] * rows["threads"]
+    return rows.sort_values(["scene", "base", "threads", "ranks"]).reset_index(drop=True)

@@ -153,7 +153,8 @@ std::string binary_hash() {
 // One run of a hybrid variant on `ranks` ranks as its own job: mpirun starts this binary's
 // mps bench for that one run into dir/mpi/NAME, and its record comes back with the repeat
 // number and the launch line. Each rank gets threads cores where the machine has them (Open
-// MPI's slot:PE mapping); oversubscribed, nothing is bound and the record says so.
+// MPI's slot:PE mapping); oversubscribed, nothing is bound (the record says so) and OpenMP's
+// threads sleep at barriers instead of spinning on cores another rank's threads need.
 json spawn_mpi_run(const fs::path& dir, const std::string& scene, const SolverChoice& c, long steps,
                    int ranks, int repeat, bool& interrupted) {
   const std::string name =
@@ -168,7 +169,8 @@ json spawn_mpi_run(const fs::path& dir, const std::string& scene, const SolverCh
   for (const std::string& a :
        fits ? std::vector<std::string>{"--map-by", "slot:PE=" + std::to_string(c.threads),
                                        "--bind-to", "core", "-x", "OMP_PROC_BIND=close"}
-            : std::vector<std::string>{"--bind-to", "none", "-x", "OMP_PROC_BIND=false"})
+            : std::vector<std::string>{"--bind-to", "none", "-x", "OMP_PROC_BIND=false", "-x",
+                                       "OMP_WAIT_POLICY=passive"})
     argv.push_back(a);
   for (const char* e : {"OMP_PLACES=cores", "MPS_OMP_BINDING_SET=1", "MPS_NO_PROGRESS=1"})
     argv.insert(argv.end(), {"-x", e});

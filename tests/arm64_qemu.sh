@@ -41,11 +41,12 @@ run() {
   export QEMU_CPU=$cpu
   echo "=== qemu-aarch64 -cpu $cpu"
   mps list | awk '/^[a-z]/ { name = $1 } /Highway target:/ { print name ":" $0 }'
-  # Every dispatched variant (those `mps list --json` gives targets) must have chosen it.
+  # Every dispatched variant (those `mps list --json` gives targets) this build runs must have
+  # chosen it (the hybrid MPI variant is built without MPI here: unavailable).
   local chosen name target
   chosen=$(mps list --json | python3 -c 'import json, sys
 for v in json.load(sys.stdin)["variants"]:
-    if "targets" in v: print(v["name"], v["target"])')
+    if "targets" in v and v["available"]: print(v["name"], v["target"])')
   [ -n "$chosen" ] || { echo "FAIL: mps list names no Highway variant"; exit 1; }
   while read -r name target; do
     if [ "$target" != "$want" ]; then

@@ -73,7 +73,7 @@ std::string library_version() {
   char text[MPI_MAX_LIBRARY_VERSION_STRING];
   int length = 0;
   MPI_Get_library_version(text, &length);
-  std::string s(text, static_cast<std::size_t>(length));
+  std::string s(text, strnlen(text, static_cast<std::size_t>(length)));  // length may count a NUL
   if (const auto end = s.find_first_of("\r\n"); end != std::string::npos) s.resize(end);
   return s;
 }
