@@ -90,3 +90,33 @@ def test_report_has_the_ranks_table_and_figure(hybrid_results, tmp_path):
     assert "## MPI ranks x threads (hybrid variants)" in text
     assert "fig10_ranks.png" in text
     assert (hybrid_results / "figures" / "fig10_ranks.png").stat().st_size > 10000
+
+
+def test_output_pressure_at_two_ranks_equals_one_rank(mps_bin, tmp_path):
+    """The output steps' pressure pass after update2 (an exchange of its own at more than one
+    rank): frames of 2 ranks equal 1 rank's within the fp64 round-off of P = rho A2 (n - n0)."""
+    import os
+    import subprocess
+
+    import meshio
+    import numpy as np
+
+    listing = json.loads(subprocess.run([str(mps_bin), "list", "--json"], capture_output=True,
+                                        text=True, check=True).stdout)
+    hybrid = next((v for v in listing["variants"] if v["name"] == "nlist_hwy_mpi"), None)
+    if not hybrid or not hybrid["available"] or not shutil.which("mpirun"):
+        pytest.skip("no hybrid MPI variant or no mpirun here")
+    env = dict(os.environ, MPS_NO_PROGRESS="1", OMPI_ALLOW_RUN_AS_ROOT="1",
+               OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", MPS_MPI_BALANCE="count")
+    frames = {}
+    for ranks in (1, 2):
+        out = tmp_path / f"ranks{ranks}"
+        r = subprocess.run(["mpirun", "--oversubscribe", "-np", str(ranks), str(mps_bin), "run", "--scene",
+                            "hydrostatic", "--steps", "4", "--every", "2", "--output", str(out), "--variant",
+                            "nlist_hwy_mpi", "--threads", "1"], capture_output=True, text=True, env=env,
+                           timeout=300)
+        assert r.returncode == 0, r.stdout + r.stderr
+        frames[ranks] = [meshio.read(out / f"hydrostatic_00000{k}.vtu").point_data["pressure"] for k in (2, 4)]
+    for one, two in zip(frames[1], frames[2]):
+        assert one.max() > 1.0  # gravity has compressed the water
+        np.testing.assert_allclose(two, one, rtol=0, atol=1e-12 * 1000.0 * 22.0 ** 2)

@@ -1,6 +1,7 @@
 """The variant matrix from the command line: list, check, tunings, the unavailable path."""
 import json
 import os
+import re
 import subprocess
 
 
@@ -35,10 +36,15 @@ def test_check_small_scene_every_variant_one_and_two_threads(run_mps):
                 "--tunings", "dynamic,64", "static")
     assert r.returncode == 0, r.stdout + r.stderr
     rows = check_rows(r.stdout)
-    # a Highway variant runs once per target this CPU runs (nlist_hwy@AVX2/...)
+    # a Highway variant runs once per target this CPU runs (nlist_hwy@AVX2/...); a single process
+    # leaves the hybrid MPI variants out unless named (one rank is their inner variant)
+    variants = available_variants(run_mps)
+    hybrid = [v["name"] for v in variants if "MPI" in v["parallelism"]]
     want = sum((1 if not v["tunings"] or v["tunings"] == ["none"] else 2 * 2) * len(v.get("targets", [""]))
-               for v in available_variants(run_mps))
+               for v in variants if v["name"] not in hybrid)
     assert len(rows) == want
+    for name in hybrid:
+        assert re.search(rf"^{name} +unavailable: a hybrid MPI variant", r.stdout, re.M), r.stdout
     assert all(line.rstrip().endswith("PASS") for line in rows), r.stdout
     assert f"{want} passed, 0 failed" in r.stdout
 
