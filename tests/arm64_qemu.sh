@@ -29,9 +29,10 @@ hwy_tests() {
 # about the instruction set: the physics validation, the whole-scene comparison of every variant
 # (mps check makes it on a small scene), the same comparison with terms switched off and with dry
 # walls skipped (two and a half minutes each under qemu: model options, tested on every x86-64
-# target), the checker's own fault injections, the textbook scene's bucket and determinism
-# tests, the 40-step dam breaks of the precision tests.
-slow_tests='^validate_quick$|^Check\.EveryAvailableVariantAgreesAtOneAndTwoThreads$|^Check\.Flags|^Buckets\.EveryNeighbourIsACandidateInTheTextbookScene$|^Simulation\.DeterministicAndWallsStayFixed$|^Precision\.|^ModelOnlyWhatIsNeeded\.EveryVariantAgreesWithTermsOff$|^ModelOnlyWhatIsNeeded\.SkippingDryWallsChangesNothing$'
+# target), the checker's own fault injections, the textbook scene's bucket, determinism and
+# stability tests and the output series' (the harness's loop on aos_serial: the same scalar C++
+# as the brute-force tests run here), the 40-step dam breaks of the precision tests.
+slow_tests='^validate_quick$|^Check\.EveryAvailableVariantAgreesAtOneAndTwoThreads$|^Check\.Flags|^Buckets\.EveryNeighbourIsACandidateInTheTextbookScene$|^Simulation\.DeterministicAndWallsStayFixed$|^Precision\.|^ModelOnlyWhatIsNeeded\.EveryVariantAgreesWithTermsOff$|^ModelOnlyWhatIsNeeded\.SkippingDryWallsChangesNothing$|^StabilityGuard\.TextbookStepIsStable$|^Simulation\.OutputStepsRunPressureOutputAndWriteTheSeries$'
 # The OpenMP schedules are the same C++ on every processor: under NEON the Highway variants'
 # default and the paper's; under SVE each variant's default.
 tunings="--tunings affinity dynamic,64"
