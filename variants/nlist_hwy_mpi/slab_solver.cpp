@@ -64,11 +64,7 @@ Balance balance_from_environment() {
 }
 
 SlabSolver::SlabSolver(const Params& p, const SolverOptions& o, const VariantEntry& inner)
-    : params_(p),
-      options_(o),
-      inner_entry_(&inner),
-      inner_(inner.make(p, o)),
-      balance_(balance_from_environment()) {
+    : params_(p), inner_(inner.make(p, o)), balance_(balance_from_environment()) {
   mpi::init();
   rank_ = mpi::rank(), ranks_ = mpi::size();
   cuts_ = slabs::Cuts(ranks_);
@@ -76,8 +72,6 @@ SlabSolver::SlabSolver(const Params& p, const SolverOptions& o, const VariantEnt
 
 SlabSolver::SlabSolver(const SlabSolver& o)
     : params_(o.params_),
-      options_(o.options_),
-      inner_entry_(o.inner_entry_),
       inner_(o.inner_->clone()),
       balance_(o.balance_),
       rank_(o.rank_),
@@ -120,18 +114,22 @@ double SlabSolver::halo_width() const {
   return kHaloRadii * params_.re + 2 * move;
 }
 
-slabs::Profile SlabSolver::cost_profile(double seconds) const {
+slabs::Profile SlabSolver::rank_profile(double scale) const {
   slabs::Profile p;
   p.x0 = params_.domain_min[0];
   p.width = params_.bucket_edge;
   p.cost.assign(
       static_cast<std::size_t>((params_.domain_max[0] - params_.domain_min[0]) / p.width) + 1, 0);
+  for (const SlabParticle& q : owned_)
+    if (q.type != kGhost) p.cost[p.bin(q.x[0])] += scale * model_cost(q.type);
+  return p;
+}
+
+slabs::Profile SlabSolver::cost_profile(double seconds) const {
   double mine = 0;
   for (const SlabParticle& q : owned_) mine += model_cost(q.type);
   // Measured: this rank's seconds spread over its particles by the model's weights.
-  const double scale = seconds > 0 && mine > 0 ? seconds / mine : 1.0;
-  for (const SlabParticle& q : owned_)
-    if (q.type != kGhost) p.cost[p.bin(q.x[0])] += scale * model_cost(q.type);
+  slabs::Profile p = rank_profile(seconds > 0 && mine > 0 ? seconds / mine : 1.0);
   mpi::sum_over_ranks(p.cost);
   return p;
 }
@@ -155,13 +153,7 @@ void SlabSolver::load(const ParticleSet& s) {
   }
   // The first cuts balance the model's cost; every rank holds the same state, so the same cuts.
   std::swap(owned_, all);
-  slabs::Profile p;
-  p.x0 = params_.domain_min[0], p.width = params_.bucket_edge;
-  p.cost.assign(
-      static_cast<std::size_t>((params_.domain_max[0] - params_.domain_min[0]) / p.width) + 1, 0);
-  for (const SlabParticle& q : owned_)
-    if (q.type != kGhost) p.cost[p.bin(q.x[0])] += model_cost(q.type);
-  cuts_ = slabs::balanced_cuts(p, ranks_, slabs::Cuts(ranks_));
+  cuts_ = slabs::balanced_cuts(rank_profile(1.0), ranks_, slabs::Cuts(ranks_));
   std::erase_if(owned_, [&](const SlabParticle& q) { return cuts_.owner(q.x[0]) != rank_; });
   inner_ahead_ = false;
   exchange_halo();

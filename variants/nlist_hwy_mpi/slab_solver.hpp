@@ -62,12 +62,11 @@ class SlabSolver final : public Solver {
   void migrate();        // owned particles to the rank whose slab holds them now
   void exchange_halo();  // each rank's halo from its neighbours' owned particles
   void load_local();     // owned (id order), then halo (id order), into the inner solver
-  slabs::Profile cost_profile(double seconds) const;
+  slabs::Profile rank_profile(double scale) const;    // this rank's owned particles, weighted
+  slabs::Profile cost_profile(double seconds) const;  // every rank's, by measured seconds
   double halo_width() const;
 
   Params params_;
-  SolverOptions options_;
-  const VariantEntry* inner_entry_;
   std::unique_ptr<Solver> inner_;
   Balance balance_;
   int rank_ = 0, ranks_ = 1;
