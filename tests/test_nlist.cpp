@@ -21,6 +21,7 @@
 #include "variants/nlist_avx512/kernels.hpp"
 #include "variants/nlist_avx512/state.hpp"
 #include "variants/nlist_avx512_mixed/kernels.hpp"
+#include "variants/nlist_hwy/list_build.hpp"
 #include "variants/nlist_hwy_mixed/kernels.hpp"
 #include "variants/registry.hpp"
 
@@ -509,6 +510,59 @@ TEST(NeighbourListPhase, FloatPairsAreRewrittenAfterWhatTheyMirrorChanged) {
     EXPECT_TRUE(pairs_to_write(velocities_changed(moved), velocities));
     EXPECT_TRUE(pairs_to_write(positions_changed(collided), velocities));
   }
+}
+
+// The thread model's shares (nlist_hwy::affinity_shares, also the affinity schedule's): for any
+// thread count, consecutive ranges covering every group once, each within one group's room of an
+// equal part, on rooms as uneven as a scene's (walls without lists have none).
+TEST(NeighbourList, AffinitySharesSplitTheRoomsEvenlyForAnyThreadCount) {
+  std::vector<std::size_t> room_before{0};
+  std::size_t largest = 0;
+  unsigned seed = 12345;
+  for (int g = 0; g < 5000; ++g) {
+    seed = seed * 1103515245u + 12345u;
+    const std::size_t room = g < 700 ? 0 : 16 + (seed >> 16) % 200;  // walls first, no room
+    largest = std::max(largest, room);
+    room_before.push_back(room_before.back() + room);
+  }
+  const double rooms = static_cast<double>(room_before.back());
+  for (int threads : {1, 2, 3, 4, 8, 16, 32, 64, 1000}) {
+    const std::vector<int> share = nlist_hwy::affinity_shares(room_before, threads);
+    ASSERT_EQ(share.size(), static_cast<std::size_t>(threads + 1));
+    EXPECT_EQ(share[0], 0);
+    EXPECT_EQ(share[threads], 5000);
+    for (int q = 0; q < threads; ++q) {
+      ASSERT_LE(share[q], share[q + 1]) << threads << " threads, share " << q;
+      const double mine = static_cast<double>(room_before[share[q + 1]] - room_before[share[q]]);
+      EXPECT_NEAR(mine, rooms / threads, static_cast<double>(largest))
+          << threads << " threads, share " << q;
+    }
+  }
+}
+
+// The split a run records for the thread model: each thread count's largest share of the list
+// slots over the mean, at least 1 and at most the thread count, growing as shares shrink to a
+// few groups.
+TEST(NeighbourList, ThreadSplitCountersLieBetweenOneAndTheThreadCount) {
+  if (const Availability a = test::availability_of("nlist_hwy"); !a.available)
+    GTEST_SKIP() << a.reason;
+  const Scene scene = test::reference_scene("textbook_19136");
+  const Params params = make_params(scene);
+  std::vector<std::pair<std::string, double>> counters;
+  run_steps(resolve_choice("nlist_hwy", "affinity", 1), params, generate_particles(scene), 3, 0,
+            &counters);
+  int found = 0;
+  double previous = 1;
+  for (int threads : kThreadSplitCounts)
+    for (const auto& [name, value] : counters)
+      if (name == "affinity_split_" + std::to_string(threads) + "_threads") {
+        ++found;
+        EXPECT_GE(value, 1.0) << name;
+        EXPECT_LE(value, threads) << name;
+        EXPECT_GE(value, previous - 0.05) << name;  // more threads, no better split than fewer
+        previous = value;
+      }
+  EXPECT_EQ(found, static_cast<int>(kThreadSplitCounts.size()));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace mps {
 
@@ -110,13 +111,19 @@ std::vector<std::pair<std::string, double>> NlistState::counters() const {
     for (int t = 0; t < 8 * ell_length[g]; ++t)
       entries += ell[ell_offset[g] + t] != static_cast<int>(8 * g + t % 8);
   }
-  return {{"neighbour_list_builds", static_cast<double>(list_builds)},
-          {"neighbour_list_rebuilds_mid_step", static_cast<double>(list_rebuilds)},
-          {"neighbour_list_partial_rebuilds", static_cast<double>(list_partial_rebuilds)},
-          {"neighbour_list_particles_relisted", static_cast<double>(particles_relisted)},
-          {"neighbour_list_entries_per_particle", live ? entries / live : 0.0},
-          {"padded_list_slots_per_particle", live ? slots / live : 0.0},
-          {"wall_wall_pairs_summed_once", static_cast<double>(static_wall_pairs)}};
+  std::vector<std::pair<std::string, double>> out{
+      {"neighbour_list_builds", static_cast<double>(list_builds)},
+      {"neighbour_list_rebuilds_mid_step", static_cast<double>(list_rebuilds)},
+      {"neighbour_list_partial_rebuilds", static_cast<double>(list_partial_rebuilds)},
+      {"neighbour_list_particles_relisted", static_cast<double>(particles_relisted)},
+      {"neighbour_list_entries_per_particle", live ? entries / live : 0.0},
+      {"padded_list_slots_per_particle", live ? slots / live : 0.0},
+      {"wall_wall_pairs_summed_once", static_cast<double>(static_wall_pairs)}};
+  if (thread_split_builds > 0)
+    for (std::size_t c = 0; c < kThreadSplitCounts.size(); ++c)
+      out.emplace_back("affinity_split_" + std::to_string(kThreadSplitCounts[c]) + "_threads",
+                       thread_split_sum[c] / thread_split_builds);
+  return out;
 }
 
 }  // namespace mps

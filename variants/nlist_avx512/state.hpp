@@ -136,6 +136,9 @@ inline FloatPairs positions_changed(FloatPairs f) {
   return f == FloatPairs::walls_unwritten ? f : FloatPairs::stale;
 }
 
+// The thread counts the thread model splits a run's lists for (NlistState::thread_split_sum).
+inline constexpr std::array<int, 6> kThreadSplitCounts{2, 4, 8, 16, 32, 64};
+
 struct NlistState {
   // Where a ghost's coordinates point in x[], y[], z[]: any distance to it is +inf, so no
   // neighbour loop needs a type test (the position where it left is kept in left_at).
@@ -231,6 +234,10 @@ struct NlistState {
   std::vector<AlignedVector<double>> sort_doubles;
   std::vector<int> sort_type, sort_id;
   long list_builds = 0, list_rebuilds = 0, list_partial_rebuilds = 0, particles_relisted = 0;
+  // Summed over the list builds that count it (nlist_hwy's): for each of kThreadSplitCounts, the
+  // largest over the mean of the threads' list slots were the affinity shares cut for it.
+  std::vector<double> thread_split_sum;
+  long thread_split_builds = 0;
   unsigned char lane_mask;  // 0xFF; see variants/common/fault.hpp
 
   mutable ParticleSet cache;

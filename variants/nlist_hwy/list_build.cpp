@@ -131,22 +131,43 @@ std::vector<std::size_t> size_lists(NlistState& s, int threads) {
   for (int g = 0; g < groups; ++g) room_before[g + 1] += room_before[g];
   const std::size_t rooms = room_before[groups];
   if (s.ell.size() < 8 * rooms) s.ell.resize(10 * rooms);  // 25 % slack: lists grow slowly
-  if (s.affinity) {
-    // Each thread's share: groups of about equal rooms (the lists' work), for every kernel
-    // until the next build.
-    s.share.assign(threads + 1, groups);
-    for (int q = 0; q < threads; ++q)
-      s.share[q] = static_cast<int>(
-          std::lower_bound(room_before.begin(), room_before.end() - 1, rooms * q / threads) -
-          room_before.begin());
-  }
+  // Each thread's share: groups of about equal rooms (the lists' work), for every kernel until
+  // the next build.
+  if (s.affinity) s.share = affinity_shares(room_before, threads);
   return room_before;
+}
+
+std::vector<int> affinity_shares(const std::vector<std::size_t>& room_before, int threads) {
+  const std::size_t rooms = room_before.back();
+  const int groups = static_cast<int>(room_before.size()) - 1;
+  std::vector<int> share(threads + 1, groups);
+  for (int q = 0; q < threads; ++q)
+    share[q] = static_cast<int>(
+        std::lower_bound(room_before.begin(), room_before.end() - 1, rooms * q / threads) -
+        room_before.begin());
+  return share;
 }
 
 void finish_build(NlistState& s, const std::vector<std::size_t>& room_before) {
   s.ell_used = 8 * room_before.back();
   s.phase.lists_built();
   ++s.list_builds;
+  // The thread model's input: how evenly the affinity schedule's shares for more threads than
+  // this machine has would split these lists' slots (each a vector of 8 lanes in every walk).
+  std::vector<double> slots_before(room_before.size(), 0.0);
+  for (std::size_t g = 0; g < s.ell_length.size(); ++g)
+    slots_before[g + 1] = slots_before[g] + s.ell_length[g];
+  s.thread_split_sum.resize(kThreadSplitCounts.size(), 0.0);
+  for (std::size_t c = 0; c < kThreadSplitCounts.size(); ++c) {
+    const int threads = kThreadSplitCounts[c];
+    const std::vector<int> share = affinity_shares(room_before, threads);
+    double most = 0;
+    for (int q = 0; q < threads; ++q)
+      most = std::max(most, slots_before[share[q + 1]] - slots_before[share[q]]);
+    const double mean = slots_before.back() / threads;
+    s.thread_split_sum[c] += mean > 0 ? most / mean : 1.0;
+  }
+  ++s.thread_split_builds;
 }
 
 }  // namespace mps::nlist_hwy

@@ -43,6 +43,10 @@ std::vector<unsigned char> prepare_build(NlistState& s);
 // Each group's room (its most candidates + kOverrun), the padded lists sized for them, and the
 // affinity schedule's shares (equal rooms); returns the rooms before each group.
 std::vector<std::size_t> size_lists(NlistState& s, int threads);
+// The affinity schedule's shares for `threads` threads: thread q's groups [share[q],
+// share[q + 1]), about equal rooms each.
+std::vector<int> affinity_shares(const std::vector<std::size_t>& room_before, int threads);
+// After a build: the list's size, the phase, and the thread model's split (NlistState).
 void finish_build(NlistState& s, const std::vector<std::size_t>& room_before);
 
 }  // namespace mps::nlist_hwy
