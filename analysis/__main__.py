@@ -1,11 +1,12 @@
 """python -m analysis: report RESULTS_DIR | report --latest results/ | summary RESULTS_DIR |
-compare OLD NEW | quotes --check|--write FILE_OR_DIR... | cluster-lanes --info INFO SNAPSHOT..."""
+compare OLD NEW | quotes --check|--write FILE_OR_DIR... | cluster-lanes --info INFO SNAPSHOT... |
+model --mpi DIR DIR --threads DIR [--snapshots FRAME...] --out DIR"""
 from __future__ import annotations
 
 import argparse
 import sys
 
-from analysis import cluster_lanes, compare, quotes, report, stats
+from analysis import cluster_lanes, compare, model, quotes, report, stats
 from analysis.results import ResultsError, latest, load
 
 
@@ -37,6 +38,19 @@ def main(argv=None) -> int:
                            help="a cluster-pair list's lanes for each pair within re, on snapshots")
     lanes.add_argument("--info", required=True, help="the scene's `mps info --json` output")
     lanes.add_argument("snapshots", nargs="+", help=".vtu frames (mps run --output)")
+    mod = sub.add_parser("model", help="the MPI and threads scaling model from measured records")
+    mod.add_argument("--mpi", nargs=2, required=True, metavar="DIR",
+                     help="results directories of mps bench --ranks: dambreak_41352 and a _fine scene")
+    mod.add_argument("--threads", required=True, metavar="DIR",
+                     help="a results directory with nlist_hwy/affinity at 1 and 2 threads")
+    mod.add_argument("--snapshots", nargs="+", metavar="FRAME",
+                     help=".vtu frames of a dambreak_41352 run (mps run --output); without them, "
+                          "OUT's distribution.json is used again")
+    mod.add_argument("--latency", type=float, default=model.NETWORK["latency_seconds"],
+                     help="network latency in seconds (default %(default)g)")
+    mod.add_argument("--bandwidth", type=float, default=model.NETWORK["bandwidth_bytes_per_second"],
+                     help="network bandwidth in bytes a second (default %(default)g)")
+    mod.add_argument("--out", required=True, help="the model's directory (under results/)")
     args = parser.parse_args(argv)
     try:
         if args.command == "report":
@@ -48,6 +62,11 @@ def main(argv=None) -> int:
             return quotes.run(args.paths, write=args.write)
         if args.command == "cluster-lanes":
             print(cluster_lanes.table(args.snapshots, args.info))
+            return 0
+        if args.command == "model":
+            out = model.build(args.mpi, args.threads, args.snapshots, args.out,
+                              {"latency_seconds": args.latency, "bandwidth_bytes_per_second": args.bandwidth})
+            print(f"wrote {out / 'MODEL.md'}, {out / 'model.json'} and {out / 'figures'}/*.png")
             return 0
         if args.command == "summary":
             print("\n".join(stats.run_summary_lines(stats.run_summary(load(args.directory)))))

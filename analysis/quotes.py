@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import json
 import math
 import pathlib
 import re
@@ -124,6 +125,7 @@ QUERIES = {
     "growth": "growth particles|pairs_per_step: cost exponent over a sweep",
     "machine": "machine peak_flops|cache_copy|memory_copy: the machine's own speed-up",
     "context": "context KEY.PATH: a number in context.json",
+    "model": "model KEY.PATH: a number in a model directory's model.json (python -m analysis model)",
     "ranks": "ranks FIELD VARIANT[@TARGET][:RANKS]/TUNING/THREADS: a hybrid MPI run's decomposition "
              "(stats.ranks_table: halo_share, bytes_per_step, setup_per_step, wait_per_step, "
              "transfer_per_step, compute_imbalance, vs_one_rank, single_node)",
@@ -181,6 +183,20 @@ def _context(directory: str, keys: str) -> float:
     return float(value)
 
 
+def _model_value(directory: str, keys: str) -> float:
+    path = ROOT / directory / "model.json"
+    if not path.exists():
+        raise QuoteError(f"{directory} has no model.json (python -m analysis model writes it)")
+    value = json.loads(path.read_text(encoding="utf-8"))
+    for key in keys.split("."):
+        if not isinstance(value, dict) or key not in value:
+            raise QuoteError(f"model.json of {directory} has no {keys}")
+        value = value[key]
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise QuoteError(f"{keys} in model.json of {directory} is not a finite number")
+    return float(value)
+
+
 def evaluate(directory: str, query: list[str]) -> float:
     """The number QUERY names in DIRECTORY (see QUERIES)."""
     if not query:
@@ -207,6 +223,8 @@ def evaluate(directory: str, query: list[str]) -> float:
         return _pairs(directory, args[0], args[1])
     if op == "ranks":
         return _ranks_value(directory, args[0], args[1])
+    if op == "model":
+        return _model_value(directory, args[0])
     if op == "sweep":
         return _sweep_value(directory, args[0], args[1])
     if op == "growth":  # exponent b of seconds per step ~ x^b over a sweep's completed runs
@@ -443,6 +461,17 @@ def _citations(name: str, pages: list[pathlib.Path], index: pathlib.Path) -> str
     return ", ".join(f"[{p.relative_to(ROOT)}]({_link(index, p)})" for p in cited) or "-"
 
 
+def _model_row(top: pathlib.Path, page: pathlib.Path, pages: list[pathlib.Path]) -> str:
+    """A model directory's index row: no runs of its own, its inputs' directories named."""
+    model = json.loads((top / "model.json").read_text(encoding="utf-8"))
+    inputs = sorted({m["directory"] for m in model.get("measured", {}).values()}
+                    | ({model["threads"]["directory"]} if "threads" in model else set()))
+    date = re.match(r"(\d{4})(\d{2})(\d{2})", top.name)
+    return _row(f"[{top.name}]({_link(page, top)})", "-".join(date.groups()) if date else "?",
+                "- (a model)", "the scaling model, from " + ", ".join(
+                    pathlib.Path(i).name for i in inputs), _citations(top.name, pages, page))
+
+
 def table_index(directory: str, options: dict, page: pathlib.Path) -> list[str]:
     """Each results directory under DIRECTORY: date, host CPU, what it holds, pages citing it."""
     pages = sorted([ROOT / "README.md", *(ROOT / "docs").rglob("*.md")])
@@ -450,6 +479,9 @@ def table_index(directory: str, options: dict, page: pathlib.Path) -> list[str]:
     for top in sorted(p for p in (ROOT / directory).iterdir() if p.is_dir()):
         subs = [top] if (top / "runs.jsonl").exists() else sorted(
             p for p in top.iterdir() if (p / "runs.jsonl").exists())
+        if not subs and (top / "model.json").exists():
+            lines.append(_model_row(top, page, pages))
+            continue
         if not subs:
             continue
         loaded = [_load(str(s.relative_to(ROOT))) for s in subs]

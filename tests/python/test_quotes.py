@@ -162,3 +162,19 @@ def test_the_results_index_lists_every_kept_directory():
     index = quotes.TABLE.search(text[text.index("## Index"):]).group("body")
     kept = sorted(p.name for p in (ROOT / "results").iterdir() if p.is_dir())
     assert re.findall(r"^\| \[([^\]]+)\]", index, re.M) == kept
+
+
+def test_a_model_quote_is_the_number_in_model_json(tmp_path):
+    kept = "results/20261221-vm-model"
+    data = json.loads((ROOT / kept / "model.json").read_text())
+    assert quotes.evaluate(kept, ["model", "cases.strong_fine4.64.speedup"]) == \
+        data["cases"]["strong_fine4"]["64"]["speedup"]
+    page = tmp_path / "page.md"
+    page.write_text(f"<!-- q {kept} model cases.nowhere.1.step -->1.0<!-- /q -->\n"
+                    f"<!-- q {kept} model half_communication_ranks.weak_x -->1.0<!-- /q -->\n"
+                    f"<!-- q results/20261221-vm-thread-model model cases -->1.0<!-- /q -->\n")
+    problems, _ = quotes.process(page)
+    assert [p.line for p in problems] == [1, 2, 3]
+    assert "has no cases.nowhere" in problems[0].message
+    assert "not a finite number" in problems[1].message  # none reached: null
+    assert "has no model.json" in problems[2].message
