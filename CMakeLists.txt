@@ -65,9 +65,9 @@ string(STRIP "${MPS_CXX_FLAGS}" MPS_CXX_FLAGS)
 # Physics contract, scenes, particles, reference helpers.
 add_library(mps_core STATIC
   kernels/scene.cpp kernels/params.cpp kernels/particles.cpp kernels/reference.cpp
-  kernels/dry_walls.cpp kernels/phase.cpp)
+  kernels/dry_walls.cpp kernels/phase.cpp kernels/parallel_region.cpp)
 target_include_directories(mps_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(mps_core PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_link_libraries(mps_core PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen OpenMP::OpenMP_CXX)
 
 # Variants: every folder with a variant.cpp is one; its CMakeLists.txt calls mps_add_variant()
 # with its flags, which also adds the folder's ISA isolation test (hence testing enabled first).

@@ -138,6 +138,8 @@ def distribution(snapshots: list[str], info: dict) -> list[dict]:
         raise ModelError("no snapshots given (.vtu frames of mps run --output)")
     frames = [frame_distribution(p, info) for p in snapshots]
     for f in frames:
+        if not math.isfinite(f["time"]):
+            raise ModelError(f"{f['file']}: no TimeValue: not a frame of mps run --output?")
         if f["particles"] != info["particles"]["total"]:
             raise ModelError(f"{f['file']}: {f['particles']} particles, the scene {info['scene']} "
                              f"has {info['particles']['total']}: a frame of another scene?")
@@ -355,7 +357,9 @@ def rates(directory: str, frames: list[dict], base: dict, network: dict) -> dict
     scene = scene_info(two[0]["scene"])
     fs, ws = _scale(scene, base)
     end = (two[0]["measured_steps"] + 1) * scene["time"]["dt"]
-    window = [f for f in frames if f["time"] <= end + 1e-9] or frames[:1]
+    window = [f for f in frames if f["time"] <= end + 1e-9]
+    if not window:
+        raise ModelError(f"{directory}: no frame within its runs' first {end:g} s")
     per = [slab_ranks(Profile(f["fluid_x"], f["wall_x"], f["x0"], fs, ws), 2,
                       halo_width(scene, f["fluid_speed_max"])).set_index("rank") for f in window]
     mean = sum(per) / len(per)
@@ -400,11 +404,19 @@ def thread_inputs(directory: str) -> dict:
             raise ModelError(f"{directory}: its records have no affinity_split_{t}_threads counter "
                              "(recorded by nlist_hwy's list builds; rerun mps bench)")
         splits[t] = float(np.median(v))
+    timed = all("kernel_parallel_seconds" in r for r in recs if r["threads"] == 1)
+
     def per_step(chosen):
+        """Per kernel: seconds a step at 1 and 2 threads and, where the runs timed their
+        parallel regions, the serial seconds a step at 1 thread (medians over `chosen`)."""
         out = {}
         for name in recs[0]["kernel_seconds"]:
             per = {t: float(np.median([r["kernel_seconds"][name] / r["measured_steps"]
                                        for r in chosen if r["threads"] == t])) for t in (1, 2)}
+            if timed:
+                per["serial"] = float(np.median([
+                    (r["kernel_seconds"][name] - r["kernel_parallel_seconds"][name]) / r["measured_steps"]
+                    for r in chosen if r["threads"] == 1]))
             if per[1] > 0 or per[2] > 0:
                 out[name] = per
         return out
@@ -418,7 +430,7 @@ def thread_inputs(directory: str) -> dict:
                                 if r["threads"] == t])) for t in (1, 2)}
     return {"directory": directory, "scene": recs[0]["scene"], "records": len(recs),
             "split": splits, "kernel_seconds_per_step": kernels, "step_seconds": step,
-            "repeat_pairs": pairs,
+            "repeat_pairs": pairs, "serial": "timed" if timed else "fitted",
             "cpu": results.context.get("cpu", {}).get("model", "?")}
 
 
@@ -427,9 +439,11 @@ def thread_model(inputs: dict) -> tuple[pd.DataFrame, pd.DataFrame]:
     split = {1: 1.0, **{int(t): v for t, v in inputs["split"].items()}}
     rows = []
     for name, t in inputs["kernel_seconds_per_step"].items():
-        # t1 = serial + parallel, t2 = serial + parallel split(2) / 2; a noisy pair is clipped
-        # to 0 <= parallel <= t1 (all serial or all parallel).
-        parallel = min(max((t[1] - t[2]) / (1 - split[2] / 2), 0.0), t[1])
+        if "serial" in t:  # timed: the kernel's time outside its parallel regions at 1 thread
+            parallel = t[1] - min(max(t["serial"], 0.0), t[1])
+        else:  # fitted: t1 = serial + parallel, t2 = serial + parallel split(2) / 2, a noisy
+            # pair clipped to 0 <= parallel <= t1 (all serial or all parallel)
+            parallel = min(max((t[1] - t[2]) / (1 - split[2] / 2), 0.0), t[1])
         rows.append({"kernel": name, "t1": t[1], "t2": t[2], "serial": t[1] - parallel,
                      "parallel": parallel})
     kernels = pd.DataFrame(rows)
@@ -503,6 +517,9 @@ def build(mpi_dirs: list[str], threads_dir: str, snapshots: list[str] | None, ou
                "measured": {m["scene"]: {**m, "rates": dataclasses.asdict(m["rates"])}
                             for m in measured.values()},
                "threads": tinputs, "half_communication_ranks": half,
+               "two_thread_step": {"measured": tinputs["step_seconds"][2],
+                                   "modelled": float(threads.set_index("threads")["step"][2]),
+                                   "serial_parts": tinputs["serial"]},
                "frames": len(frames), "snapshots": [f["file"] for f in frames],
                "cases": {name: {str(int(r["ranks"])): r for r in t.to_dict(orient="records")}
                          for name, t in tables.items()},
@@ -631,17 +648,23 @@ def markdown(summary: dict, tables: dict, kernels: pd.DataFrame, threads: pd.Dat
         pick = t[t.ranks.isin([1, 2, 4, 8, 16, 32, 64, 128, 256])]
         lines += ["", f"### {name}", "",
                   "| ranks | ms a step | speed-up | compute | set-up | latency | transfer | halo share | "
-                  "halo ranks reached | half-step bandwidth GB/s |", "|---|---|---|---|---|---|---|---|---|---|"]
+                  "halo ranks reached (mean over frames) | half-step bandwidth GB/s |", "|---|---|---|---|---|---|---|---|---|---|"]
         for r in pick.itertuples():
             bw = f"{r.half_bandwidth / 1e9:.2f}" if math.isfinite(r.half_bandwidth) else "-"
             lines.append(f"| {int(r.ranks)} | {_ms(r.step)} | {r.speedup:.2f}x | {_ms(r.compute)} | "
                          f"{_ms(r.setup)} | {_ms(r.latency)} | {_ms(r.transfer)} | "
-                         f"{100 * r.halo_share:.0f} % | {int(r.neighbours)} | {bw} |")
+                         f"{100 * r.halo_share:.0f} % | {r.neighbours:.1f} | {bw} |")
     ti = summary["threads"]
     lines += ["", "## Threads: predicted", "",
-              f"From {ti['directory']} ({ti['records']} records, {ti['cpu']}): each kernel's "
-              "serial and parallel parts are solved from its 1- and 2-thread rows, so the model "
-              "meets the 2-thread step by construction; 4 threads and more are predictions.", "",
+              f"From {ti['directory']} ({ti['records']} records, {ti['cpu']}). " + (
+                  "Each kernel's serial part is its time outside its parallel regions at 1 thread "
+                  "(kernel_parallel_seconds), so 2 threads are a prediction too: measured "
+                  f"{_ms(ti['step_seconds'][2])} ms a step, modelled "
+                  f"{_ms(float(threads.set_index('threads')['step'][2]))} ms."
+                  if ti["serial"] == "timed" else
+                  "Each kernel's serial and parallel parts are solved from its 1- and 2-thread "
+                  "rows, so the model meets the 2-thread step by construction; 4 threads and more "
+                  "are predictions."), "",
               "| threads | list split (max / mean) | ms a step | speed-up | efficiency | speed-up, "
               "one repeat pair at a time: min - max |", "|---|---|---|---|---|---|"]
     for r in threads.itertuples():

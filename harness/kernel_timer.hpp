@@ -3,10 +3,12 @@
 // under likwid-perfctr.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 
 #include "kernels/kernel_table.hpp"
+#include "kernels/parallel_region.hpp"
 #include "kernels/phase.hpp"
 #include "variants/solver.hpp"
 
@@ -22,6 +24,9 @@ void marker_stop(Kernel k);
 struct KernelTimes {
   std::array<double, kKernelCount> seconds{};
   std::array<long, kKernelCount> calls{};
+  // Of seconds, the part inside the OpenMP parallel regions a variant times
+  // (kernels/parallel_region.hpp); the rest is the kernel's serial part.
+  std::array<double, kKernelCount> parallel{};
   double total() const {
     double t = 0;
     for (double s : seconds) t += s;
@@ -31,10 +36,15 @@ struct KernelTimes {
 
 // Times one kernel call. The phases entered during it (kernels/phase.hpp) are timed in rows
 // of their own and their time taken out of the kernel's, an inner phase's out of its parent's.
-class CallTimer final : public PhaseListener {
+class CallTimer final : public PhaseListener, public ParallelRegionListener {
  public:
   using Clock = std::chrono::steady_clock;
-  explicit CallTimer(KernelTimes& times) : times_(times) {}
+  CallTimer(KernelTimes& times, Kernel kernel) : times_(times), kernel_(kernel) {}
+  // A region belongs to the innermost phase under way, else to the kernel called.
+  void parallel_region(double seconds) override {
+    const Kernel in = depth_ > 0 ? frames_[std::min(depth_, kDepth) - 1].phase : kernel_;
+    times_.parallel[index(in)] += seconds;
+  }
   void begin(Kernel phase) override {
     marker_start(phase);
     if (depth_ < kDepth) frames_[depth_] = {phase, Clock::now(), 0.0};
@@ -60,23 +70,37 @@ class CallTimer final : public PhaseListener {
   };
   static constexpr int kDepth = 4;
   KernelTimes& times_;
+  Kernel kernel_;
   Frame frames_[kDepth];
   int depth_ = 0;
   double in_phases_ = 0;
 };
 
 inline void timed_run(Solver& solver, Kernel k, KernelTimes& times) {
-  CallTimer call(times);
-  PhaseListener*& listener = phase_listener();
-  PhaseListener* const outer = listener;
-  listener = &call;
-  marker_start(k);
-  const auto t0 = CallTimer::Clock::now();
-  solver.run(k);
-  const auto t1 = CallTimer::Clock::now();
-  marker_stop(k);
-  listener = outer;
-  times.seconds[index(k)] += std::chrono::duration<double>(t1 - t0).count() - call.in_phases();
+  CallTimer call(times, k);
+  // The call's listeners, put back however the call ends (a kernel may throw).
+  struct Listening {
+    PhaseListener* const phases;
+    ParallelRegionListener* const regions;
+    explicit Listening(CallTimer& c)
+        : phases(phase_listener()), regions(parallel_region_listener()) {
+      phase_listener() = &c, parallel_region_listener() = &c;
+    }
+    ~Listening() { phase_listener() = phases, parallel_region_listener() = regions; }
+    Listening(const Listening&) = delete;
+    Listening& operator=(const Listening&) = delete;
+  };
+  double elapsed;
+  {
+    const Listening listening(call);
+    marker_start(k);
+    const auto t0 = CallTimer::Clock::now();
+    solver.run(k);
+    const auto t1 = CallTimer::Clock::now();
+    marker_stop(k);
+    elapsed = std::chrono::duration<double>(t1 - t0).count();
+  }
+  times.seconds[index(k)] += elapsed - call.in_phases();
   times.calls[index(k)] += 1;
 }
 

@@ -40,6 +40,12 @@ json run_record(const RunRecordInput& in) {
   rec["wall_seconds"] = timed.wall_seconds;
   rec["kernel_seconds"] = kernel_seconds;
   rec["kernel_calls"] = kernel_calls;
+  if (choice.variant->info.times_parallel_regions) {
+    json parallel = json::object();
+    for (const auto& k : kKernels)
+      parallel[std::string(k.name)] = timed.kernels.parallel[index(k.id)];
+    rec["kernel_parallel_seconds"] = parallel;
+  }
   const double particle_steps = static_cast<double>(in.particles) * timed.steps_done;
   rec["particle_steps_per_second"] =
       timed.wall_seconds > 0 ? particle_steps / timed.wall_seconds : 0.0;

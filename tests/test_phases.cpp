@@ -1,11 +1,14 @@
 // Phase rows (sort, list_build): their time is taken out of the calling kernel's row, nested
 // phases out of their parent's, and every variant's rows add up to the same work.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <chrono>
+#include <stdexcept>
 #include <thread>
 
 #include "harness/kernel_timer.hpp"
+#include "kernels/parallel_region.hpp"
 #include "kernels/phase.hpp"
 #include "kernels/reference.hpp"
 #include "test_helpers.hpp"
@@ -82,6 +85,88 @@ TEST(Phases, ListVariantsTimeSortAndListBuildInTheirOwnRows) {
         EXPECT_EQ(times.calls[index(k.id)] > 0, lists && k.id != Kernel::exchange) << k.name;
     for (Kernel k : kStepKernels) EXPECT_EQ(times.calls[index(k)], 3);
   }
+}
+
+// A solver whose kernel sleeps 20 ms serially and 30 ms in a parallel region, then in a phase
+// 30 ms in a region and 20 ms outside; or throws from inside a region.
+class TimedRegions final : public Solver {
+ public:
+  explicit TimedRegions(bool throws = false) : throws_(throws) {}
+  void load(const ParticleSet&) override {}
+  const ParticleSet& canonical() override { return state_; }
+  void run(Kernel) override {
+    std::this_thread::sleep_for(20ms);
+    region(30ms);
+    const Phase sort(Kernel::sort);
+    region(30ms);
+    std::this_thread::sleep_for(20ms);
+  }
+  std::optional<Instability> check_stability() const override { return std::nullopt; }
+  std::size_t ghost_count() const override { return 0; }
+  std::unique_ptr<Solver> clone() const override { return std::make_unique<TimedRegions>(); }
+  void assign(const Solver&) override {}
+
+ private:
+  void region(std::chrono::milliseconds how_long) {
+    const ParallelRegionTimer timed;
+    if (throws_) throw std::runtime_error("a kernel failing inside a region");
+#pragma omp parallel num_threads(2)
+    {
+      if (omp_get_thread_num() == 0) std::this_thread::sleep_for(how_long);
+      const ParallelRegionTimer nested;  // inside a region: times nothing of its own
+    }
+  }
+  bool throws_;
+  ParticleSet state_;
+};
+
+TEST(Phases, ParallelRegionsCountInTheKernelOrPhaseTheyRunIn) {
+  TimedRegions solver;
+  KernelTimes times;
+  timed_run(solver, Kernel::update1, times);
+  const double kernel = times.seconds[index(Kernel::update1)],
+               kernel_parallel = times.parallel[index(Kernel::update1)];
+  const double sort = times.seconds[index(Kernel::sort)],
+               sort_parallel = times.parallel[index(Kernel::sort)];
+  EXPECT_GE(kernel_parallel, 0.030);
+  EXPECT_LT(kernel_parallel, 0.045);  // one region, once: not the nested timer's too
+  EXPECT_GE(kernel - kernel_parallel, 0.020);
+  EXPECT_GE(sort_parallel, 0.030);
+  EXPECT_LT(sort_parallel, 0.045);
+  EXPECT_GE(sort - sort_parallel, 0.020);
+  EXPECT_EQ(parallel_region_listener(), nullptr);
+  EXPECT_EQ(phase_listener(), nullptr);
+}
+
+TEST(Phases, ListenersAreRestoredWhenAKernelThrows) {
+  TimedRegions solver(true);
+  KernelTimes times;
+  EXPECT_THROW(timed_run(solver, Kernel::update1, times), std::runtime_error);
+  EXPECT_EQ(parallel_region_listener(), nullptr);
+  EXPECT_EQ(phase_listener(), nullptr);
+}
+
+// The variants that time their regions time every one their kernels run: at one thread the
+// walks are all but wholly parallel, and no kernel's regions exceed the kernel's time.
+TEST(Phases, VariantsThatTimeRegionsFindTheirWalksParallel) {
+  const reference::Cloud cloud = reference::make_cloud({.jitter = 0.2, .speed = 1.0, .seed = 5});
+  int timed = 0;
+  for (const auto& v : variants()) {
+    if (!v.info.times_parallel_regions || !v.availability().available) continue;
+    ++timed;
+    SCOPED_TRACE(std::string(v.info.name));
+    omp_set_num_threads(1);
+    auto solver = v.make(cloud.params, {});
+    solver->load(cloud.state);
+    KernelTimes times;
+    for (int step = 0; step < 5; ++step)
+      for (Kernel k : kStepKernels) timed_run(*solver, k, times);
+    for (const auto& k : kKernels)
+      EXPECT_LE(times.parallel[index(k.id)], times.seconds[index(k.id)] + 1e-6) << k.name;
+    for (Kernel k : {Kernel::viscosity, Kernel::collision, Kernel::pressure_gradient})
+      EXPECT_GE(times.parallel[index(k)], 0.5 * times.seconds[index(k)]) << kKernels[index(k)].name;
+  }
+  EXPECT_GE(timed, 1);
 }
 
 }  // namespace

@@ -65,6 +65,9 @@ struct VariantInfo {
   int speed_rank = 100;
   // The variants/ folder that builds it (set by the registry); one folder may build several.
   std::string_view family = {};
+  // Times every OpenMP parallel region its kernels run (kernels/parallel_region.hpp), so a run
+  // records each kernel's serial part.
+  bool times_parallel_regions = false;
 };
 
 // The tuning a variant runs when none is asked for: "none" for serial ones.

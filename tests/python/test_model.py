@@ -142,3 +142,17 @@ def test_the_kept_model_is_what_its_kept_inputs_give(tmp_path):
         assert again["threads_predicted"][threads]["speedup"] == pytest.approx(row["speedup"], rel=1e-9)
     assert (tmp_path / "figures" / "fig_model_ranks.png").stat().st_size > 10_000
     assert (tmp_path / "MODEL.md").read_text() == (kept / "MODEL.md").read_text()
+
+
+def test_timed_serial_parts_are_taken_as_measured_and_predict_two_threads():
+    split = {2: 1.1, 4: 1.2, 8: 1.2, 16: 1.3, 32: 1.3, 64: 1.4}
+    inputs = {"split": split, "kernel_seconds_per_step": {
+        "viscosity": {1: 0.010, 2: 0.0099, "serial": 0.002},  # the 2-thread row is not used
+        "sort": {1: 0.001, 2: 0.001, "serial": 0.0015}}}  # noise past the kernel: all serial
+    kernels, threads = model.thread_model(inputs)
+    k = kernels.set_index("kernel")
+    assert k.loc["viscosity"].serial == pytest.approx(0.002)
+    assert k.loc["viscosity"].parallel == pytest.approx(0.008)
+    assert k.loc["sort"].serial == pytest.approx(0.001) and k.loc["sort"].parallel == 0
+    two = threads.set_index("threads").loc[2].step
+    assert two == pytest.approx(0.002 + 0.008 * 1.1 / 2 + 0.001)

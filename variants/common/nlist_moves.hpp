@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kernels/parallel_region.hpp"
 #include "kernels/particles.hpp"
 #include "variants/nlist_avx512/state.hpp"
 
@@ -33,12 +34,15 @@ inline double largest_move(NlistState& s) {
   const int live = s.live;
   s.moved_by.resize(live);
   double worst = 0.0;
+  {
+    const ParallelRegionTimer timed_region;
 #pragma omp parallel for schedule(static) reduction(max : worst)
-  for (int k = 0; k < live; ++k) {
-    // Walls do not move; ghosts are far away on purpose and have no list.
-    const double d = s.type[k] == kFluid ? moved_since_list(s, k) : 0.0;
-    s.moved_by[k] = d;
-    worst = std::max(worst, d);
+    for (int k = 0; k < live; ++k) {
+      // Walls do not move; ghosts are far away on purpose and have no list.
+      const double d = s.type[k] == kFluid ? moved_since_list(s, k) : 0.0;
+      s.moved_by[k] = d;
+      worst = std::max(worst, d);
+    }
   }
   return worst;
 }

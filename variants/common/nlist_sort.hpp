@@ -10,6 +10,7 @@
 #include <initializer_list>
 #include <vector>
 
+#include "kernels/parallel_region.hpp"
 #include "variants/common/aligned.hpp"
 #include "variants/nlist_avx512/state.hpp"
 
@@ -92,12 +93,15 @@ inline void write_list_coordinates(NlistState& s, int first, bool reference) {
   const int n = static_cast<int>(s.size());
   s.xf.resize(n), s.yf.resize(n), s.zf.resize(n);
   if (reference) s.x0.resize(n), s.y0.resize(n), s.z0.resize(n);
+  {
+    const ParallelRegionTimer timed_region;
 #pragma omp parallel for schedule(static)
-  for (int k = first; k < n; ++k) {
-    s.xf[k] = static_cast<float>(s.x[k] - p.domain_min[0]);
-    s.yf[k] = static_cast<float>(s.y[k] - p.domain_min[1]);
-    s.zf[k] = static_cast<float>(s.z[k] - p.domain_min[2]);
-    if (reference) s.x0[k] = s.x[k], s.y0[k] = s.y[k], s.z0[k] = s.z[k];
+    for (int k = first; k < n; ++k) {
+      s.xf[k] = static_cast<float>(s.x[k] - p.domain_min[0]);
+      s.yf[k] = static_cast<float>(s.y[k] - p.domain_min[1]);
+      s.zf[k] = static_cast<float>(s.z[k] - p.domain_min[2]);
+      if (reference) s.x0[k] = s.x[k], s.y0[k] = s.y[k], s.z0[k] = s.z[k];
+    }
   }
 }
 

@@ -11,6 +11,7 @@
 #define HWY_TARGET_INCLUDE "variants/nlist_hwy/bucket.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 
+#include "kernels/parallel_region.hpp"
 #include "variants/common/nlist_sort.hpp"
 #include "variants/nlist_hwy/lanes-inl.h"
 #include "variants/nlist_hwy/moves-inl.h"
@@ -28,43 +29,48 @@ void sort_by_bucket_on(NlistHwyState& s, bool move_fluid) {
   const int threads = omp_get_max_threads();
   nlist_sort::size_scratch(s, n);
   std::vector<int> count(static_cast<std::size_t>(threads) * keys, 0), start(keys + 1, 0);
-#pragma omp parallel num_threads(threads)
   {
-    const int t = omp_get_thread_num();
-    const auto [lo, hi] = nlist_schedule::my_part(s, first, n, 8, t, threads);
-    int* const mine = count.data() + static_cast<std::size_t>(t) * keys;
-    const int lanes = static_cast<int>(hn::Lanes(D()));
-    for (int k = lo; k < hi; k += lanes) {
-      const int here = std::min(lanes, hi - k);
-      if (move_fluid) {
-        unsigned fluid = 0;
-        for (int l = 0; l < here; ++l) fluid |= static_cast<unsigned>(s.type[k + l] == kFluid) << l;
-        if (fluid) provisional_move_lanes(s, k, fluid);
+    const ParallelRegionTimer timed_region;
+#pragma omp parallel num_threads(threads)
+    {
+      const int t = omp_get_thread_num();
+      const auto [lo, hi] = nlist_schedule::my_part(s, first, n, 8, t, threads);
+      int* const mine = count.data() + static_cast<std::size_t>(t) * keys;
+      const int lanes = static_cast<int>(hn::Lanes(D()));
+      for (int k = lo; k < hi; k += lanes) {
+        const int here = std::min(lanes, hi - k);
+        if (move_fluid) {
+          unsigned fluid = 0;
+          for (int l = 0; l < here; ++l)
+            fluid |= static_cast<unsigned>(s.type[k + l] == kFluid) << l;
+          if (fluid) provisional_move_lanes(s, k, fluid);
+        }
+        for (int j = k; j < k + here;
+             ++j) {  // after any leave: a wall's bucket, the fluid's after, ghosts last
+          const int type = s.type[j];
+          const int key = type == kGhost ? 2 * p.buckets
+                                         : bucket_of(p, s.x[j], s.y[j], s.z[j]) +
+                                               (type == kWall ? 0 : p.buckets);
+          s.key[j] = key - key0;
+          ++mine[key - key0];
+        }
       }
-      for (int j = k; j < k + here;
-           ++j) {  // after any leave: a wall's bucket, the fluid's after, ghosts last
-        const int type = s.type[j];
-        const int key =
-            type == kGhost ? 2 * p.buckets
-                           : bucket_of(p, s.x[j], s.y[j], s.z[j]) + (type == kWall ? 0 : p.buckets);
-        s.key[j] = key - key0;
-        ++mine[key - key0];
-      }
-    }
 #pragma omp barrier
 #pragma omp single
-    {
-      // Key-major over (key, thread): each thread's particles of a key after the earlier threads'.
-      int offset = first;
-      for (int b = 0; b < keys; ++b)
-        offset = nlist_sort::place_key(count, start, keys, threads, b, offset);
-      start[keys] = n;
+      {
+        // Key-major over (key, thread): each thread's particles of a key after the earlier
+        // threads'.
+        int offset = first;
+        for (int b = 0; b < keys; ++b)
+          offset = nlist_sort::place_key(count, start, keys, threads, b, offset);
+        start[keys] = n;
+      }
+      for (int k = lo; k < hi; ++k) s.order[mine[s.key[k]]++] = k;
+#pragma omp barrier
+      nlist_sort::permute_to_scratch(s, true, key0, lo, hi);
+#pragma omp barrier
+      nlist_sort::copy_back_from_scratch(s, true, lo, hi);
     }
-    for (int k = lo; k < hi; ++k) s.order[mine[s.key[k]]++] = k;
-#pragma omp barrier
-    nlist_sort::permute_to_scratch(s, true, key0, lo, hi);
-#pragma omp barrier
-    nlist_sort::copy_back_from_scratch(s, true, lo, hi);
   }
   nlist_sort::finish_sort(s, start, key0, keys);
 }

@@ -14,6 +14,7 @@
 #include <hwy/highway.h>
 
 #include "kernels/pair_interactions.hpp"
+#include "kernels/parallel_region.hpp"
 #include "variants/common/nlist_schedule.hpp"
 #include "variants/nlist_hwy/kernels.hpp"
 
@@ -205,8 +206,11 @@ HWY_INLINE void for_fluid_vectors(NlistState& s, Body&& body) {
 template <class Body>
 HWY_INLINE void walk_fluid_vectors(NlistState& s, Body&& body) {
   nlist_schedule::prepare_claims(s, omp_get_max_threads());
+  {
+    const ParallelRegionTimer timed_region;
 #pragma omp parallel
-  for_fluid_vectors(s, body);
+    for_fluid_vectors(s, body);
+  }
 }
 
 // Walks the padded lists of lanes l0 .. l0 + N - 1 of group g, one slot at a time: the lanes in

@@ -9,6 +9,7 @@
 
 #include "kernels/dry_walls.hpp"
 #include "kernels/pair_interactions.hpp"
+#include "kernels/parallel_region.hpp"
 #include "kernels/particles.hpp"
 #include "variants/common/nlist_sort.hpp"
 
@@ -51,23 +52,26 @@ void sum_wall_density(NlistState& s) {
   }
   s.wall_density_sorted.assign(walls, 0.0);
   long pairs = 0;
+  {
+    const ParallelRegionTimer timed_region;
 #pragma omp parallel for schedule(dynamic, 64) reduction(+ : pairs)
-  for (int k = 0; k < walls; ++k) {
-    const int b = bucket_of(p, s.x[k], s.y[k], s.z[k]);
-    double n = 0.0;
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int r = b + dz * p.nbxy + dy * p.nbx - 1;
-        for (int j = s.bucket_start[r]; j < s.bucket_start[r + 3]; ++j) {
-          if (j == k) continue;
-          const double d2 =
-              separation2(s.x[j] - s.x[k], s.y[j] - s.y[k], s.z[j] - s.z[k], p.min_dist2);
-          if (!in_range(d2, p.re2)) continue;
-          n += weight_from_inverse(1.0 / std::sqrt(d2), p.re);
-          ++pairs;
+    for (int k = 0; k < walls; ++k) {
+      const int b = bucket_of(p, s.x[k], s.y[k], s.z[k]);
+      double n = 0.0;
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy) {
+          const int r = b + dz * p.nbxy + dy * p.nbx - 1;
+          for (int j = s.bucket_start[r]; j < s.bucket_start[r + 3]; ++j) {
+            if (j == k) continue;
+            const double d2 =
+                separation2(s.x[j] - s.x[k], s.y[j] - s.y[k], s.z[j] - s.z[k], p.min_dist2);
+            if (!in_range(d2, p.re2)) continue;
+            n += weight_from_inverse(1.0 / std::sqrt(d2), p.re);
+            ++pairs;
+          }
         }
-      }
-    s.wall_density[s.id[k]] = s.wall_density_sorted[k] = n;
+      s.wall_density[s.id[k]] = s.wall_density_sorted[k] = n;
+    }
   }
   s.static_wall_pairs = pairs;
 }
@@ -117,16 +121,19 @@ std::vector<std::size_t> size_lists(NlistState& s, int threads) {
   s.ell_offset.assign(groups, 0);
   s.ell_length.assign(groups, 0);
   std::vector<std::size_t> room_before(groups + 1, 0);
+  {
+    const ParallelRegionTimer timed_region;
 #pragma omp parallel for schedule(static)
-  for (int g = 0; g < groups; ++g) {
-    int most = 0, key = -1, of_key = 0;
-    for (int k = 8 * g; k < std::min(8 * g + 8, live); ++k) {
-      if (s.type[k] == kGhost || (s.type[k] == kWall && s.walls_from_fluid_walk)) continue;
-      if (s.sorted_key[k] != key) key = s.sorted_key[k], of_key = candidates_of_key(s, key);
-      most = std::max(most, of_key);
+    for (int g = 0; g < groups; ++g) {
+      int most = 0, key = -1, of_key = 0;
+      for (int k = 8 * g; k < std::min(8 * g + 8, live); ++k) {
+        if (s.type[k] == kGhost || (s.type[k] == kWall && s.walls_from_fluid_walk)) continue;
+        if (s.sorted_key[k] != key) key = s.sorted_key[k], of_key = candidates_of_key(s, key);
+        most = std::max(most, of_key);
+      }
+      room_before[g + 1] =
+          most ? static_cast<std::size_t>(most) + kOverrun : 0;  // a group of walls: none
     }
-    room_before[g + 1] =
-        most ? static_cast<std::size_t>(most) + kOverrun : 0;  // a group of walls: none
   }
   for (int g = 0; g < groups; ++g) room_before[g + 1] += room_before[g];
   const std::size_t rooms = room_before[groups];

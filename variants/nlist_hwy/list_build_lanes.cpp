@@ -16,6 +16,7 @@
 #include <cstdint>
 
 #include "kernels/dry_walls.hpp"
+#include "kernels/parallel_region.hpp"
 #include "variants/nlist_hwy/lanes-inl.h"
 #include "variants/nlist_hwy/list_build.hpp"
 
@@ -179,17 +180,20 @@ void build_lists_on(NlistHwyState& s) {
   const std::vector<std::size_t> room_before = size_lists(s, threads);
   const float radius2 = s.float_list_radius2();
   nlist_schedule::prepare_claims(s, threads);
-#pragma omp parallel num_threads(threads)
   {
-    ListScratch scratch;
-    if (nlist_schedule::shares_apply(s, threads)) {
-      nlist_schedule::claim_chunks(s, 0, groups, 32, [&](int g0, int g1) HWY_ATTR {
-        build_range(s, wet, radius2, room_before, g0, g1, scratch);
-      });
-    } else {
+    const ParallelRegionTimer timed_region;
+#pragma omp parallel num_threads(threads)
+    {
+      ListScratch scratch;
+      if (nlist_schedule::shares_apply(s, threads)) {
+        nlist_schedule::claim_chunks(s, 0, groups, 32, [&](int g0, int g1) HWY_ATTR {
+          build_range(s, wet, radius2, room_before, g0, g1, scratch);
+        });
+      } else {
 #pragma omp for schedule(dynamic, 1)
-      for (int c = 0; c < (groups + 31) / 32; ++c)
-        build_range(s, wet, radius2, room_before, 32 * c, std::min(groups, 32 * c + 32), scratch);
+        for (int c = 0; c < (groups + 31) / 32; ++c)
+          build_range(s, wet, radius2, room_before, 32 * c, std::min(groups, 32 * c + 32), scratch);
+      }
     }
   }
   finish_build(s, room_before);

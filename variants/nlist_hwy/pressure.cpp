@@ -8,6 +8,7 @@
 #define HWY_TARGET_INCLUDE "variants/nlist_hwy/pressure.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 
+#include "kernels/parallel_region.hpp"
 #include "variants/nlist_hwy/lanes-inl.h"
 #include "variants/nlist_hwy/wall_sums-inl.h"
 
@@ -39,21 +40,24 @@ void pressure_on(NlistHwyState& s) {
   s.fluid_density_ready = false;
   const Params& p = s.params;
   const int groups = (s.live + 7) / 8, n = static_cast<int>(s.size());
+  {
+    const ParallelRegionTimer timed_region;
 #pragma omp parallel for schedule(static)
-  for (int g = 0; g < groups; ++g) {
-    const unsigned present = group_bits(s, g, true), wet = without_dry_walls(s, g, present);
-    for_each_vector(present, [&](int l0, unsigned lanes) HWY_ATTR {
-      const D d;
-      const int k = 8 * g + l0;
-      const M wet_lanes = mask_of((wet >> l0) & lanes);
-      const V ni = load_lanes(s.fluid_density.data() + k, n - k);
-      // pressure_of lane by lane: (n - n0) A2 rho where n > n0, else 0 (and 0 for dry walls).
-      const V n0 = hn::Set(d, p.n0);
-      const M compressed = hn::And(wet_lanes, hn::Gt(ni, n0));
-      const V prs = hn::IfThenElseZero(
-          compressed, hn::Mul(hn::Mul(hn::Sub(ni, n0), hn::Set(d, p.A2)), hn::Set(d, p.density)));
-      store_lanes(prs, mask_of(lanes), s.p.data() + k, n - k);
-    });
+    for (int g = 0; g < groups; ++g) {
+      const unsigned present = group_bits(s, g, true), wet = without_dry_walls(s, g, present);
+      for_each_vector(present, [&](int l0, unsigned lanes) HWY_ATTR {
+        const D d;
+        const int k = 8 * g + l0;
+        const M wet_lanes = mask_of((wet >> l0) & lanes);
+        const V ni = load_lanes(s.fluid_density.data() + k, n - k);
+        // pressure_of lane by lane: (n - n0) A2 rho where n > n0, else 0 (and 0 for dry walls).
+        const V n0 = hn::Set(d, p.n0);
+        const M compressed = hn::And(wet_lanes, hn::Gt(ni, n0));
+        const V prs = hn::IfThenElseZero(
+            compressed, hn::Mul(hn::Mul(hn::Sub(ni, n0), hn::Set(d, p.A2)), hn::Set(d, p.density)));
+        store_lanes(prs, mask_of(lanes), s.p.data() + k, n - k);
+      });
+    }
   }
 }
 

@@ -14,6 +14,7 @@
 
 #include <cstddef>
 
+#include "kernels/parallel_region.hpp"
 #include "variants/common/nlist_wall_sums.hpp"
 #include "variants/nlist_hwy/lanes-inl.h"
 
@@ -94,15 +95,19 @@ HWY_INLINE void walk_fluid_summing_walls(NlistState& s, Body&& body, After&& aft
   s.fluid_density.resize(s.size());
   nlist_wall_sums::size_wall_sums(s, threads);
   nlist_schedule::prepare_claims(s, threads);
-#pragma omp parallel num_threads(threads)
   {
-    const int thread = omp_get_thread_num();
-    WallSums mine;
-    nlist_wall_sums::attach_wall_sums(s, thread, mine);
-    for_fluid_vectors(s, [&](int g, int l0, unsigned lanes) HWY_ATTR { body(g, l0, lanes, mine); });
+    const ParallelRegionTimer timed_region;
+#pragma omp parallel num_threads(threads)
+    {
+      const int thread = omp_get_thread_num();
+      WallSums mine;
+      nlist_wall_sums::attach_wall_sums(s, thread, mine);
+      for_fluid_vectors(s,
+                        [&](int g, int l0, unsigned lanes) HWY_ATTR { body(g, l0, lanes, mine); });
 #pragma omp barrier
-    after();
-    finish_wall_densities(s, mine, thread, threads);
+      after();
+      finish_wall_densities(s, mine, thread, threads);
+    }
   }
 }
 

@@ -43,7 +43,8 @@ std::vector<VariantEntry> nlist_hwy_mpi_entries() {
             .tunable = true,
             .affinity = true,
             .default_tuning = Tuning{Schedule::affinity, 0},
-            .speed_rank = 50};
+            .speed_rank = 50,
+            .times_parallel_regions = true};
   e.make = &make_slab_solver;
   e.availability = &slab_availability;
   for (const auto& k : kKernels)
