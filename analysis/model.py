@@ -18,9 +18,11 @@ rank's, averaged over the frames.
 Threads (nlist_hwy, affinity schedule). Each kernel row k of the 1- and 2-thread records:
   t_k(T) = serial_k + parallel_k x split(T) / T
 with split(T) the largest over the mean of the threads' list slots were the shares cut for T
-threads (the records' affinity_split_T_threads counters, from every list build of the run), and
-serial_k, parallel_k solved from t_k(1) and t_k(2). No memory-bandwidth term: a prediction, an
-upper bound on speed, to be held against a measurement on the machine it names.
+threads (the records' affinity_split_T_threads counters, from every list build of the run).
+serial_k is the kernel's time outside its OpenMP parallel regions at 1 thread (the records'
+kernel_parallel_seconds) and parallel_k the rest; records without it have both solved from
+t_k(1) and t_k(2). No memory-bandwidth term: a prediction, an upper bound on speed, to be held
+against a measurement on the machine it names.
 
     build/mps run --scene dambreak_41352 --variant nlist_hwy --steps 2000 --output F --every 100
     python -m analysis model --mpi results/A results/B --threads results/C --snapshots F/*.vtu \\
@@ -422,7 +424,7 @@ def thread_inputs(directory: str) -> dict:
         return out
 
     kernels = per_step(recs)
-    # Each repeat's 1- and 2-thread runs ran side by side (interleaved): one fit each.
+    # Each repeat's 1- and 2-thread runs ran side by side (interleaved): one model each.
     repeats = sorted({r.get("repeat", 0) for r in recs})
     pairs = [per_step([r for r in recs if r.get("repeat", 0) == i]) for i in repeats
              if {1, 2} <= {r["threads"] for r in recs if r.get("repeat", 0) == i}]
@@ -454,7 +456,7 @@ def thread_model(inputs: dict) -> tuple[pd.DataFrame, pd.DataFrame]:
     out = pd.DataFrame(predicted)
     out["speedup"] = out["step"].iloc[0] / out["step"]
     out["efficiency"] = out["speedup"] / out["threads"]
-    # The spread of the same fit on each repeat's pair of runs alone (the machine's noise).
+    # The spread of the same model on each repeat's runs alone (the machine's noise).
     spread = [thread_model({"split": inputs["split"], "kernel_seconds_per_step": k})[1]["speedup"]
               for k in inputs.get("repeat_pairs", [])]
     if spread:
@@ -584,7 +586,7 @@ def figure_threads_model(kernels: pd.DataFrame, threads: pd.DataFrame, inputs: d
     ax_s.plot(threads.threads, threads.speedup, "o-", label="modelled (split + serial parts)")
     if "speedup_low" in threads:
         ax_s.fill_between(threads.threads, threads.speedup_low, threads.speedup_high, alpha=0.2,
-                          label="the same fit on each repeat pair alone")
+                          label="the same on each repeat alone")
     for label, speedup in PAPER_32_THREADS.items():
         ax_s.plot([32], [speedup], "^", ms=8, label=f"paper, {label}, measured on its 32-core Xeon")
     measured = inputs["step_seconds"]
@@ -604,7 +606,12 @@ def figure_threads_model(kernels: pd.DataFrame, threads: pd.DataFrame, inputs: d
     ax_k.bar(x + 0.2, kernels.parallel * 1e3, 0.4, label="parallel (1 thread)")
     ax_k.set_xticks(x, kernels.kernel, rotation=45, ha="right", fontsize=8)
     ax_k.set_ylabel("ms per step")
-    ax_k.set_title("each kernel's parts, from its 1- and 2-thread rows")
+    for i, r in enumerate(kernels.itertuples()):
+        ax_k.annotate(f"{r.serial * 1e3:.3f}", (i - 0.2, r.serial * 1e3), textcoords="offset points",
+                      xytext=(0, 3), ha="center", fontsize=7)
+    ax_k.set_title("each kernel's parts (serial ms written): " + (
+        "serial timed outside its parallel regions, 1 thread" if inputs["serial"] == "timed"
+        else "solved from its 1- and 2-thread rows"))
     ax_k.legend(fontsize=8)
     fig.tight_layout()
     _save(fig, path)
@@ -666,7 +673,7 @@ def markdown(summary: dict, tables: dict, kernels: pd.DataFrame, threads: pd.Dat
                   "rows, so the model meets the 2-thread step by construction; 4 threads and more "
                   "are predictions."), "",
               "| threads | list split (max / mean) | ms a step | speed-up | efficiency | speed-up, "
-              "one repeat pair at a time: min - max |", "|---|---|---|---|---|---|"]
+              "one repeat at a time: min - max |", "|---|---|---|---|---|---|"]
     for r in threads.itertuples():
         lines.append(f"| {r.threads} | {r.split:.3f} | {_ms(r.step)} | {r.speedup:.1f}x | "
                      f"{100 * r.efficiency:.0f} % | {r.speedup_low:.1f}x - {r.speedup_high:.1f}x |")
