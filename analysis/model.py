@@ -1,19 +1,22 @@
 """A model of the suite past this machine, from measured inputs: the hybrid MPI variant's step at
 up to 256 ranks, and the list variants' step on one node at up to 64 threads.
 
-MPI (nlist_hwy_mpi, slabs along x, one thread a rank). A rank's step is its compute on owned +
-halo particles, its exchange set-up (packing, reloading), and its communication:
-  compute_r = c x (owned + halo weighted: fluid 1, wall kWallCost as the variant weighs them)
-  setup_r   = s x (owned + halo particles)
-  comm_r    = latency x (2 ceil(log2 R) + 2 neighbours_r) + 64 B x halo_r / bandwidth
-c and s come from the 2-rank records' per-rank counters (compute_seconds, setup_seconds), divided
-by the weighted and plain local counts the same model gives those runs; the latency terms are
-the sizes' all-to-all and the largest-move all-reduce (a tree each) and one message to and from
-each rank whose slab the halo reaches. Particle distributions along x come from a run's frames
-(mps run --output): each particle spread over one spacing, binned, so finer scenes can be
-scaled from it (fluid and wall counts by the scene's ratio, the halo's width by its spacing).
-The cuts are the count policy's (equal weighted owned particles); the step is the slowest
-rank's, averaged over the frames.
+MPI (nlist_hwy_mpi, slabs along x, one thread a rank). The slowest rank's step at R > 1 ranks:
+  compute   = multi x (owned + halo, weighted: fluid 1, wall kWallCost as the variant weighs them)
+  setup     = setup x (owned + halo particles)                     (each step reloads the rank)
+  latency   = latency x (ceil(log2 R) + ceil(log2 R) + 2 neighbours)
+  transfer  = 64 B x halo / bandwidth
+The latency is the largest move's all-reduce and the sizes' all-to-all (a tree each) and one
+message to and from each rank whose slab the halo reaches. One rank is the inner variant: one x
+(owned, weighted), no exchange. The rates (Rates) are measured: multi and setup from the 2-rank
+records' per-rank counters (compute_seconds, setup_seconds) over the counts this model gives
+those runs, one from the 1-rank records. A second design, THIN, is modelled only: a one-layer
+halo exchanged three times a step into a rank whose state is kept (compute on owned particles
+at the one-rank rate, set-up on the halo at each exchange). Particle distributions along x and
+y come from a run's frames (mps run --output): each particle spread over one spacing and
+binned, so finer scenes are scaled from it (fluid and wall counts by the scene's ratio, the
+halo's width by its spacing). The cuts are the count policy's (equal weighted owned particles);
+each step is averaged over the frames.
 
 Threads (nlist_hwy, affinity schedule). Each kernel row k of the 1- and 2-thread records:
   t_k(T) = serial_k + parallel_k x split(T) / T
@@ -527,11 +530,22 @@ def build(mpi_dirs: list[str], threads_dir: str, snapshots: list[str] | None, ou
                          for name, t in tables.items()},
                "threads_predicted": {str(int(r["threads"])): r
                                      for r in threads.to_dict(orient="records")}}
-    safe_write.replace_json(out_dir / "model.json", summary)
+    safe_write.replace_json(out_dir / "model.json", _finite_or_null(summary))
     figure_ranks_model(tables, half, network, out_dir / "figures" / "fig_model_ranks.png")
     figure_threads_model(kernels, threads, tinputs, out_dir / "figures" / "fig_model_threads.png")
     safe_write.replace_text(out_dir / "MODEL.md", markdown(summary, tables, kernels, threads))
     return out_dir
+
+
+def _finite_or_null(value):
+    """NaN and infinities as JSON null (a modelled case that never reaches a point)."""
+    if isinstance(value, dict):
+        return {k: _finite_or_null(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_finite_or_null(v) for v in value]
+    if isinstance(value, (float, np.floating)) and not math.isfinite(value):
+        return None
+    return value
 
 
 def figure_ranks_model(tables: dict, half: dict, network: dict, path: pathlib.Path) -> None:
@@ -650,7 +664,7 @@ def markdown(summary: dict, tables: dict, kernels: pd.DataFrame, threads: pd.Dat
               "## MPI: predicted", "",
               "| case | ranks where communication is half the step |", "|---|---|"]
     for name, r in summary["half_communication_ranks"].items():
-        lines.append(f"| {name} | {'none up to the largest modelled' if not math.isfinite(r) else int(r)} |")
+        lines.append(f"| {name} | {int(r) if math.isfinite(r) else 'none up to the largest modelled'} |")
     for name, t in tables.items():
         pick = t[t.ranks.isin([1, 2, 4, 8, 16, 32, 64, 128, 256])]
         lines += ["", f"### {name}", "",

@@ -3,6 +3,7 @@ brute-force overlaps, slabs of a uniform tank against their analytic halos, the 
 transfer terms, and the threads model recovering known serial and parallel parts."""
 import json
 import math
+import re
 
 import numpy as np
 import pandas as pd
@@ -156,3 +157,17 @@ def test_timed_serial_parts_are_taken_as_measured_and_predict_two_threads():
     assert k.loc["sort"].serial == pytest.approx(0.001) and k.loc["sort"].parallel == 0
     two = threads.set_index("threads").loc[2].step
     assert two == pytest.approx(0.002 + 0.008 * 1.1 / 2 + 0.001)
+
+
+def test_the_models_constants_are_the_variants():
+    header = (model.ROOT / "variants" / "nlist_hwy_mpi" / "slab_solver.hpp").read_text()
+    assert float(re.search(r"kWallCost = ([0-9.]+)", header).group(1)) == model.WALL_COST
+    assert float(re.search(r"kHaloRadii = ([0-9.]+)", header).group(1)) == model.HALO_RADII
+    fields = re.search(r"struct HaloParticle \{(.*?)\};", header, re.S).group(1)
+    size = {"std::int64_t": 8, "std::int32_t": 4, "double": 8}
+    total = 0
+    for kind, names in re.findall(r"(std::int64_t|std::int32_t|double) ([^;]+);", fields):
+        for name in names.split(","):
+            count = re.search(r"\[(\d+)\]", name)
+            total += size[kind] * (int(count.group(1)) if count else 1)
+    assert total == model.HALO_PARTICLE_BYTES
