@@ -270,13 +270,15 @@ def _tree(ranks: int) -> int:
 def step_parts(per_rank: pd.DataFrame, ranks: int, rates: Rates, network: dict,
                design: Design = VARIANT) -> dict:
     """The slowest rank's step and its parts, and the imbalance of the ranks' compute."""
-    halo_cost = per_rank.halo_fluid + WALL_COST * per_rank.halo_wall
-    owned_cost = per_rank.owned_fluid + WALL_COST * per_rank.owned_wall
-    halo = per_rank.halo_fluid + per_rank.halo_wall
-    local = per_rank.owned_fluid + per_rank.owned_wall + halo
+    col = {c: per_rank[c].to_numpy(dtype=float) for c in
+           ("owned_fluid", "owned_wall", "halo_fluid", "halo_wall", "neighbours")}
+    halo_cost = col["halo_fluid"] + WALL_COST * col["halo_wall"]
+    owned_cost = col["owned_fluid"] + WALL_COST * col["owned_wall"]
+    halo = col["halo_fluid"] + col["halo_wall"]
+    local = col["owned_fluid"] + col["owned_wall"] + halo
+    zero = np.zeros_like(local)
     if ranks == 1:  # one rank runs the inner variant: no exchange
-        compute, zero = rates.one * owned_cost, 0 * local
-        setup = latency = transfer = zero
+        compute, setup, latency, transfer = rates.one * owned_cost, zero, zero, zero
     else:
         rate = rates.multi if design.reloads else rates.one
         compute = rate * (owned_cost + (halo_cost if design.computes_halo else 0))
@@ -284,20 +286,20 @@ def step_parts(per_rank: pd.DataFrame, ranks: int, rates: Rates, network: dict,
         # each step: the largest move's all-reduce; each exchange: the sizes' all-to-all (a tree
         # each) and a message to and from every rank the halo reaches
         latency = network["latency_seconds"] * (
-            _tree(ranks) + design.exchanges * (_tree(ranks) + 2 * per_rank.neighbours))
+            _tree(ranks) + design.exchanges * (_tree(ranks) + 2 * col["neighbours"]))
         transfer = design.exchanges * HALO_PARTICLE_BYTES * halo / network["bandwidth_bytes_per_second"]
     total = compute + setup + latency + transfer
-    slow = int(np.argmax(total.to_numpy()))
-    busy = float(compute.iloc[slow] + setup.iloc[slow] - latency.iloc[slow])
-    sent = design.exchanges * HALO_PARTICLE_BYTES * float(halo.iloc[slow])
-    return {"step": float(total.iloc[slow]), "compute": float(compute.iloc[slow]),
-            "setup": float(setup.iloc[slow]), "latency": float(latency.iloc[slow]),
-            "transfer": float(transfer.iloc[slow]),
+    slow = int(np.argmax(total))
+    busy = float(compute[slow] + setup[slow] - latency[slow])
+    sent = design.exchanges * HALO_PARTICLE_BYTES * float(halo[slow])
+    return {"step": float(total[slow]), "compute": float(compute[slow]),
+            "setup": float(setup[slow]), "latency": float(latency[slow]),
+            "transfer": float(transfer[slow]),
             "halo_share": float((halo / local).max()) if ranks > 1 else 0.0,
-            "owned": float(local.iloc[slow] - halo.iloc[slow]), "halo": float(halo.iloc[slow]),
+            "owned": float(local[slow] - halo[slow]), "halo": float(halo[slow]),
             "bytes_per_step": design.exchanges * HALO_PARTICLE_BYTES * float(halo.sum()),
             "compute_imbalance": float(compute.max() / compute.mean()),
-            "neighbours": int(per_rank.neighbours.max()),
+            "neighbours": int(col["neighbours"].max()),
             # the bandwidth below which communication would take half this step (at this latency)
             "half_bandwidth": sent / busy if ranks > 1 and busy > 0 else math.nan}
 
