@@ -85,16 +85,18 @@ def scene_info(scene: str) -> dict:
     return json.loads(done.stdout)
 
 
-def widened_scene(base: dict, copies: int) -> dict:
+def widened_scene(base: dict, doubled: dict, copies: int) -> dict:
     """dambreak_41352_y<R>'s counts by the scene rule (kernels/scene.cpp: the fluid and the walls
-    along y repeat, the two side walls do not), the rest as the base: mps info refuses scenes
-    beyond this machine's memory, and the model goes past it."""
-    side = 16800  # the two side walls of dambreak_41352 (3 layers of 0.88 + 0.12 by 1.0 + ...)
+    along y repeat, the two side walls do not), read off the base and its y2 (`doubled`); the
+    rest as the base. mps info refuses scenes beyond this machine's memory, and the model goes
+    past it."""
     fluid, wall = base["particles"]["fluid"], base["particles"]["wall"]
+    per_copy = doubled["particles"]["wall"] - wall  # the walls along y; the rest are the sides
+    side = wall - per_copy
     scene = json.loads(json.dumps(base))
     scene["scene"] = f"{base['scene']}_y{copies}" if copies > 1 else base["scene"]
-    scene["particles"] = {"fluid": fluid * copies, "wall": (wall - side) * copies + side,
-                          "total": fluid * copies + (wall - side) * copies + side}
+    scene["particles"] = {"fluid": fluid * copies, "wall": per_copy * copies + side,
+                          "total": fluid * copies + per_copy * copies + side}
     return scene
 
 
@@ -505,9 +507,10 @@ def build(mpi_dirs: list[str], threads_dir: str, snapshots: list[str] | None, ou
         tables[f"strong_fine{k}"] = predict(frames, base, scene, STRONG_RANKS, fine, network)
         if k == 4:
             tables["strong_fine4_thin"] = predict(frames, base, scene, STRONG_RANKS, fine, network, THIN)
+    doubled = scene_info("dambreak_41352_y2")
     for axis in ("x", "y"):
-        rows = [predict(frames, base, widened_scene(base, r), [r], coarse, network, axis=axis,
-                        repeat_y=r).iloc[0] for r in WEAK_RANKS]
+        rows = [predict(frames, base, widened_scene(base, doubled, r), [r], coarse, network,
+                        axis=axis, repeat_y=r).iloc[0] for r in WEAK_RANKS]
         weak = pd.DataFrame(rows).reset_index(drop=True)
         weak["efficiency"] = weak["step"].iloc[0] / weak["step"]
         weak["speedup"] = weak["efficiency"] * weak["ranks"]

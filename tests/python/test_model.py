@@ -119,11 +119,11 @@ def test_widening_in_y_repeats_the_inside_and_keeps_the_side_walls_once():
     assert len(p.fluid) == 70 + 3 * 440 + 70
 
 
-@pytest.mark.parametrize("copies", [2, 3])
+@pytest.mark.parametrize("copies", [1, 3, 4])
 def test_the_widened_scenes_counts_are_what_mps_info_generates(copies):
-    base = model.scene_info("dambreak_41352")
-    assert model.widened_scene(base, copies)["particles"] == \
-        model.scene_info(f"dambreak_41352_y{copies}")["particles"]
+    base, doubled = model.scene_info("dambreak_41352"), model.scene_info("dambreak_41352_y2")
+    name = "dambreak_41352" + (f"_y{copies}" if copies > 1 else "")
+    assert model.widened_scene(base, doubled, copies)["particles"] == model.scene_info(name)["particles"]
 
 
 def test_the_kept_model_is_what_its_kept_inputs_give(tmp_path):
