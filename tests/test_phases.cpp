@@ -128,11 +128,12 @@ TEST(Phases, ParallelRegionsCountInTheKernelOrPhaseTheyRunIn) {
                kernel_parallel = times.parallel[index(Kernel::update1)];
   const double sort = times.seconds[index(Kernel::sort)],
                sort_parallel = times.parallel[index(Kernel::sort)];
+  // Each region at least its sleep; the serial sleep left out of it. A region counted twice
+  // (the nested timer's too) would leave less than the serial sleep outside, however slow the
+  // threads start (under qemu a region's start-up alone takes tens of milliseconds).
   EXPECT_GE(kernel_parallel, 0.030);
-  EXPECT_LT(kernel_parallel, 0.045);  // one region, once: not the nested timer's too
   EXPECT_GE(kernel - kernel_parallel, 0.020);
   EXPECT_GE(sort_parallel, 0.030);
-  EXPECT_LT(sort_parallel, 0.045);
   EXPECT_GE(sort - sort_parallel, 0.020);
   EXPECT_EQ(parallel_region_listener(), nullptr);
   EXPECT_EQ(phase_listener(), nullptr);
