@@ -165,9 +165,7 @@ class Profile:
     def __init__(self, fluid, wall, x0: float, fluid_scale=1.0, wall_scale=1.0):
         self.fluid = np.asarray(fluid, dtype=float) * fluid_scale
         self.wall = np.asarray(wall, dtype=float) * wall_scale
-        self.x0 = x0
-        edges = x0 + BIN * np.arange(len(self.fluid) + 1)
-        self.edges = edges
+        self.edges = x0 + BIN * np.arange(len(self.fluid) + 1)
         self.cum_fluid = np.concatenate([[0], np.cumsum(self.fluid)])
         self.cum_wall = np.concatenate([[0], np.cumsum(self.wall)])
         self.cum_cost = self.cum_fluid + WALL_COST * self.cum_wall
@@ -306,13 +304,17 @@ def step_parts(per_rank: pd.DataFrame, ranks: int, rates: Rates, network: dict,
             "half_bandwidth": sent / busy if ranks > 1 and busy > 0 else math.nan}
 
 
+def _scale(scene: dict, base: dict) -> tuple[float, float]:
+    return (scene["particles"]["fluid"] / base["particles"]["fluid"],
+            scene["particles"]["wall"] / base["particles"]["wall"])
+
+
 def predict(frames: list[dict], base: dict, scene: dict, ranks: list[int], rates: Rates,
             network: dict, design: Design = VARIANT, axis: str = "x", repeat_y: int = 1) -> pd.DataFrame:
     """Per rank count: the model's step parts averaged over the frames. Frames are of the base
     scene; `scene` is the scene predicted (its counts scale the base's, its spacing the halo).
     axis y: slabs along y of a scene that repeats the base's cross-section repeat_y times."""
-    fs = scene["particles"]["fluid"] / base["particles"]["fluid"]
-    ws = scene["particles"]["wall"] / base["particles"]["wall"]
+    fs, ws = _scale(scene, base)
     rows = []
     for r in ranks:
         parts = []
@@ -343,11 +345,6 @@ def _records(directory: str) -> tuple[object, list[dict]]:
     results = load(path)
     with open(path / "runs.jsonl", encoding="utf-8") as f:
         return results, [json.loads(line) for line in f if line.strip()]
-
-
-def _scale(scene: dict, base: dict) -> tuple[float, float]:
-    return (scene["particles"]["fluid"] / base["particles"]["fluid"],
-            scene["particles"]["wall"] / base["particles"]["wall"])
 
 
 def rates(directory: str, frames: list[dict], base: dict, network: dict) -> dict:
